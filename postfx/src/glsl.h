@@ -16,5 +16,12 @@ using glm::vec2;
 using glm::vec3;
 using glm::vec4;
 
+// GLSL has no `inline`: give the functions internal linkage so each translation unit may
+// include them, and do not warn about the ones a unit leaves unused.
+namespace {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
 #include "../shaders/common.glsl"
+#pragma GCC diagnostic pop
+}  // namespace
 }  // namespace postfx::glsl

@@ -1,0 +1,112 @@
+// Every SIMD target against the scalar reference, pass by pass, on random images with random
+// CoC. Tolerance: the SIMD path fuses multiply-adds and the reference does not, so results
+// differ by float rounding. We allow 2e-5 of the value range per pass (1e-4 for the circular
+// passes with 3+ components, whose large A/B coefficients cancel).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <string>
+
+#include "postfx/dof.h"
+#include "test_util.h"
+
+using namespace postfx;
+using testutil::max_abs_diff;
+
+namespace {
+
+struct Frame {
+  RgbImage color;
+  Plane depth;
+};
+
+// Odd sizes leave row tails on every vector width; depths from 0.3 m to sky.
+Frame random_frame(int w, int h, std::uint32_t seed) {
+  Frame f{testutil::random_color(w, h, seed), Plane(w, h)};
+  std::mt19937 rng(seed + 1);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float r = u(rng);
+      f.depth.at(x, y) = r > 0.95f ? std::numeric_limits<float>::infinity() : 0.3f + 30.0f * r * r;
+    }
+  return f;
+}
+
+struct Case {
+  Method method;
+  int components;
+  CocModelKind model;
+};
+
+std::string name(const Case& c, Target t) {
+  return std::string(to_string(c.method)) + std::to_string(c.components) + "/" + to_string(t);
+}
+
+}  // namespace
+
+TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
+  const Frame f = random_frame(83, 51, 5);
+  const Case cases[] = {{Method::Poisson, 0, CocModelKind::ThinLens},
+                        {Method::Gaussian, 0, CocModelKind::ThinLens},
+                        {Method::Circular, 1, CocModelKind::ThinLens},
+                        {Method::Circular, 2, CocModelKind::FocalRange},
+                        {Method::Circular, 6, CocModelKind::ThinLens}};
+  int compared = 0;
+  for (const Case& c : cases) {
+    DofSettings s;
+    s.method = c.method;
+    s.circular_components = std::max(1, c.components);
+    s.coc.model = c.model;
+    s.coc.lens = ThinLens{50, 1.4f, 3.0f, 36};
+    s.coc.focal_range_m = 4;
+    s.coc.max_coc_px = 24;
+    s.target = Target::Scalar;
+    DepthOfField ref(s);
+    RgbImage ref_out(83, 51);
+    ref.apply(f.color.view(), f.depth.view(), ref_out.view());
+    const float tol = c.components >= 3 ? 1e-4f : 2e-5f;
+    const float range = 4.0f;  // colour values are in [0, 4)
+    for (Target t : available_targets()) {
+      if (t == Target::Scalar) continue;
+      s.target = t;
+      DepthOfField simd(s);
+      simd.prepare(83, 51);
+      // Feed each pass the reference's inputs so a difference points at one pass.
+      simd.pass_coc(f.depth.view());
+      EXPECT_LE(max_abs_diff(simd.coc(), ref.coc()), 1e-5 * s.coc.max_coc_px) << name(c, t) << " coc";
+      simd.pass_downsample(f.color.view());
+      EXPECT_LE(max_abs_diff(simd.half_coc(), ref.half_coc()), 1e-5 * s.coc.max_coc_px) << name(c, t);
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_LE(max_abs_diff(simd.half_color().c[ch], ref.half_color().c[ch]), 1e-6 * range)
+            << name(c, t) << " downsample";
+      simd.pass_blur_x();
+      simd.pass_blur_y();
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_LE(max_abs_diff(simd.blurred().c[ch], ref.blurred().c[ch]), tol * range)
+            << name(c, t) << " blur channel " << ch;
+      RgbImage out(83, 51);
+      simd.pass_composite(f.color.view(), out.view());
+      for (int ch = 0; ch < 3; ++ch)
+        EXPECT_LE(max_abs_diff(out.c[ch].view(), ref_out.c[ch].view()), tol * range)
+            << name(c, t) << " composite";
+      ++compared;
+    }
+  }
+  // The machine always has at least one SIMD target beside the reference.
+  EXPECT_GE(compared, 5);
+}
+
+TEST(Simd, ForcingATargetTheCpuLacksIsAClearError) {
+  const auto avail = available_targets();
+  for (Target t : {Target::HwyScalar, Target::Sse4, Target::Avx2, Target::Avx512}) {
+    DofSettings s;
+    s.target = t;
+    if (std::find(avail.begin(), avail.end(), t) != avail.end()) {
+      EXPECT_NO_THROW(DepthOfField{s});
+    } else {
+      EXPECT_THROW(DepthOfField{s}, std::invalid_argument);
+    }
+  }
+  EXPECT_NE(best_target(), Target::Best);
+}
