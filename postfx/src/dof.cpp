@@ -193,8 +193,14 @@ void DepthOfField::prepare(int width, int height) {
   gauss_tmp_ = RgbImage();
   circ_tmp_.clear();
   if (settings_.method == Method::Gaussian) gauss_tmp_ = RgbImage(hw, hh);
-  if (settings_.method == Method::Circular)
-    for (int i = 0; i < 6 * settings_.circular_components; ++i) circ_tmp_.emplace_back(hw, hh);
+  if (settings_.method == Method::Circular) {
+    const int planes = 6 * settings_.circular_components;
+    if (kernels_->passes->circular_blocked) {
+      circ_tmp_.emplace_back(planes * static_cast<int>(half_coc_.stride()), hh);
+    } else {
+      for (int i = 0; i < planes; ++i) circ_tmp_.emplace_back(hw, hh);
+    }
+  }
   auto& c = settings_.coc;
   kernels_->coc = {c.model, thin_lens_scale_px(c.lens, width), c.lens.focus_m, c.focal_range_m, c.max_coc_px};
 }
@@ -203,6 +209,16 @@ std::size_t DepthOfField::working_bytes() const {
   std::size_t b = coc_.bytes() + half_coc_.bytes() + half_color_.bytes() + blurred_.bytes() + gauss_tmp_.bytes();
   for (const Plane& p : circ_tmp_) b += p.bytes();
   return b;
+}
+
+CircularTemp DepthOfField::circular_temp() {
+  CircularTemp t;
+  if (kernels_->passes->circular_blocked) {
+    t.blocked = circ_tmp_.at(0).view();
+  } else {
+    for (Plane& p : circ_tmp_) t.planes.push_back(p.view());
+  }
+  return t;
 }
 
 void DepthOfField::pass_coc(ConstImageView depth) {
@@ -234,10 +250,9 @@ void DepthOfField::pass_blur_x() {
       break;
     }
     case Method::Circular: {
-      std::vector<ImageView> out;
-      for (Plane& p : circ_tmp_) out.push_back(p.view());
+      const CircularTemp out = circular_temp();
       pool_->parallel_for(rows, [&](int y0, int y1) {
-        k.passes->circ_x(k.circ, in, half_coc_.view(), out.data(), y0, y1);
+        k.passes->circ_x(k.circ, in, half_coc_.view(), out, y0, y1);
       });
       break;
     }
@@ -252,9 +267,10 @@ void DepthOfField::pass_blur_y() {
     const ConstRgbView in = gauss_tmp_.view();
     pool_->parallel_for(rows, [&](int y0, int y1) { k.passes->gauss_y(k.gauss, in, half_coc_.view(), out, y0, y1); });
   } else if (settings_.method == Method::Circular) {
-    std::vector<ConstImageView> in;
-    for (const Plane& p : circ_tmp_) in.push_back(p.view());
-    pool_->parallel_for(rows, [&](int y0, int y1) { k.passes->circ_y(k.circ, in.data(), half_coc_.view(), out, y0, y1); });
+    const CircularTemp in = circular_temp();
+    pool_->parallel_for(rows, [&](int y0, int y1) {
+      k.passes->circ_y(k.circ, in, half_coc_.view(), out, y0, y1);
+    });
   }
 }
 

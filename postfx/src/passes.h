@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "glsl.h"
 #include "postfx/dof.h"
@@ -45,6 +46,15 @@ struct PoissonParams {
 // Circular x-pass planes: index (component * 3 + channel) * 2 + (0 real, 1 imaginary).
 inline int circ_plane(int component, int channel, int part) { return (component * 3 + channel) * 2 + part; }
 
+// The circular x pass's output, in the layout of the implementation that made it: the
+// reference keeps 6C planes (circ_plane order); the SIMD targets keep one plane whose rows
+// interleave, per block of one vector of pixels, the 6C values of those pixels, so the y
+// pass reads one stream per row instead of 6C.
+struct CircularTemp {
+  std::vector<ImageView> planes;  // reference
+  ImageView blocked;              // SIMD: width 6C * (half-res stride)
+};
+
 struct PassKernels {
   void (*coc)(const CocParams&, ConstImageView depth, ImageView coc, int y0, int y1);
   void (*downsample)(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
@@ -56,11 +66,12 @@ struct PassKernels {
   void (*gauss_y)(const GaussParams&, const ConstRgbView& in, ConstImageView coc,
                   const RgbView& out, int y0, int y1);
   void (*circ_x)(const CircularParams&, const ConstRgbView& in, ConstImageView coc,
-                 const ImageView* out, int y0, int y1);
-  void (*circ_y)(const CircularParams&, const ConstImageView* in, ConstImageView coc,
+                 const CircularTemp& out, int y0, int y1);
+  void (*circ_y)(const CircularParams&, const CircularTemp& in, ConstImageView coc,
                  const RgbView& out, int y0, int y1);
   void (*composite)(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
                     const RgbView& out, int y0, int y1);
+  bool circular_blocked;  // which CircularTemp layout circ_x / circ_y use
 };
 
 const PassKernels& reference_passes();
@@ -72,14 +83,15 @@ std::int64_t simd_supported_targets();
 // ---- Per-pixel reference math, also used by the SIMD kernels for row tails. ----
 namespace ref {
 
-// Linear interpolation along a run of samples `step` floats apart, clamped to [0, n - 1].
-inline float sample_linear(const float* base, std::ptrdiff_t step, int n, float pos) {
-  pos = std::min(std::max(pos, 0.0f), static_cast<float>(n - 1));
-  const float p0 = std::floor(pos);
-  const int i0 = static_cast<int>(p0);
-  const int i1 = std::min(i0 + 1, n - 1);
+// Linear interpolation at `centre + offset` along a run of n samples `step` floats apart.
+// The integer taps are clamped to the run (clamp to edge); the fraction comes from the
+// offset alone, so it does not lose precision far from the origin. Every path samples so.
+inline float sample_linear(const float* base, std::ptrdiff_t step, int n, int centre, float offset) {
+  const float k = std::floor(offset);
+  const int i = centre + static_cast<int>(k);
+  const int i0 = std::clamp(i, 0, n - 1), i1 = std::clamp(i + 1, 0, n - 1);
   const float a = base[i0 * step], b = base[i1 * step];
-  return a + (pos - p0) * (b - a);
+  return a + (offset - k) * (b - a);
 }
 
 inline float coc(const CocParams& p, float depth) {
@@ -99,14 +111,13 @@ inline void downsample(const ConstRgbView& color, ConstImageView coc, const RgbV
   half_coc.at(x, y) = box(coc);
 }
 
-// Bilinear sample at (px, py), clamped to the image.
-inline float sample_bilinear(ConstImageView v, float px, float py) {
-  px = std::min(std::max(px, 0.0f), static_cast<float>(v.width - 1));
-  py = std::min(std::max(py, 0.0f), static_cast<float>(v.height - 1));
-  const float fx0 = std::floor(px), fy0 = std::floor(py);
-  const int x0 = static_cast<int>(fx0), y0 = static_cast<int>(fy0);
-  const int x1 = std::min(x0 + 1, v.width - 1), y1 = std::min(y0 + 1, v.height - 1);
-  const float fx = px - fx0, fy = py - fy0;
+// Bilinear sample at (x + ox, y + oy), clamped to the image like sample_linear.
+inline float sample_bilinear(ConstImageView v, int x, int y, float ox, float oy) {
+  const float kx = std::floor(ox), ky = std::floor(oy);
+  const int ix = x + static_cast<int>(kx), iy = y + static_cast<int>(ky);
+  const int x0 = std::clamp(ix, 0, v.width - 1), x1 = std::clamp(ix + 1, 0, v.width - 1);
+  const int y0 = std::clamp(iy, 0, v.height - 1), y1 = std::clamp(iy + 1, 0, v.height - 1);
+  const float fx = ox - kx, fy = oy - ky;
   const float a0 = v.at(x0, y0), b0 = v.at(x1, y0), a1 = v.at(x0, y1), b1 = v.at(x1, y1);
   const float top = a0 + fx * (b0 - a0), bottom = a1 + fx * (b1 - a1);
   return top + fy * (bottom - top);
@@ -118,10 +129,10 @@ inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageVi
   const float r = glsl::cocRadiusQuarterRes(centre);
   float sum[3] = {0, 0, 0}, wsum = 0;
   for (int i = 0; i < p.count; ++i) {
-    const float sx = x + p.px[i] * r, sy = y + p.py[i] * r;
-    const float s_coc = sample_bilinear(coc, sx, sy);
+    const float ox = p.px[i] * r, oy = p.py[i] * r;
+    const float s_coc = sample_bilinear(coc, x, y, ox, oy);
     const float w = p.depth_aware ? glsl::poissonSampleWeight(s_coc, centre) : 1.0f;
-    for (int ch = 0; ch < 3; ++ch) sum[ch] += w * sample_bilinear(in.c[ch], sx, sy);
+    for (int ch = 0; ch < 3; ++ch) sum[ch] += w * sample_bilinear(in.c[ch], x, y, ox, oy);
     wsum += w;
   }
   for (int ch = 0; ch < 3; ++ch) out.c[ch].at(x, y) = sum[ch] / wsum;
@@ -135,8 +146,9 @@ inline void gauss(const GaussParams& p, const ConstRgbView& in, ConstImageView c
     const ConstImageView v = in.c[ch];
     float acc = 0;
     for (int i = 0; i < p.taps; ++i) {
-      const float s = along_x ? sample_linear(v.row(y), 1, v.width, x + p.offsets[i] * r)
-                              : sample_linear(v.data + x, v.stride, v.height, y + p.offsets[i] * r);
+      const float o = p.offsets[i] * r;
+      const float s = along_x ? sample_linear(v.row(y), 1, v.width, x, o)
+                              : sample_linear(v.data + x, v.stride, v.height, y, o);
       acc += p.weights[i] * s;
     }
     out.c[ch].at(x, y) = acc;
@@ -149,7 +161,7 @@ inline void circ_x(const CircularParams& p, const ConstRgbView& in, ConstImageVi
   for (int ch = 0; ch < 3; ++ch) {
     float re[kMaxComponents] = {}, im[kMaxComponents] = {};
     for (int i = 0; i < p.taps; ++i) {
-      const float s = sample_linear(in.c[ch].row(y), 1, in.c[ch].width, x + p.offsets[i] * r);
+      const float s = sample_linear(in.c[ch].row(y), 1, in.c[ch].width, x, p.offsets[i] * r);
       for (int c = 0; c < p.components; ++c) {
         re[c] += p.x_re[c][i] * s;
         im[c] += p.x_im[c][i] * s;
@@ -162,17 +174,17 @@ inline void circ_x(const CircularParams& p, const ConstRgbView& in, ConstImageVi
   }
 }
 
-inline void circ_y(const CircularParams& p, const ConstImageView* in, ConstImageView coc,
+inline void circ_y(const CircularParams& p, const ImageView* in, ConstImageView coc,
                    const RgbView& out, int x, int y) {
   const float r = glsl::cocRadiusQuarterRes(coc.at(x, y));
   for (int ch = 0; ch < 3; ++ch) {
     float acc = 0;
     for (int i = 0; i < p.taps; ++i) {
-      const float pos = y + p.offsets[i] * r;
+      const float o = p.offsets[i] * r;
       for (int c = 0; c < p.components; ++c) {
-        const ConstImageView gr = in[circ_plane(c, ch, 0)], gi = in[circ_plane(c, ch, 1)];
-        acc += p.y_re[c][i] * sample_linear(gr.data + x, gr.stride, gr.height, pos);
-        acc += p.y_im[c][i] * sample_linear(gi.data + x, gi.stride, gi.height, pos);
+        const ImageView gr = in[circ_plane(c, ch, 0)], gi = in[circ_plane(c, ch, 1)];
+        acc += p.y_re[c][i] * sample_linear(gr.data + x, gr.stride, gr.height, y, o);
+        acc += p.y_im[c][i] * sample_linear(gi.data + x, gi.stride, gi.height, y, o);
       }
     }
     // The kernel's negative lobes can ring below zero next to bright HDR highlights.
@@ -182,11 +194,14 @@ inline void circ_y(const CircularParams& p, const ConstImageView* in, ConstImage
 
 inline void composite(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
                       const RgbView& out, int x, int y) {
-  // Full-res pixel centre (x + 0.5) / 2 - 0.5 in quarter-res pixel coordinates.
-  const float hx = x * 0.5f - 0.25f, hy = y * 0.5f - 0.25f;
+  // The full-res pixel centre sits a quarter of a quarter-res pixel before (even) or after
+  // (odd) the centre of quarter-res pixel x / 2.
+  const float ox = (x & 1) ? 0.25f : -0.25f, oy = (y & 1) ? 0.25f : -0.25f;
+  const int hx = x / 2, hy = y / 2;
   const glm::vec3 sharp(color.c[0].at(x, y), color.c[1].at(x, y), color.c[2].at(x, y));
-  const glm::vec3 blur(sample_bilinear(blurred.c[0], hx, hy), sample_bilinear(blurred.c[1], hx, hy),
-                       sample_bilinear(blurred.c[2], hx, hy));
+  const glm::vec3 blur(sample_bilinear(blurred.c[0], hx, hy, ox, oy),
+                       sample_bilinear(blurred.c[1], hx, hy, ox, oy),
+                       sample_bilinear(blurred.c[2], hx, hy, ox, oy));
   const glm::vec3 o = glsl::dofComposite(sharp, blur, coc.at(x, y));
   for (int ch = 0; ch < 3; ++ch) out.c[ch].at(x, y) = o[ch];
 }

@@ -35,15 +35,15 @@ void gauss_y_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView c
 }
 
 void circ_x_rows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const ImageView* out, int y0, int y1) {
+                 const CircularTemp& out, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_x(p, in, coc, out, x, y);
+    for (int x = 0; x < coc.width; ++x) ref::circ_x(p, in, coc, out.planes.data(), x, y);
 }
 
-void circ_y_rows(const CircularParams& p, const ConstImageView* in, ConstImageView coc,
+void circ_y_rows(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
                  const RgbView& out, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_y(p, in, coc, out, x, y);
+    for (int x = 0; x < coc.width; ++x) ref::circ_y(p, in.planes.data(), coc, out, x, y);
 }
 
 void composite_rows(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
@@ -56,7 +56,7 @@ void composite_rows(const ConstRgbView& color, ConstImageView coc, const ConstRg
 
 const PassKernels& reference_passes() {
   static const PassKernels table{coc_rows,     downsample_rows, poisson_rows, gauss_x_rows,
-                                 gauss_y_rows, circ_x_rows,     circ_y_rows,  composite_rows};
+                                 gauss_y_rows, circ_x_rows,     circ_y_rows,  composite_rows, false};
   return table;
 }
 

@@ -1,12 +1,20 @@
 // The SIMD path: the same math as passes.h's reference, vectorised across pixels of a row
-// with Highway and compiled once per target (dynamic dispatch; see simd_passes()). Variable
-// per-pixel tap positions are fetched with gathers and linearly interpolated, exactly as the
-// reference does; row tails shorter than a vector fall back to the reference per pixel.
+// with Highway and compiled once per target (dynamic dispatch; see simd_passes()).
+//
+// The blurs read at per-pixel offsets (the tap offset scaled by each pixel's own CoC), so
+// lanes want different addresses. Gathers are slow, but CoC varies smoothly almost
+// everywhere, so across one vector the integer part of an offset takes only a few values:
+// then a few contiguous loads and selects fetch exactly what a gather would. Only where the
+// integer parts spread further (depth edges) or run off the image do we gather. Both ways
+// give bit-identical results. Row tails shorter than a vector use the reference per pixel.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "passes_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <hwy/aligned_allocator.h>
 #include <hwy/highway.h>
+
+#include <vector>
 
 #include "passes.h"
 
@@ -20,34 +28,133 @@ using DI = hn::RebindToSigned<D>;
 using V = hn::Vec<D>;
 using VI = hn::Vec<DI>;
 
-// Clamped integer positions and fraction for linear interpolation over [0, n - 1].
-struct Taps {
-  VI i0, i1;
-  V f;
-};
-HWY_INLINE Taps MakeTaps(V pos, int n) {
-  const D d;
-  const DI di;
-  pos = hn::Min(hn::Max(pos, hn::Zero(d)), hn::Set(d, static_cast<float>(n - 1)));
-  const V p0 = hn::Floor(pos);
-  Taps t;
-  t.f = pos - p0;
-  t.i0 = hn::ConvertTo(di, p0);
-  t.i1 = hn::Min(t.i0 + hn::Set(di, 1), hn::Set(di, n - 1));
-  return t;
-}
-
-// Gathered linear interpolation between base[i0] and base[i1].
-HWY_INLINE V Lerp(const float* base, VI i0, VI i1, V f) {
-  const D d;
-  const V a = hn::GatherIndex(d, base, i0);
-  const V b = hn::GatherIndex(d, base, i1);
-  return hn::MulAdd(f, b - a, a);
-}
+// Largest spread of integer offsets across a vector still fetched with loads and selects.
+constexpr int kMaxSpread = 3;
 
 HWY_INLINE V RadiusQuarterRes(V coc) {
   const D d;
   return hn::Abs(coc) * hn::Set(d, 0.25f);
+}
+
+HWY_INLINE VI ClampIndex(VI i, int n) {
+  const DI di;
+  return hn::Min(hn::Max(i, hn::Zero(di)), hn::Set(di, n - 1));
+}
+
+// One tap's per-lane offsets split into integer part k and fraction f, and how far k spreads.
+struct Offsets {
+  VI k;
+  V f;
+  int kmin, spread;
+};
+HWY_INLINE Offsets SplitOffsets(V offset) {
+  const D d;
+  const DI di;
+  const V fl = hn::Floor(offset);
+  Offsets o;
+  o.f = offset - fl;
+  o.k = hn::ConvertTo(di, fl);
+  // Smooth CoC makes one integer offset for all lanes the common case: test that first.
+  const int first = hn::GetLane(o.k);
+  if (hn::AllTrue(di, hn::Eq(o.k, hn::Set(di, first)))) {
+    o.kmin = first;
+    o.spread = 0;
+  } else {
+    o.kmin = hn::GetLane(hn::MinOfLanes(di, o.k));
+    o.spread = hn::GetLane(hn::MaxOfLanes(di, o.k)) - o.kmin;
+  }
+  (void)d;
+  return o;
+}
+
+// Picks, per lane, the sample pair at integer offset k from the loaded runs `load(j)`, j being
+// k - kmin, and interpolates. load(j) must return the samples at offset kmin + j for all lanes.
+template <class Load>
+HWY_INLINE V SelectAndLerp(const Offsets& o, const Load& load) {
+  const D d;
+  const DI di;
+  V cur = load(0), nxt = load(1);
+  V a = cur, b = nxt;
+  for (int j = 1; j <= o.spread; ++j) {
+    cur = nxt;
+    nxt = load(j + 1);
+    const auto m = hn::RebindMask(d, hn::Eq(o.k, hn::Set(di, o.kmin + j)));
+    a = hn::IfThenElse(m, cur, a);
+    b = hn::IfThenElse(m, nxt, b);
+  }
+  return hn::MulAdd(o.f, b - a, a);
+}
+
+// Fetching along a row: lane l reads row[x + l + k_l] and the sample after it.
+struct RowFetch {
+  Offsets o;
+  bool loads;
+  int start;
+  VI i0, i1;  // clamped indices, when gathering
+};
+HWY_INLINE RowFetch PlanRow(V offset, int x, int width) {
+  const D d;
+  const DI di;
+  const int n = static_cast<int>(hn::Lanes(d));
+  RowFetch r;
+  r.o = SplitOffsets(offset);
+  r.start = x + r.o.kmin;
+  r.loads = r.o.spread <= kMaxSpread && r.start >= 0 && r.start + r.o.spread + 1 + n <= width;
+  if (!r.loads) {
+    const VI i = hn::Iota(di, x) + r.o.k;
+    r.i0 = ClampIndex(i, width);
+    r.i1 = ClampIndex(i + hn::Set(di, 1), width);
+  }
+  return r;
+}
+HWY_INLINE V FetchRow(const float* row, const RowFetch& r) {
+  const D d;
+  if (HWY_LIKELY(r.loads && r.o.spread == 0)) {
+    const V a = hn::LoadU(d, row + r.start), b = hn::LoadU(d, row + r.start + 1);
+    return hn::MulAdd(r.o.f, b - a, a);
+  }
+  if (!r.loads) {
+    const V a = hn::GatherIndex(d, row, r.i0), b = hn::GatherIndex(d, row, r.i1);
+    return hn::MulAdd(r.o.f, b - a, a);
+  }
+  const float* p = row + r.start;
+  return SelectAndLerp(r.o, [&](int j) { return hn::LoadU(d, p + j); });
+}
+
+// Fetching along a column: lane l reads plane(x + l, y + k_l) and the row after it.
+struct ColFetch {
+  Offsets o;
+  bool loads;
+  std::ptrdiff_t rows[kMaxSpread + 2];  // flat index of (x, clamped y + kmin + j), when loading
+  VI i0, i1;                            // clamped flat indices, when gathering
+};
+HWY_INLINE ColFetch PlanCol(V offset, int x, int y, int height, std::ptrdiff_t stride) {
+  const DI di;
+  ColFetch c;
+  c.o = SplitOffsets(offset);
+  c.loads = c.o.spread <= kMaxSpread;
+  if (c.loads) {
+    for (int j = 0; j <= c.o.spread + 1; ++j)
+      c.rows[j] = std::clamp(y + c.o.kmin + j, 0, height - 1) * stride + x;
+  } else {
+    const VI r = hn::Set(di, y) + c.o.k;
+    const VI s = hn::Set(di, static_cast<int>(stride)), col = hn::Iota(di, x);
+    c.i0 = ClampIndex(r, height) * s + col;
+    c.i1 = ClampIndex(r + hn::Set(di, 1), height) * s + col;
+  }
+  return c;
+}
+HWY_INLINE V FetchCol(const float* plane, const ColFetch& c) {
+  const D d;
+  if (HWY_LIKELY(c.loads && c.o.spread == 0)) {
+    const V a = hn::LoadU(d, plane + c.rows[0]), b = hn::LoadU(d, plane + c.rows[1]);
+    return hn::MulAdd(c.o.f, b - a, a);
+  }
+  if (!c.loads) {
+    const V a = hn::GatherIndex(d, plane, c.i0), b = hn::GatherIndex(d, plane, c.i1);
+    return hn::MulAdd(c.o.f, b - a, a);
+  }
+  return SelectAndLerp(c.o, [&](int j) { return hn::LoadU(d, plane + c.rows[j]); });
 }
 
 void CocRows(const CocParams& p, ConstImageView depth, ImageView coc, int y0, int y1) {
@@ -106,28 +213,59 @@ void DownsampleRows(const ConstRgbView& color, ConstImageView coc, const RgbView
   }
 }
 
-// Bilinear taps shared by every plane of one size: four flat indices and two fractions.
-struct Bilinear {
-  VI i00, i01, i10, i11;
-  V fx, fy;
-};
-HWY_INLINE Bilinear MakeBilinear(V px, V py, int w, int h, std::ptrdiff_t stride) {
-  const DI di;
-  const Taps tx = MakeTaps(px, w), ty = MakeTaps(py, h);
-  const VI s = hn::Set(di, static_cast<int>(stride));
-  const VI r0 = ty.i0 * s, r1 = ty.i1 * s;
-  return {r0 + tx.i0, r0 + tx.i1, r1 + tx.i0, r1 + tx.i1, tx.f, ty.f};
-}
-HWY_INLINE V SampleBilinear(const float* base, const Bilinear& b) {
-  const D d;
-  const V a0 = hn::GatherIndex(d, base, b.i00), b0 = hn::GatherIndex(d, base, b.i01);
-  const V a1 = hn::GatherIndex(d, base, b.i10), b1 = hn::GatherIndex(d, base, b.i11);
-  const V top = hn::MulAdd(b.fx, b0 - a0, a0), bottom = hn::MulAdd(b.fx, b1 - a1, a1);
-  return hn::MulAdd(b.fy, bottom - top, top);
-}
-
 bool SameLayout(ConstImageView a, ConstImageView b) {
   return a.width == b.width && a.height == b.height && a.stride == b.stride;
+}
+
+// Bilinear fetch at (x + l + ox_l, y + oy_l): loads when every lane's integer offsets agree
+// and stay inside the image, gathers otherwise.
+struct Bilinear {
+  Offsets ox, oy;
+  bool loads;
+  std::ptrdiff_t base0, base1;  // loads: flat index of the top-left sample, rows y0 and y1
+  VI i00, i01, i10, i11;        // gathers
+};
+HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std::ptrdiff_t stride) {
+  const D d;
+  const DI di;
+  const int n = static_cast<int>(hn::Lanes(d));
+  Bilinear b;
+  b.ox = SplitOffsets(offx);
+  b.oy = SplitOffsets(offy);
+  const int x0 = x + b.ox.kmin;
+  b.loads = b.ox.spread == 0 && b.oy.spread == 0 && x0 >= 0 && x0 + 1 + n <= w;
+  if (b.loads) {
+    const int y0 = std::clamp(y + b.oy.kmin, 0, h - 1), y1 = std::clamp(y + b.oy.kmin + 1, 0, h - 1);
+    b.base0 = y0 * stride + x0;
+    b.base1 = y1 * stride + x0;
+  } else {
+    const VI ix = hn::Iota(di, x) + b.ox.k, iy = hn::Set(di, y) + b.oy.k;
+    const VI s = hn::Set(di, static_cast<int>(stride));
+    const VI c0 = ClampIndex(ix, w), c1 = ClampIndex(ix + hn::Set(di, 1), w);
+    const VI r0 = ClampIndex(iy, h) * s, r1 = ClampIndex(iy + hn::Set(di, 1), h) * s;
+    b.i00 = r0 + c0;
+    b.i01 = r0 + c1;
+    b.i10 = r1 + c0;
+    b.i11 = r1 + c1;
+  }
+  return b;
+}
+HWY_INLINE V SampleBilinear(const float* plane, const Bilinear& b) {
+  const D d;
+  V a0, b0, a1, b1;
+  if (b.loads) {
+    a0 = hn::LoadU(d, plane + b.base0);
+    b0 = hn::LoadU(d, plane + b.base0 + 1);
+    a1 = hn::LoadU(d, plane + b.base1);
+    b1 = hn::LoadU(d, plane + b.base1 + 1);
+  } else {
+    a0 = hn::GatherIndex(d, plane, b.i00);
+    b0 = hn::GatherIndex(d, plane, b.i01);
+    a1 = hn::GatherIndex(d, plane, b.i10);
+    b1 = hn::GatherIndex(d, plane, b.i11);
+  }
+  const V top = hn::MulAdd(b.ox.f, b0 - a0, a0), bottom = hn::MulAdd(b.ox.f, b1 - a1, a1);
+  return hn::MulAdd(b.oy.f, bottom - top, top);
 }
 
 void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
@@ -136,17 +274,15 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
   const int n = static_cast<int>(hn::Lanes(d));
   const bool simd = SameLayout(in.c[0], coc) && SameLayout(in.c[1], coc) && SameLayout(in.c[2], coc);
   const V one = hn::Set(d, 1.0f);
+  const int vec_end = simd ? coc.width / n * n : 0;
   for (int y = y0; y < y1; ++y) {
-    int x = 0;
-    for (; simd && x + n <= coc.width; x += n) {
+    for (int x = 0; x < vec_end; x += n) {
       const V centre = hn::LoadU(d, coc.row(y) + x);
       const V r = RadiusQuarterRes(centre);
-      const V xv = hn::Iota(d, static_cast<float>(x)), yv = hn::Set(d, static_cast<float>(y));
       V sum0 = hn::Zero(d), sum1 = hn::Zero(d), sum2 = hn::Zero(d), wsum = hn::Zero(d);
       for (int i = 0; i < p.count; ++i) {
-        const Bilinear b = MakeBilinear(hn::MulAdd(hn::Set(d, p.px[i]), r, xv),
-                                        hn::MulAdd(hn::Set(d, p.py[i]), r, yv), coc.width,
-                                        coc.height, coc.stride);
+        const Bilinear b = PlanBilinear(hn::Set(d, p.px[i]) * r, hn::Set(d, p.py[i]) * r, x, y,
+                                        coc.width, coc.height, coc.stride);
         V w = one;
         if (p.depth_aware) {
           const V s_coc = SampleBilinear(coc.data, b);
@@ -161,134 +297,311 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
       hn::StoreU(sum1 / wsum, d, out.c[1].row(y) + x);
       hn::StoreU(sum2 / wsum, d, out.c[2].row(y) + x);
     }
-    for (; x < coc.width; ++x) ref::poisson(p, in, coc, out, x, y);
   }
+  for (int y = y0; y < y1; ++y) {
+    for (int x = vec_end; x < coc.width; ++x) ref::poisson(p, in, coc, out, x, y);
+  }
+}
+
+// The 1-D passes plan every tap's fetch once per vector, then run channel by channel over
+// the plans. A plan is small: the fast case (all lanes share the integer offset and stay
+// inside the image) keeps two flat indices; any other keeps the offsets and re-plans in full.
+struct TapPlan {
+  V f, offset;
+  std::ptrdiff_t a, b;
+  bool fast;
+};
+
+HWY_INLINE TapPlan PlanRowTap(V offset, int x, int width) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const Offsets o = SplitOffsets(offset);
+  TapPlan t;
+  t.f = o.f;
+  t.offset = offset;
+  t.a = x + o.kmin;
+  t.b = t.a + 1;
+  t.fast = o.spread == 0 && t.a >= 0 && t.a + 1 + n <= width;
+  return t;
+}
+HWY_INLINE V FetchRowTap(const float* row, const TapPlan& t, int x, int width) {
+  const D d;
+  if (HWY_LIKELY(t.fast)) {
+    const V a = hn::LoadU(d, row + t.a), b = hn::LoadU(d, row + t.b);
+    return hn::MulAdd(t.f, b - a, a);
+  }
+  return FetchRow(row, PlanRow(t.offset, x, width));
+}
+
+HWY_INLINE TapPlan PlanColTap(V offset, int x, int y, int height, std::ptrdiff_t stride) {
+  const Offsets o = SplitOffsets(offset);
+  TapPlan t;
+  t.f = o.f;
+  t.offset = offset;
+  t.a = std::clamp(y + o.kmin, 0, height - 1) * stride + x;
+  t.b = std::clamp(y + o.kmin + 1, 0, height - 1) * stride + x;
+  t.fast = o.spread == 0;
+  return t;
+}
+HWY_INLINE V FetchColTap(const float* plane, const TapPlan& t, int x, int y, int height,
+                         std::ptrdiff_t stride) {
+  const D d;
+  if (HWY_LIKELY(t.fast)) {
+    const V a = hn::LoadU(d, plane + t.a), b = hn::LoadU(d, plane + t.b);
+    return hn::MulAdd(t.f, b - a, a);
+  }
+  return FetchCol(plane, PlanCol(t.offset, x, y, height, stride));
+}
+
+// Accumulators as nested structs rather than arrays, which the compiler keeps in registers:
+// one per component, part (real, imaginary) and channel, so the FMA chains stay short.
+template <int C>
+struct Acc {
+  V re0, re1, re2, im0, im1, im2;
+  Acc<C - 1> rest;
+};
+template <>
+struct Acc<0> {};
+
+template <int C>
+HWY_INLINE void ZeroAcc(Acc<C>& acc) {
+  if constexpr (C > 0) {
+    const D d;
+    acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
+    ZeroAcc(acc.rest);
+  }
+}
+
+// Weights broadcast once per call into whole vectors, so FMAs take them straight from memory.
+class WeightTable {
+ public:
+  WeightTable(int taps, int columns) : columns_(columns) {
+    const D d;
+    lanes_ = hn::Lanes(d);
+    data_ = hwy::AllocateAligned<float>(static_cast<std::size_t>(taps) * columns * lanes_);
+  }
+  void set(int tap, int column, float w) {
+    const D d;
+    hn::Store(hn::Set(d, w), d, ptr(tap, column));
+  }
+  V get(int tap, int column) const {
+    const D d;
+    return hn::Load(d, ptr(tap, column));
+  }
+
+ private:
+  float* ptr(int tap, int column) const {
+    return data_.get() + (static_cast<std::size_t>(tap) * columns_ + column) * lanes_;
+  }
+  hwy::AlignedFreeUniquePtr<float[]> data_;
+  int columns_;
+  std::size_t lanes_;
+};
+
+// x pass: the three channels' samples of tap i feed every component's two weights.
+template <int C, int K = 0>
+HWY_INLINE void AccumulateX(Acc<C>& acc, const WeightTable& w, int i, V s0, V s1, V s2) {
+  if constexpr (C > 0) {
+    const V wr = w.get(i, 2 * K), wi = w.get(i, 2 * K + 1);
+    acc.re0 = hn::MulAdd(wr, s0, acc.re0);
+    acc.re1 = hn::MulAdd(wr, s1, acc.re1);
+    acc.re2 = hn::MulAdd(wr, s2, acc.re2);
+    acc.im0 = hn::MulAdd(wi, s0, acc.im0);
+    acc.im1 = hn::MulAdd(wi, s1, acc.im1);
+    acc.im2 = hn::MulAdd(wi, s2, acc.im2);
+    AccumulateX<C - 1, K + 1>(acc.rest, w, i, s0, s1, s2);
+  }
+}
+// Stores one block: per component re R, re G, re B, im R, im G, im B, one vector each.
+template <int C, int K = 0>
+HWY_INLINE void StoreX(const Acc<C>& acc, float* block) {
+  if constexpr (C > 0) {
+    const D d;
+    const std::size_t n = hn::Lanes(d);
+    float* b = block + 6 * K * n;
+    hn::Store(acc.re0, d, b);
+    hn::Store(acc.re1, d, b + n);
+    hn::Store(acc.re2, d, b + 2 * n);
+    hn::Store(acc.im0, d, b + 3 * n);
+    hn::Store(acc.im1, d, b + 4 * n);
+    hn::Store(acc.im2, d, b + 5 * n);
+    StoreX<C - 1, K + 1>(acc.rest, block);
+  }
+}
+
+// y pass (Niemitalo's form), one component at a time over the tap plans: two real weights
+// on the x pass's real and imaginary values of each channel, six accumulators. In the fast
+// case the interpolation moves into the weights, w (a + f (b - a)) = (w - w f) a + (w f) b,
+// computed once per tap for all three channels.
+struct YAcc {
+  V re0, re1, re2, im0, im1, im2;
+};
+HWY_INLINE void AccumulateYFast(YAcc& acc, V wr, V wi, const float* const* pl, const TapPlan& t) {
+  const D d;
+  const V wrb = wr * t.f, wib = wi * t.f;
+  const V wra = wr - wrb, wia = wi - wib;
+  acc.re0 = hn::MulAdd(wrb, hn::LoadU(d, pl[0] + t.b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + t.a), acc.re0));
+  acc.re1 = hn::MulAdd(wrb, hn::LoadU(d, pl[1] + t.b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + t.a), acc.re1));
+  acc.re2 = hn::MulAdd(wrb, hn::LoadU(d, pl[2] + t.b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + t.a), acc.re2));
+  acc.im0 = hn::MulAdd(wib, hn::LoadU(d, pl[3] + t.b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + t.a), acc.im0));
+  acc.im1 = hn::MulAdd(wib, hn::LoadU(d, pl[4] + t.b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + t.a), acc.im1));
+  acc.im2 = hn::MulAdd(wib, hn::LoadU(d, pl[5] + t.b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + t.a), acc.im2));
+}
+HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl, const ColFetch& f) {
+  acc.re0 = hn::MulAdd(wr, FetchCol(pl[0], f), acc.re0);
+  acc.re1 = hn::MulAdd(wr, FetchCol(pl[1], f), acc.re1);
+  acc.re2 = hn::MulAdd(wr, FetchCol(pl[2], f), acc.re2);
+  acc.im0 = hn::MulAdd(wi, FetchCol(pl[3], f), acc.im0);
+  acc.im1 = hn::MulAdd(wi, FetchCol(pl[4], f), acc.im1);
+  acc.im2 = hn::MulAdd(wi, FetchCol(pl[5], f), acc.im2);
 }
 
 void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
                 const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
+  TapPlan plan[kMaxTaps];
   for (int y = y0; y < y1; ++y) {
     int x = 0;
     for (; x + n <= coc.width; x += n) {
       const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      const V xv = hn::Iota(d, static_cast<float>(x));
-      V acc[3] = {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
-      for (int i = 0; i < p.taps; ++i) {
-        const Taps t = MakeTaps(hn::MulAdd(hn::Set(d, p.offsets[i]), r, xv), coc.width);
-        const V w = hn::Set(d, p.weights[i]);
-        for (int ch = 0; ch < 3; ++ch)
-          acc[ch] = hn::MulAdd(w, Lerp(in.c[ch].row(y), t.i0, t.i1, t.f), acc[ch]);
+      for (int i = 0; i < p.taps; ++i) plan[i] = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, coc.width);
+      for (int ch = 0; ch < 3; ++ch) {
+        const float* row = in.c[ch].row(y);
+        V acc0 = hn::Zero(d), acc1 = hn::Zero(d);  // even and odd taps: two chains
+        int i = 0;
+        for (; i + 1 < p.taps; i += 2) {
+          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchRowTap(row, plan[i], x, coc.width), acc0);
+          acc1 = hn::MulAdd(hn::Set(d, p.weights[i + 1]), FetchRowTap(row, plan[i + 1], x, coc.width), acc1);
+        }
+        if (i < p.taps)
+          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchRowTap(row, plan[i], x, coc.width), acc0);
+        hn::StoreU(acc0 + acc1, d, out.c[ch].row(y) + x);
       }
-      for (int ch = 0; ch < 3; ++ch) hn::StoreU(acc[ch], d, out.c[ch].row(y) + x);
     }
     for (; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, true);
   }
-}
-
-// Flat indices of rows t.i0 / t.i1 in the columns x .. x + n - 1.
-HWY_INLINE void ColumnIndices(const Taps& t, std::ptrdiff_t stride, int x, VI& i0, VI& i1) {
-  const DI di;
-  const VI s = hn::Set(di, static_cast<int>(stride));
-  const VI col = hn::Iota(di, x);
-  i0 = t.i0 * s + col;
-  i1 = t.i1 * s + col;
 }
 
 void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
                 const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const bool simd = in.c[0].stride == in.c[1].stride && in.c[0].stride == in.c[2].stride;
+  const bool simd = SameLayout(in.c[0], in.c[1]) && SameLayout(in.c[0], in.c[2]);
+  const std::ptrdiff_t stride = in.c[0].stride;
+  const int h = coc.height;
+  TapPlan plan[kMaxTaps];
+  const int vec_end = simd ? coc.width / n * n : 0;
   for (int y = y0; y < y1; ++y) {
-    int x = 0;
-    for (; simd && x + n <= coc.width; x += n) {
+    for (int x = 0; x < vec_end; x += n) {
       const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      const V yv = hn::Set(d, static_cast<float>(y));
-      V acc[3] = {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
-      for (int i = 0; i < p.taps; ++i) {
-        const Taps t = MakeTaps(hn::MulAdd(hn::Set(d, p.offsets[i]), r, yv), coc.height);
-        VI i0, i1;
-        ColumnIndices(t, in.c[0].stride, x, i0, i1);
-        const V w = hn::Set(d, p.weights[i]);
-        for (int ch = 0; ch < 3; ++ch) acc[ch] = hn::MulAdd(w, Lerp(in.c[ch].data, i0, i1, t.f), acc[ch]);
+      for (int i = 0; i < p.taps; ++i) plan[i] = PlanColTap(hn::Set(d, p.offsets[i]) * r, x, y, h, stride);
+      for (int ch = 0; ch < 3; ++ch) {
+        const float* plane = in.c[ch].data;
+        V acc0 = hn::Zero(d), acc1 = hn::Zero(d);
+        int i = 0;
+        for (; i + 1 < p.taps; i += 2) {
+          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchColTap(plane, plan[i], x, y, h, stride), acc0);
+          acc1 = hn::MulAdd(hn::Set(d, p.weights[i + 1]), FetchColTap(plane, plan[i + 1], x, y, h, stride), acc1);
+        }
+        if (i < p.taps)
+          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchColTap(plane, plan[i], x, y, h, stride), acc0);
+        hn::StoreU(acc0 + acc1, d, out.c[ch].row(y) + x);
       }
-      for (int ch = 0; ch < 3; ++ch) hn::StoreU(acc[ch], d, out.c[ch].row(y) + x);
     }
-    for (; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
   }
+  for (int y = y0; y < y1; ++y) {
+    for (int x = vec_end; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
+  }
+}
+
+// The circular passes run whole vectors up to the padded width: their buffers are ours and
+// their rows padded (Plane), and lanes past the width read clamped samples.
+bool PaddedForVectors(ConstImageView v) {
+  const D d;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(hn::Lanes(d));
+  return (v.width + n - 1) / n * n <= v.stride;
 }
 
 template <int C>
 void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                const ImageView* out, int y0, int y1) {
+                const CircularTemp& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  for (int y = y0; y < y1; ++y) {
-    int x = 0;
-    for (; x + n <= coc.width; x += n) {
-      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      const V xv = hn::Iota(d, static_cast<float>(x));
-      V re[C][3], im[C][3];
-      for (int c = 0; c < C; ++c)
-        for (int ch = 0; ch < 3; ++ch) re[c][ch] = im[c][ch] = hn::Zero(d);
-      for (int i = 0; i < p.taps; ++i) {
-        const Taps t = MakeTaps(hn::MulAdd(hn::Set(d, p.offsets[i]), r, xv), coc.width);
-        V s[3];
-        for (int ch = 0; ch < 3; ++ch) s[ch] = Lerp(in.c[ch].row(y), t.i0, t.i1, t.f);
-        for (int c = 0; c < C; ++c) {
-          const V wr = hn::Set(d, p.x_re[c][i]), wi = hn::Set(d, p.x_im[c][i]);
-          for (int ch = 0; ch < 3; ++ch) {
-            re[c][ch] = hn::MulAdd(wr, s[ch], re[c][ch]);
-            im[c][ch] = hn::MulAdd(wi, s[ch], im[c][ch]);
-          }
-        }
-      }
-      for (int c = 0; c < C; ++c)
-        for (int ch = 0; ch < 3; ++ch) {
-          hn::StoreU(re[c][ch], d, out[circ_plane(c, ch, 0)].row(y) + x);
-          hn::StoreU(im[c][ch], d, out[circ_plane(c, ch, 1)].row(y) + x);
-        }
+  HWY_ASSERT(PaddedForVectors(coc) && out.blocked.width >= 6 * C * coc.stride);
+  WeightTable w(p.taps, 2 * C);
+  for (int i = 0; i < p.taps; ++i)
+    for (int c = 0; c < C; ++c) {
+      w.set(i, 2 * c, p.x_re[c][i]);
+      w.set(i, 2 * c + 1, p.x_im[c][i]);
     }
-    for (; x < coc.width; ++x) ref::circ_x(p, in, coc, out, x, y);
+  for (int y = y0; y < y1; ++y) {
+    const float* r0 = in.c[0].row(y);
+    const float* r1 = in.c[1].row(y);
+    const float* r2 = in.c[2].row(y);
+    for (int x = 0; x < coc.width; x += n) {
+      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      Acc<C> acc;
+      ZeroAcc(acc);
+      for (int i = 0; i < p.taps; ++i) {
+        const TapPlan t = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, coc.width);
+        AccumulateX(acc, w, i, FetchRowTap(r0, t, x, coc.width), FetchRowTap(r1, t, x, coc.width),
+                    FetchRowTap(r2, t, x, coc.width));
+      }
+      StoreX(acc, out.blocked.row(y) + 6 * C * x);
+    }
   }
 }
 
 template <int C>
-void CircYRowsT(const CircularParams& p, const ConstImageView* in, ConstImageView coc,
+void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
                 const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  bool simd = true;
-  for (int k = 1; k < 6 * C; ++k) simd = simd && in[k].stride == in[0].stride;
+  HWY_ASSERT(PaddedForVectors(coc) && PaddedForVectors(out.c[0]) && PaddedForVectors(out.c[1]) &&
+             PaddedForVectors(out.c[2]));
+  const std::ptrdiff_t stride = in.blocked.stride;
+  const int h = coc.height;
+  WeightTable w(p.taps, 2 * C);
+  for (int i = 0; i < p.taps; ++i)
+    for (int c = 0; c < C; ++c) {
+      w.set(i, 2 * c, p.y_re[c][i]);
+      w.set(i, 2 * c + 1, p.y_im[c][i]);
+    }
+  TapPlan plan[kMaxTaps];
   for (int y = y0; y < y1; ++y) {
-    int x = 0;
-    for (; simd && x + n <= coc.width; x += n) {
+    for (int x = 0; x < coc.width; x += n) {
       const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      const V yv = hn::Set(d, static_cast<float>(y));
-      V acc[3] = {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
-      for (int i = 0; i < p.taps; ++i) {
-        const Taps t = MakeTaps(hn::MulAdd(hn::Set(d, p.offsets[i]), r, yv), coc.height);
-        VI i0, i1;
-        ColumnIndices(t, in[0].stride, x, i0, i1);
-        for (int c = 0; c < C; ++c) {
-          const V wr = hn::Set(d, p.y_re[c][i]), wi = hn::Set(d, p.y_im[c][i]);
-          for (int ch = 0; ch < 3; ++ch) {
-            acc[ch] = hn::MulAdd(wr, Lerp(in[circ_plane(c, ch, 0)].data, i0, i1, t.f), acc[ch]);
-            acc[ch] = hn::MulAdd(wi, Lerp(in[circ_plane(c, ch, 1)].data, i0, i1, t.f), acc[ch]);
+      const int block = 6 * C * x;  // the block's first float within a row
+      for (int i = 0; i < p.taps; ++i) plan[i] = PlanColTap(hn::Set(d, p.offsets[i]) * r, block, y, h, stride);
+      V o0 = hn::Zero(d), o1 = hn::Zero(d), o2 = hn::Zero(d);
+      for (int c = 0; c < C; ++c) {
+        // Within a block, component c holds re R, re G, re B, im R, im G, im B.
+        const float* pl[6];
+        for (int k = 0; k < 6; ++k) pl[k] = in.blocked.data + (6 * c + k) * n;
+        YAcc acc;
+        acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
+        for (int i = 0; i < p.taps; ++i) {
+          const V wr = w.get(i, 2 * c), wi = w.get(i, 2 * c + 1);
+          if (HWY_LIKELY(plan[i].fast)) {
+            AccumulateYFast(acc, wr, wi, pl, plan[i]);
+          } else {
+            AccumulateYGeneral(acc, wr, wi, pl, PlanCol(plan[i].offset, block, y, h, stride));
           }
         }
+        o0 = o0 + (acc.re0 + acc.im0);
+        o1 = o1 + (acc.re1 + acc.im1);
+        o2 = o2 + (acc.re2 + acc.im2);
       }
-      for (int ch = 0; ch < 3; ++ch)
-        hn::StoreU(hn::Max(acc[ch], hn::Zero(d)), d, out.c[ch].row(y) + x);
+      hn::StoreU(hn::Max(o0, hn::Zero(d)), d, out.c[0].row(y) + x);
+      hn::StoreU(hn::Max(o1, hn::Zero(d)), d, out.c[1].row(y) + x);
+      hn::StoreU(hn::Max(o2, hn::Zero(d)), d, out.c[2].row(y) + x);
     }
-    for (; x < coc.width; ++x) ref::circ_y(p, in, coc, out, x, y);
   }
 }
 
 void CircXRows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-               const ImageView* out, int y0, int y1) {
+               const CircularTemp& out, int y0, int y1) {
   switch (p.components) {
     case 1: return CircXRowsT<1>(p, in, coc, out, y0, y1);
     case 2: return CircXRowsT<2>(p, in, coc, out, y0, y1);
@@ -299,7 +612,7 @@ void CircXRows(const CircularParams& p, const ConstRgbView& in, ConstImageView c
   }
 }
 
-void CircYRows(const CircularParams& p, const ConstImageView* in, ConstImageView coc,
+void CircYRows(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
                const RgbView& out, int y0, int y1) {
   switch (p.components) {
     case 1: return CircYRowsT<1>(p, in, coc, out, y0, y1);
@@ -311,33 +624,61 @@ void CircYRows(const CircularParams& p, const ConstImageView* in, ConstImageView
   }
 }
 
+// Doubles a quarter-res row to full width with the composite's fixed bilinear weights:
+// full x = 2i takes 0.75 of h[i] and 0.25 of h[i - 1]; x = 2i + 1 mirrors that. `padded`
+// holds h with one clamped sample before and enough after for whole vectors.
+void UpsampleRow(const float* h, int hw, std::vector<float>& padded, float* full) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int vectors = (hw + n - 1) / n;
+  padded.resize(static_cast<std::size_t>(vectors) * n + 2);
+  padded[0] = h[0];
+  std::copy(h, h + hw, padded.begin() + 1);
+  std::fill(padded.begin() + 1 + hw, padded.end(), h[hw - 1]);
+  const V three_quarters = hn::Set(d, 0.75f), quarter = hn::Set(d, 0.25f);
+  for (int v = 0; v < vectors; ++v) {
+    const float* p = padded.data() + v * n;
+    const V l = hn::LoadU(d, p), c = hn::LoadU(d, p + 1), r = hn::LoadU(d, p + 2);
+    const V even = hn::MulAdd(three_quarters, c - l, l), odd = hn::MulAdd(quarter, r - c, c);
+    hn::StoreInterleaved2(even, odd, d, full + 2 * v * n);
+  }
+}
+
 void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
                    const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const ConstImageView b0 = blurred.c[0];
-  const bool simd = SameLayout(b0, blurred.c[1]) && SameLayout(b0, blurred.c[2]);
+  const int hw = blurred.c[0].width, hh = blurred.c[0].height;
+  const int vectors = (hw + n - 1) / n;
+  std::vector<float> padded, top(static_cast<std::size_t>(vectors) * n * 2), bottom(top.size());
   const V one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
   for (int y = y0; y < y1; ++y) {
-    int x = 0;
-    const V hy = hn::Set(d, y * 0.5f - 0.25f);
-    for (; simd && x + n <= coc.width; x += n) {
-      const V hx = hn::Iota(d, static_cast<float>(x)) * half - hn::Set(d, 0.25f);
-      const Bilinear b = MakeBilinear(hx, hy, b0.width, b0.height, b0.stride);
-      const V a = hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
-      const V keep = one - a;
-      for (int ch = 0; ch < 3; ++ch) {
+    // Quarter-res rows above and below this full-res row's centre, and the weight between.
+    const int ky = (y & 1) ? 0 : -1;
+    const int ra = std::clamp(y / 2 + ky, 0, hh - 1), rb = std::clamp(y / 2 + ky + 1, 0, hh - 1);
+    const V fy = hn::Set(d, (y & 1) ? 0.25f : 0.75f);
+    for (int ch = 0; ch < 3; ++ch) {
+      UpsampleRow(blurred.c[ch].row(ra), hw, padded, top.data());
+      UpsampleRow(blurred.c[ch].row(rb), hw, padded, bottom.data());
+      int x = 0;
+      for (; x + n <= coc.width; x += n) {
+        const V a = hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
+        const V t = hn::LoadU(d, top.data() + x), b = hn::LoadU(d, bottom.data() + x);
+        const V blur = hn::MulAdd(fy, b - t, t);
         const V sharp = hn::LoadU(d, color.c[ch].row(y) + x);
-        hn::StoreU(hn::MulAdd(SampleBilinear(blurred.c[ch].data, b), a, sharp * keep), d,
-                   out.c[ch].row(y) + x);
+        hn::StoreU(hn::MulAdd(blur, a, sharp * (one - a)), d, out.c[ch].row(y) + x);
+      }
+      for (; x < coc.width; ++x) {
+        const float t = top[x], b = bottom[x];
+        const float blur = t + ((y & 1) ? 0.25f : 0.75f) * (b - t);
+        out.c[ch].at(x, y) = glsl::mix(color.c[ch].at(x, y), blur, glsl::dofBlendFactor(coc.at(x, y)));
       }
     }
-    for (; x < coc.width; ++x) ref::composite(color, coc, blurred, out, x, y);
   }
 }
 
-const PassKernels kTable{CocRows,    DownsampleRows, PoissonRows, GaussXRows,
-                         GaussYRows, CircXRows,      CircYRows,   CompositeRows};
+const PassKernels kTable{CocRows,   DownsampleRows, PoissonRows,   GaussXRows, GaussYRows,
+                         CircXRows, CircYRows,      CompositeRows, true};
 
 }  // namespace HWY_NAMESPACE
 }  // namespace postfx

@@ -62,6 +62,7 @@ std::vector<Target> available_targets();
 Target best_target();
 
 class ThreadPool;
+struct CircularTemp;
 
 // The whole chain: CoC, quarter-res downsample, blur, composite. Buffers are kept between
 // frames of the same size. Not safe to call from two threads at once.
@@ -109,6 +110,7 @@ class DepthOfField {
   RgbImage half_color_, blurred_;
   RgbImage gauss_tmp_;             // Gaussian x pass
   std::vector<Plane> circ_tmp_;    // circular x pass: (re, im) x component x channel
+  CircularTemp circular_temp();
 };
 
 }  // namespace postfx
