@@ -54,16 +54,16 @@ HWY_INLINE Offsets SplitOffsets(V offset) {
   Offsets o;
   o.f = offset - fl;
   o.k = hn::ConvertTo(di, fl);
-  // Smooth CoC makes one integer offset for all lanes the common case: test that first.
-  const int first = hn::GetLane(o.k);
-  if (hn::AllTrue(di, hn::Eq(o.k, hn::Set(di, first)))) {
-    o.kmin = first;
+  // Smooth CoC makes one integer offset for all lanes the common case: test that first, on
+  // the floats, which is cheaper than on the converted integers.
+  const float first = hn::GetLane(fl);
+  if (hn::AllTrue(d, hn::Eq(fl, hn::Set(d, first)))) {
+    o.kmin = static_cast<int>(first);
     o.spread = 0;
   } else {
     o.kmin = hn::GetLane(hn::MinOfLanes(di, o.k));
     o.spread = hn::GetLane(hn::MaxOfLanes(di, o.k)) - o.kmin;
   }
-  (void)d;
   return o;
 }
 
@@ -456,30 +456,56 @@ HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl
   acc.im2 = hn::MulAdd(wi, FetchCol(pl[5], f), acc.im2);
 }
 
+// Gaussian: one weight per tap. In the fast case the interpolation moves into the weight,
+// w (a + f (b - a)) = (w - w f) a + (w f) b, computed once per tap for all three channels.
+// Even and odd taps accumulate apart to keep the FMA chains short.
+struct Rgb {
+  V c0, c1, c2;
+};
+HWY_INLINE void AccumulateSplit(Rgb& acc, V w, V f, const float* p0, const float* p1,
+                                const float* p2, std::ptrdiff_t a, std::ptrdiff_t b) {
+  const D d;
+  const V wb = w * f, wa = w - wb;
+  acc.c0 = hn::MulAdd(wb, hn::LoadU(d, p0 + b), hn::MulAdd(wa, hn::LoadU(d, p0 + a), acc.c0));
+  acc.c1 = hn::MulAdd(wb, hn::LoadU(d, p1 + b), hn::MulAdd(wa, hn::LoadU(d, p1 + a), acc.c1));
+  acc.c2 = hn::MulAdd(wb, hn::LoadU(d, p2 + b), hn::MulAdd(wa, hn::LoadU(d, p2 + a), acc.c2));
+}
+HWY_INLINE Rgb ZeroRgb() {
+  const D d;
+  return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+}
+
 void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
                 const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  TapPlan plan[kMaxTaps];
+  const int w = coc.width;
   for (int y = y0; y < y1; ++y) {
+    const float* r0 = in.c[0].row(y);
+    const float* r1 = in.c[1].row(y);
+    const float* r2 = in.c[2].row(y);
     int x = 0;
-    for (; x + n <= coc.width; x += n) {
+    for (; x + n <= w; x += n) {
       const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      for (int i = 0; i < p.taps; ++i) plan[i] = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, coc.width);
-      for (int ch = 0; ch < 3; ++ch) {
-        const float* row = in.c[ch].row(y);
-        V acc0 = hn::Zero(d), acc1 = hn::Zero(d);  // even and odd taps: two chains
-        int i = 0;
-        for (; i + 1 < p.taps; i += 2) {
-          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchRowTap(row, plan[i], x, coc.width), acc0);
-          acc1 = hn::MulAdd(hn::Set(d, p.weights[i + 1]), FetchRowTap(row, plan[i + 1], x, coc.width), acc1);
+      Rgb acc[2] = {ZeroRgb(), ZeroRgb()};
+      for (int i = 0; i < p.taps; ++i) {
+        Rgb& a = acc[i & 1];
+        const V wt = hn::Set(d, p.weights[i]);
+        const TapPlan t = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, w);
+        if (HWY_LIKELY(t.fast)) {
+          AccumulateSplit(a, wt, t.f, r0, r1, r2, t.a, t.b);
+        } else {
+          const RowFetch f = PlanRow(t.offset, x, w);
+          a.c0 = hn::MulAdd(wt, FetchRow(r0, f), a.c0);
+          a.c1 = hn::MulAdd(wt, FetchRow(r1, f), a.c1);
+          a.c2 = hn::MulAdd(wt, FetchRow(r2, f), a.c2);
         }
-        if (i < p.taps)
-          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchRowTap(row, plan[i], x, coc.width), acc0);
-        hn::StoreU(acc0 + acc1, d, out.c[ch].row(y) + x);
       }
+      hn::StoreU(acc[0].c0 + acc[1].c0, d, out.c[0].row(y) + x);
+      hn::StoreU(acc[0].c1 + acc[1].c1, d, out.c[1].row(y) + x);
+      hn::StoreU(acc[0].c2 + acc[1].c2, d, out.c[2].row(y) + x);
     }
-    for (; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, true);
+    for (; x < w; ++x) ref::gauss(p, in, coc, out, x, y, true);
   }
 }
 
@@ -490,24 +516,30 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
   const bool simd = SameLayout(in.c[0], in.c[1]) && SameLayout(in.c[0], in.c[2]);
   const std::ptrdiff_t stride = in.c[0].stride;
   const int h = coc.height;
-  TapPlan plan[kMaxTaps];
+  const float* p0 = in.c[0].data;
+  const float* p1 = in.c[1].data;
+  const float* p2 = in.c[2].data;
   const int vec_end = simd ? coc.width / n * n : 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < vec_end; x += n) {
       const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      for (int i = 0; i < p.taps; ++i) plan[i] = PlanColTap(hn::Set(d, p.offsets[i]) * r, x, y, h, stride);
-      for (int ch = 0; ch < 3; ++ch) {
-        const float* plane = in.c[ch].data;
-        V acc0 = hn::Zero(d), acc1 = hn::Zero(d);
-        int i = 0;
-        for (; i + 1 < p.taps; i += 2) {
-          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchColTap(plane, plan[i], x, y, h, stride), acc0);
-          acc1 = hn::MulAdd(hn::Set(d, p.weights[i + 1]), FetchColTap(plane, plan[i + 1], x, y, h, stride), acc1);
+      Rgb acc[2] = {ZeroRgb(), ZeroRgb()};
+      for (int i = 0; i < p.taps; ++i) {
+        Rgb& a = acc[i & 1];
+        const V wt = hn::Set(d, p.weights[i]);
+        const TapPlan t = PlanColTap(hn::Set(d, p.offsets[i]) * r, x, y, h, stride);
+        if (HWY_LIKELY(t.fast)) {
+          AccumulateSplit(a, wt, t.f, p0, p1, p2, t.a, t.b);
+        } else {
+          const ColFetch f = PlanCol(t.offset, x, y, h, stride);
+          a.c0 = hn::MulAdd(wt, FetchCol(p0, f), a.c0);
+          a.c1 = hn::MulAdd(wt, FetchCol(p1, f), a.c1);
+          a.c2 = hn::MulAdd(wt, FetchCol(p2, f), a.c2);
         }
-        if (i < p.taps)
-          acc0 = hn::MulAdd(hn::Set(d, p.weights[i]), FetchColTap(plane, plan[i], x, y, h, stride), acc0);
-        hn::StoreU(acc0 + acc1, d, out.c[ch].row(y) + x);
       }
+      hn::StoreU(acc[0].c0 + acc[1].c0, d, out.c[0].row(y) + x);
+      hn::StoreU(acc[0].c1 + acc[1].c1, d, out.c[1].row(y) + x);
+      hn::StoreU(acc[0].c2 + acc[1].c2, d, out.c[2].row(y) + x);
     }
   }
   for (int y = y0; y < y1; ++y) {
@@ -624,23 +656,37 @@ void CircYRows(const CircularParams& p, const CircularTemp& in, ConstImageView c
   }
 }
 
-// Doubles a quarter-res row to full width with the composite's fixed bilinear weights:
-// full x = 2i takes 0.75 of h[i] and 0.25 of h[i - 1]; x = 2i + 1 mirrors that. `padded`
-// holds h with one clamped sample before and enough after for whole vectors.
-void UpsampleRow(const float* h, int hw, std::vector<float>& padded, float* full) {
+// The composite's upsampling is bilinear with fixed weights: a full-res row lies 0.25 or
+// 0.75 of the way between two quarter-res rows, and full x = 2i takes 0.75 of h[i] and 0.25
+// of h[i - 1] (x = 2i + 1 mirrors that). So per full-res row: blend the two quarter-res rows
+// once, then double the result's width with two fixed lerps and an interleave.
+
+// padded[1 + i] = lerp(top[i], bottom[i], fy), with the edge samples repeated either side.
+void LerpRowsPadded(const float* top, const float* bottom, float fy, int hw, std::vector<float>& padded) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const int vectors = (hw + n - 1) / n;
-  padded.resize(static_cast<std::size_t>(vectors) * n + 2);
-  padded[0] = h[0];
-  std::copy(h, h + hw, padded.begin() + 1);
-  std::fill(padded.begin() + 1 + hw, padded.end(), h[hw - 1]);
+  padded.resize(static_cast<std::size_t>(vectors) * n + n + 2);
+  const V f = hn::Set(d, fy);
+  int i = 0;
+  for (; i + n <= hw; i += n) {
+    const V t = hn::LoadU(d, top + i), b = hn::LoadU(d, bottom + i);
+    hn::StoreU(hn::MulAdd(f, b - t, t), d, padded.data() + 1 + i);
+  }
+  for (; i < hw; ++i) padded[1 + i] = top[i] + fy * (bottom[i] - top[i]);
+  padded[0] = padded[1];
+  std::fill(padded.begin() + 1 + hw, padded.end(), padded[hw]);
+}
+
+void UpsampleRow(const std::vector<float>& padded, int hw, float* full) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
   const V three_quarters = hn::Set(d, 0.75f), quarter = hn::Set(d, 0.25f);
-  for (int v = 0; v < vectors; ++v) {
-    const float* p = padded.data() + v * n;
+  for (int i = 0; i < hw; i += n) {
+    const float* p = padded.data() + i;
     const V l = hn::LoadU(d, p), c = hn::LoadU(d, p + 1), r = hn::LoadU(d, p + 2);
     const V even = hn::MulAdd(three_quarters, c - l, l), odd = hn::MulAdd(quarter, r - c, c);
-    hn::StoreInterleaved2(even, odd, d, full + 2 * v * n);
+    hn::StoreInterleaved2(even, odd, d, full + 2 * i);
   }
 }
 
@@ -649,31 +695,31 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const int hw = blurred.c[0].width, hh = blurred.c[0].height;
-  const int vectors = (hw + n - 1) / n;
-  std::vector<float> padded, top(static_cast<std::size_t>(vectors) * n * 2), bottom(top.size());
+  const std::size_t up_size = static_cast<std::size_t>((hw + n - 1) / n) * n * 2;
+  std::vector<float> padded, up[3] = {std::vector<float>(up_size), std::vector<float>(up_size),
+                                      std::vector<float>(up_size)};
   const V one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
   for (int y = y0; y < y1; ++y) {
     // Quarter-res rows above and below this full-res row's centre, and the weight between.
     const int ky = (y & 1) ? 0 : -1;
     const int ra = std::clamp(y / 2 + ky, 0, hh - 1), rb = std::clamp(y / 2 + ky + 1, 0, hh - 1);
-    const V fy = hn::Set(d, (y & 1) ? 0.25f : 0.75f);
+    const float fy = (y & 1) ? 0.25f : 0.75f;
     for (int ch = 0; ch < 3; ++ch) {
-      UpsampleRow(blurred.c[ch].row(ra), hw, padded, top.data());
-      UpsampleRow(blurred.c[ch].row(rb), hw, padded, bottom.data());
-      int x = 0;
-      for (; x + n <= coc.width; x += n) {
-        const V a = hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
-        const V t = hn::LoadU(d, top.data() + x), b = hn::LoadU(d, bottom.data() + x);
-        const V blur = hn::MulAdd(fy, b - t, t);
+      LerpRowsPadded(blurred.c[ch].row(ra), blurred.c[ch].row(rb), fy, hw, padded);
+      UpsampleRow(padded, hw, up[ch].data());
+    }
+    int x = 0;
+    for (; x + n <= coc.width; x += n) {
+      const V a = hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
+      const V keep = one - a;
+      for (int ch = 0; ch < 3; ++ch) {
         const V sharp = hn::LoadU(d, color.c[ch].row(y) + x);
-        hn::StoreU(hn::MulAdd(blur, a, sharp * (one - a)), d, out.c[ch].row(y) + x);
-      }
-      for (; x < coc.width; ++x) {
-        const float t = top[x], b = bottom[x];
-        const float blur = t + ((y & 1) ? 0.25f : 0.75f) * (b - t);
-        out.c[ch].at(x, y) = glsl::mix(color.c[ch].at(x, y), blur, glsl::dofBlendFactor(coc.at(x, y)));
+        hn::StoreU(hn::MulAdd(hn::LoadU(d, up[ch].data() + x), a, sharp * keep), d, out.c[ch].row(y) + x);
       }
     }
+    for (; x < coc.width; ++x)
+      for (int ch = 0; ch < 3; ++ch)
+        out.c[ch].at(x, y) = glsl::mix(color.c[ch].at(x, y), up[ch][x], glsl::dofBlendFactor(coc.at(x, y)));
   }
 }
 
