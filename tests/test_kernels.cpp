@@ -156,6 +156,31 @@ TEST(Bokeh, GaussianEdgeIsSofterThanCircular) {
   EXPECT_GT(gauss_edge, 1.5 * circ_edge) << "circular edge " << circ_edge << " px, gaussian " << gauss_edge;
 }
 
+// A far highlight (40 m) in front of the sky: both blurred, the light slightly less. The
+// halo fix must not mistake the light for sharp foreground and drop its energy.
+TEST(Bokeh, PoissonHaloFixKeepsTheEnergyOfABlurredHighlight) {
+  PointLight scene;
+  for (int y = 64; y < 66; ++y)
+    for (int x = 64; x < 66; ++x) scene.depth.at(x, y) = 40.0f;
+  auto energy = [&](bool depth_aware) {
+    DofSettings s;
+    s.method = Method::Poisson;
+    s.poisson_depth_aware = depth_aware;
+    s.coc.lens = ThinLens{50, 1, 5, 36};
+    s.coc.lens.f_number = static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / 32.0);
+    DepthOfField dof(s);
+    RgbImage out(PointLight::kW, PointLight::kH);
+    dof.apply(scene.color.view(), scene.depth.view(), out.view());
+    return testutil::mean(out.c[0].view());
+  };
+  const double input = testutil::mean(scene.color.c[0].view());
+  EXPECT_NEAR(energy(false) / input, 1.0, 0.1);
+  // Some loss remains by design: the light's own disc (radius 7) is smaller than the sky's
+  // gather disc (radius 8), and the light weighs 7 against the sky's 8. A plain "in front
+  // weighs 1" rule kept under 30 % here.
+  EXPECT_GT(energy(true) / input, 0.7);
+}
+
 // A sharp bright square in focus in front of a dark, strongly blurred background. Without
 // the depth-aware weights the square's light smears onto the background around it.
 TEST(Bokeh, PoissonHaloFixReducesBleedingOntoTheBackground) {

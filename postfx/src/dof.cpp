@@ -114,7 +114,7 @@ Target best_target() {
 struct DepthOfField::Kernels {
   CocParams coc{};
   PoissonDisc disc;
-  std::vector<float> poisson_x, poisson_y;
+  std::vector<float> poisson_x, poisson_y, poisson_length;
   PoissonParams poisson{};
   std::vector<float> gauss_offsets, gauss_weights;
   GaussParams gauss{};
@@ -142,9 +142,10 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
       for (const Point2& p : k.disc.points) {
         k.poisson_x.push_back(p.x);
         k.poisson_y.push_back(p.y);
+        k.poisson_length.push_back(std::hypot(p.x, p.y));
       }
       k.poisson = {settings.poisson_points, k.poisson_x.data(), k.poisson_y.data(),
-                   settings.poisson_depth_aware};
+                   k.poisson_length.data(), settings.poisson_depth_aware};
       break;
     }
     case Method::Gaussian: {

@@ -40,6 +40,7 @@ struct PoissonParams {
   int count;
   const float* px;
   const float* py;
+  const float* length;  // |(px, py)|
   bool depth_aware;
 };
 
@@ -131,7 +132,7 @@ inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageVi
   for (int i = 0; i < p.count; ++i) {
     const float ox = p.px[i] * r, oy = p.py[i] * r;
     const float s_coc = sample_bilinear(coc, x, y, ox, oy);
-    const float w = p.depth_aware ? glsl::poissonSampleWeight(s_coc, centre) : 1.0f;
+    const float w = p.depth_aware ? glsl::poissonSampleWeight(s_coc, centre, p.length[i] * r) : 1.0f;
     for (int ch = 0; ch < 3; ++ch) sum[ch] += w * sample_bilinear(in.c[ch], x, y, ox, oy);
     wsum += w;
   }

@@ -286,7 +286,13 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
         V w = one;
         if (p.depth_aware) {
           const V s_coc = SampleBilinear(coc.data, b);
-          w = hn::IfThenElse(hn::Lt(s_coc, centre), one, hn::Max(RadiusQuarterRes(s_coc), one));
+          const V radius = RadiusQuarterRes(s_coc);
+          const V full = hn::Max(radius, one);
+          const V dist = hn::Set(d, p.length[i]) * r;
+          const V reach = hn::Min(hn::Max(radius - dist + hn::Set(d, 0.5f), hn::Zero(d)), one);
+          // mix(1, full, reach) as GLM computes it: 1 * (1 - reach) + full * reach.
+          const V front = hn::MulAdd(full, reach, one - reach);
+          w = hn::IfThenElse(hn::Lt(s_coc, centre), front, full);
         }
         sum0 = hn::MulAdd(w, SampleBilinear(in.c[0].data, b), sum0);
         sum1 = hn::MulAdd(w, SampleBilinear(in.c[1].data, b), sum1);
