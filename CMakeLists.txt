@@ -34,6 +34,21 @@ find_package(hwy CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
+# Debian 12's OpenImageIO package lists /usr/include/opencv4 among the imported target's
+# include directories although it does not depend on OpenCV, which makes CMake's generate step
+# fail where libopencv-dev is not installed. Keep only the directories that exist.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_oiio_includes)
+  set(_oiio_existing "")
+  foreach(_dir IN LISTS _oiio_includes)
+    if(EXISTS "${_dir}" OR _dir MATCHES "^\\$<")
+      list(APPEND _oiio_existing "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+                        INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
+endif()
+
 add_subdirectory(postfx)
 add_subdirectory(assets)
 add_subdirectory(cli)

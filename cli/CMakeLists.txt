@@ -1,1 +1,11 @@
-
+# dof: the command-line tool, git-style subcommands (see cli/main.cpp's table).
+add_executable(dof
+  main.cpp
+  args.cpp
+  image_io.cpp
+  apply.cpp
+  kernel.cpp
+  convert.cpp
+  example.cpp
+)
+target_link_libraries(dof PRIVATE postfx example_scene OpenImageIO::OpenImageIO)

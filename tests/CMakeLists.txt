@@ -5,6 +5,9 @@ add_executable(postfx_tests test_postfx.cpp test_kernels.cpp test_simd.cpp)
 target_link_libraries(postfx_tests PRIVATE postfx GTest::gtest_main)
 gtest_discover_tests(postfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-if(EXISTS ${CMAKE_SOURCE_DIR}/cli/tests.cmake)
-  include(${CMAKE_SOURCE_DIR}/cli/tests.cmake)
-endif()
+# The dof command: runs the built executable on small generated inputs (ctest -R cli).
+add_executable(test_cli test_cli.cpp cli_test_helpers.cpp)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO)
+target_compile_definitions(test_cli PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\"")
+add_dependencies(test_cli dof)
+gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,311 @@
+#include "image_io.h"
+
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+#include "args.h"
+
+namespace fs = std::filesystem;
+
+namespace dofcli {
+
+float srgb_to_linear(float v) {
+  const double c = v;
+  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+float linear_to_srgb(float v) {
+  const double c = v;
+  return static_cast<float>(c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+}
+
+namespace {
+
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
+
+std::string pixel_name(int x, int y) {
+  return "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+}
+
+std::string value_name(float v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v < 0 ? "-inf" : "+inf";
+  return format_number(v);
+}
+
+// Opens an image for reading, with one clear message for a missing, unreadable or deep file.
+std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw RuntimeError(what + " file " + quoted(path) + " does not exist");
+  if (fs::is_directory(path, ec))
+    throw RuntimeError(what + " file " + quoted(path) + " is a folder");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    std::string why = OIIO::geterror();
+    if (why.empty()) why = "not an image OpenImageIO can read";
+    throw RuntimeError("cannot read " + what + " file " + quoted(path) + ": " + why);
+  }
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.deep)
+    throw RuntimeError(what + " file " + quoted(path) + " is a deep image; not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
+    throw RuntimeError(what + " file " + quoted(path) + " is not a 2-D image with pixels");
+  return in;
+}
+
+// All channels of subimage 0, interleaved, as float.
+std::vector<float> read_all(OIIO::ImageInput& in, const std::string& path, const std::string& what,
+                            int chbegin, int chend) {
+  const OIIO::ImageSpec& spec = in.spec();
+  std::vector<float> buf(static_cast<std::size_t>(spec.width) * spec.height * (chend - chbegin));
+  if (!in.read_image(0, 0, chbegin, chend, OIIO::TypeDesc::FLOAT, buf.data())) {
+    std::string why = in.geterror();
+    if (why.empty()) why = OIIO::geterror();
+    throw RuntimeError("cannot read the pixels of " + what + " file " + quoted(path) + ": " + why);
+  }
+  return buf;
+}
+
+int channel_index(const OIIO::ImageSpec& spec, const std::string& name) {
+  for (int i = 0; i < spec.nchannels; ++i)
+    if (i < static_cast<int>(spec.channelnames.size()) && spec.channelnames[i] == name) return i;
+  return -1;
+}
+
+std::string channel_list(const OIIO::ImageSpec& spec) {
+  std::string s;
+  for (int i = 0; i < spec.nchannels; ++i) {
+    if (i) s += ", ";
+    s += i < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[i]
+                                                        : "#" + std::to_string(i);
+  }
+  return s;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+fs::path folder_of(const std::string& path) {
+  fs::path dir = fs::path(path).parent_path();
+  return dir.empty() ? fs::path(".") : dir;
+}
+
+// Writes through a temporary file next to `path`, renamed over it only once complete.
+void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
+                      const void* pixels) {
+  const fs::path target(path);
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string here.
+  std::string tmp_name(1, '.');
+  tmp_name.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  const fs::path tmp = folder_of(path) / tmp_name;
+  auto fail = [&](const std::string& why) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw RuntimeError("cannot write " + quoted(path) + ": " + why);
+  };
+  // The plugin is chosen by the real name's extension; the pixels go to the temporary name.
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) fail(OIIO::geterror());
+  if (!out->open(tmp.string(), spec)) fail(out->geterror());
+  if (!out->write_image(type, pixels)) {
+    const std::string why = out->geterror();
+    out->close();
+    fail(why);
+  }
+  if (!out->close()) fail(out->geterror());
+  out.reset();
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) fail(ec.message());
+}
+
+}  // namespace
+
+postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInfo* info) {
+  auto in = open_input(path, "colour");
+  const OIIO::ImageSpec spec = in->spec();
+  const int w = spec.width, h = spec.height, n = spec.nchannels;
+  std::array<int, 3> src{0, 1, 2};
+  const bool grey = n < 3;
+  if (grey) {
+    src = {0, 0, 0};
+  } else if (int r = channel_index(spec, "R"), g = channel_index(spec, "G"),
+             b = channel_index(spec, "B");
+             r >= 0 && g >= 0 && b >= 0) {
+    src = {r, g, b};
+  }
+  const std::vector<float> buf = read_all(*in, path, "colour", 0, n);
+  const bool decode = encoding == Encoding::Srgb ||
+                      (encoding == Encoding::Auto && !spec.format.is_floating_point());
+  postfx::RgbImage img(w, h);
+  for (int ch = 0; ch < 3; ++ch)
+    for (int y = 0; y < h; ++y) {
+      float* row = img.c[ch].row(y);
+      const float* in_row = buf.data() + static_cast<std::size_t>(y) * w * n;
+      for (int x = 0; x < w; ++x) {
+        const float v = in_row[static_cast<std::size_t>(x) * n + src[ch]];
+        if (!std::isfinite(v))
+          throw RuntimeError("colour file " + quoted(path) + " has a non-finite value (" +
+                             value_name(v) + ") at " + pixel_name(x, y) +
+                             "; colour must be finite");
+        row[x] = decode ? srgb_to_linear(v) : v;
+      }
+    }
+  if (info) {
+    info->channels_in_file = n;
+    info->grey = grey;
+    info->decoded_srgb = decode;
+    info->format = spec.format.c_str();
+  }
+  return img;
+}
+
+DepthSource parse_depth_source(const std::string& arg) {
+  std::error_code ec;
+  const std::size_t colon = arg.rfind(':');
+  if (colon == std::string::npos || fs::exists(arg, ec)) return {arg, ""};
+  DepthSource s{arg.substr(0, colon), arg.substr(colon + 1)};
+  if (s.path.empty() || s.channel.empty())
+    throw UsageError("--depth " + quoted(arg) + ": expected FILE or FILE:CHANNEL");
+  return s;
+}
+
+postfx::Plane read_depth(const DepthSource& src, std::string* channel_used) {
+  auto in = open_input(src.path, "depth");
+  const OIIO::ImageSpec spec = in->spec();
+  int ch = 0;
+  if (!src.channel.empty()) {
+    ch = channel_index(spec, src.channel);
+    if (ch < 0)
+      throw RuntimeError("depth file " + quoted(src.path) + " has no channel " +
+                         quoted(src.channel) + " (it has: " + channel_list(spec) + ")");
+  } else if (int z = channel_index(spec, "Z"); z >= 0) {
+    ch = z;
+  }
+  const std::string name =
+      ch < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[ch] : "#0";
+  if (!spec.channelformat(ch).is_floating_point())
+    throw RuntimeError("depth channel " + quoted(name) + " of " + quoted(src.path) + " is " +
+                       spec.channelformat(ch).c_str() +
+                       "; depth must be a float (EXR) channel in metres");
+  const std::vector<float> buf = read_all(*in, src.path, "depth", ch, ch + 1);
+  const int w = spec.width, h = spec.height;
+  postfx::Plane depth(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float v = buf[static_cast<std::size_t>(y) * w + x];
+      if (std::isnan(v) || v < 0)
+        throw RuntimeError("depth " + quoted(name) + " of " + quoted(src.path) + " is " +
+                           value_name(v) + " at " + pixel_name(x, y) +
+                           "; depth must be >= 0 m or +inf (sky)");
+      depth.at(x, y) = v;
+    }
+  if (channel_used) *channel_used = name;
+  return depth;
+}
+
+OutputKind output_kind(const std::string& path, bool half) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".exr") return half ? OutputKind::ExrHalf : OutputKind::ExrFloat;
+  if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff") {
+    if (half) throw UsageError("--half applies to EXR output only, not " + quoted(path));
+    return OutputKind::Ldr8;
+  }
+  throw UsageError("cannot tell the output format of " + quoted(path) +
+                   " (use .exr, .png, .jpg, .jpeg, .tif or .tiff)");
+}
+
+const char* describe(OutputKind kind) {
+  switch (kind) {
+    case OutputKind::ExrFloat: return "linear float EXR";
+    case OutputKind::ExrHalf: return "linear half EXR";
+    case OutputKind::Ldr8: return "8-bit sRGB, exposure then clamp";
+  }
+  return "?";
+}
+
+void check_output_path(const std::string& out, const std::string& flag,
+                       std::initializer_list<std::string> inputs) {
+  std::error_code ec;
+  for (const std::string& in : inputs)
+    if (fs::exists(out, ec) && fs::equivalent(out, in, ec))
+      throw UsageError("--" + flag + " " + quoted(out) + " is the input file " + quoted(in) +
+                       "; refusing to overwrite an input");
+  if (fs::is_directory(out, ec)) throw RuntimeError("output " + quoted(out) + " is a folder");
+  const fs::path dir = folder_of(out);
+  if (!fs::is_directory(dir, ec))
+    throw RuntimeError("output folder " + quoted(dir.string()) + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw RuntimeError("output folder " + quoted(dir.string()) + " is not writable");
+}
+
+void write_rgb(const std::string& path, const postfx::ConstRgbView& img, OutputKind kind,
+               float exposure_ev) {
+  const int w = img.width(), h = img.height();
+  const std::size_t n = static_cast<std::size_t>(w) * h * 3;
+  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"R", "G", "B"};
+  if (kind == OutputKind::Ldr8) {
+    const float scale = std::exp2(exposure_ev);
+    std::vector<std::uint8_t> px(n);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int ch = 0; ch < 3; ++ch) {
+          float v = img.c[ch].at(x, y) * scale;
+          v = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f);
+          px[(static_cast<std::size_t>(y) * w + x) * 3 + ch] =
+              static_cast<std::uint8_t>(std::lround(linear_to_srgb(v) * 255.0f));
+        }
+    spec.set_format(OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    write_atomically(path, spec, OIIO::TypeDesc::UINT8, px.data());
+    return;
+  }
+  constexpr float kHalfMax = 65504.0f;
+  std::vector<float> px(n);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int ch = 0; ch < 3; ++ch) {
+        float v = img.c[ch].at(x, y);
+        if (kind == OutputKind::ExrHalf) v = std::clamp(v, -kHalfMax, kHalfMax);
+        px[(static_cast<std::size_t>(y) * w + x) * 3 + ch] = v;
+      }
+  spec.set_format(kind == OutputKind::ExrHalf ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute("compression", "zip");
+  write_atomically(path, spec, OIIO::TypeDesc::FLOAT, px.data());
+}
+
+void write_plane_exr(const std::string& path, postfx::ConstImageView plane,
+                     const std::string& channel) {
+  if (lower_extension(path) != ".exr")
+    throw UsageError("a depth map needs an .exr output, not " + quoted(path));
+  const int w = plane.width, h = plane.height;
+  std::vector<float> px(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) px[static_cast<std::size_t>(y) * w + x] = plane.at(x, y);
+  OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {channel};
+  spec.attribute("compression", "zip");
+  write_atomically(path, spec, OIIO::TypeDesc::FLOAT, px.data());
+}
+
+}  // namespace dofcli

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The Debian 12 packages this project builds and tests with: installs the missing ones when run
+# as root, otherwise prints the apt-get line to run. Used by scripts/run.sh and scripts/test.sh.
+#
+#   bash scripts/deps.sh           install what is missing (root), or explain (not root)
+#   bash scripts/deps.sh --check   only report; never installs
+#   bash scripts/deps.sh --list    print the package names, one a line
+#
+# Exit status: 0 when everything is present (or was just installed), 1 when something is
+# missing and was not installed, 2 on a bad argument.
+set -euo pipefail
+
+packages=(
+  cmake make g++               # toolchain (CMake >= 3.22, C++20)
+  libglm-dev libhwy-dev        # postfx: vector maths, Highway SIMD
+  libopenimageio-dev           # dof: reading and writing EXR, PNG, JPEG, TIFF
+  libgtest-dev libbenchmark-dev
+)
+
+mode=install
+case "${1:-}" in
+  "") ;;
+  --check) mode=check ;;
+  --list) printf '%s\n' "${packages[@]}"; exit 0 ;;
+  -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
+  *) echo "deps.sh: unknown argument '$1' (use --check, --list or nothing)" >&2; exit 2 ;;
+esac
+
+if ! command -v dpkg >/dev/null 2>&1; then
+  echo "deps.sh: no dpkg here, so the packages cannot be checked; this project expects" \
+       "Debian 12 with: ${packages[*]}" >&2
+  exit 0  # not a Debian system: let CMake report whatever is really missing
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" 2>/dev/null | grep -q '^Status: install ok installed' || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "deps.sh: missing Debian packages: ${missing[*]}" >&2
+install_cmd="apt-get install -y --no-install-recommends ${missing[*]}"
+if [ "$mode" = check ]; then
+  echo "deps.sh: install them with: sudo apt-get update && sudo $install_cmd" >&2
+  exit 1
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  echo "deps.sh: not root, so not installing; run:" >&2
+  echo "  sudo apt-get update && sudo $install_cmd" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends "${missing[@]}"

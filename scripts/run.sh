@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The README's main command: installs what is missing (as root; otherwise says what to
+# install), builds the dof tool (Release, in build/), ray-casts the example frame into out/
+# (once; it is kept while newer than the tool) and applies each blur method to it:
+#
+#   out/example_color.exr, out/example_depth.exr   the frame: linear HDR colour, depth in metres
+#   out/example_sharp.png                          the frame, tone-mapped (exposure 0, clamp, sRGB)
+#   out/example_<method>.exr / .png                depth of field: circular, gaussian, poisson
+#
+# Extra arguments go to every `dof apply`, after the defaults here, so they override them:
+#   scripts/run.sh --f-number 2.8 --focus 1.5
+# BUILD_DIR and OUT_DIR override build/ and out/.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build=${BUILD_DIR:-build}
+out=${OUT_DIR:-out}
+jobs=$(nproc 2>/dev/null || echo 2)
+
+bash scripts/deps.sh
+
+mkdir -p "$build" "$out"
+echo "== configure and build (Release) in $build/"
+if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build/run.configure.log" 2>&1; then
+  cat "$build/run.configure.log"
+  exit 1
+fi
+cmake --build "$build" -j"$jobs" --target dof
+dof=$build/cli/dof
+
+color=$out/example_color.exr depth=$out/example_depth.exr
+if [ "$color" -nt "$dof" ] && [ "$depth" -nt "$dof" ]; then
+  echo "== example frame: $color and $depth are up to date"
+else
+  echo "== example frame (1920x1080)"
+  "$dof" example --out-color "$color" --out-depth "$depth" --width 1920 --height 1080
+fi
+"$dof" convert --in "$color" --out "$out/example_sharp.png"
+
+# A 50 mm lens at f/1.4 focused on the 5 m subject: the lights at 40 m blur to ~17 px discs.
+lens=(--focal-length 50 --f-number 1.4 --focus 5)
+declare -A method_flags=(
+  [circular]="--method circular --components 2"
+  [gaussian]="--method gaussian"
+  [poisson]="--method poisson"
+)
+for m in circular gaussian poisson; do
+  echo "== dof apply: $m"
+  # shellcheck disable=SC2086  # method_flags entries are word lists
+  "$dof" apply --color "$color" --depth "$depth" --out "$out/example_$m.exr" \
+    "${lens[@]}" ${method_flags[$m]} "$@"
+  "$dof" convert --in "$out/example_$m.exr" --out "$out/example_$m.png"
+done
+
+echo
+echo "Results in $(cd "$out" && pwd)/:"
+for f in example_color.exr example_depth.exr example_sharp.png \
+         example_circular.{exr,png} example_gaussian.{exr,png} example_poisson.{exr,png}; do
+  echo "  $f"
+done
