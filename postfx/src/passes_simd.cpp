@@ -442,16 +442,17 @@ HWY_INLINE void StoreX(const Acc<C>& acc, float* block) {
 struct YAcc {
   V re0, re1, re2, im0, im1, im2;
 };
-HWY_INLINE void AccumulateYFast(YAcc& acc, V wr, V wi, const float* const* pl, const TapPlan& t) {
+HWY_INLINE void AccumulateYFast(YAcc& acc, V wr, V wi, const float* const* pl, V f,
+                                std::ptrdiff_t a, std::ptrdiff_t b) {
   const D d;
-  const V wrb = wr * t.f, wib = wi * t.f;
+  const V wrb = wr * f, wib = wi * f;
   const V wra = wr - wrb, wia = wi - wib;
-  acc.re0 = hn::MulAdd(wrb, hn::LoadU(d, pl[0] + t.b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + t.a), acc.re0));
-  acc.re1 = hn::MulAdd(wrb, hn::LoadU(d, pl[1] + t.b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + t.a), acc.re1));
-  acc.re2 = hn::MulAdd(wrb, hn::LoadU(d, pl[2] + t.b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + t.a), acc.re2));
-  acc.im0 = hn::MulAdd(wib, hn::LoadU(d, pl[3] + t.b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + t.a), acc.im0));
-  acc.im1 = hn::MulAdd(wib, hn::LoadU(d, pl[4] + t.b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + t.a), acc.im1));
-  acc.im2 = hn::MulAdd(wib, hn::LoadU(d, pl[5] + t.b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + t.a), acc.im2));
+  acc.re0 = hn::MulAdd(wrb, hn::LoadU(d, pl[0] + b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + a), acc.re0));
+  acc.re1 = hn::MulAdd(wrb, hn::LoadU(d, pl[1] + b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + a), acc.re1));
+  acc.re2 = hn::MulAdd(wrb, hn::LoadU(d, pl[2] + b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + a), acc.re2));
+  acc.im0 = hn::MulAdd(wib, hn::LoadU(d, pl[3] + b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + a), acc.im0));
+  acc.im1 = hn::MulAdd(wib, hn::LoadU(d, pl[4] + b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + a), acc.im1));
+  acc.im2 = hn::MulAdd(wib, hn::LoadU(d, pl[5] + b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + a), acc.im2));
 }
 HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl, const ColFetch& f) {
   acc.re0 = hn::MulAdd(wr, FetchCol(pl[0], f), acc.re0);
@@ -606,12 +607,25 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
       w.set(i, 2 * c, p.y_re[c][i]);
       w.set(i, 2 * c + 1, p.y_im[c][i]);
     }
-  TapPlan plan[kMaxTaps];
+  // Tap plans of the current vector, kept as separate arrays and written field by field:
+  // building a TapPlan and copying it stalls on store forwarding.
+  const auto plan_f = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
+  const auto plan_offset = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
+  std::ptrdiff_t plan_a[kMaxTaps], plan_b[kMaxTaps];
+  bool plan_fast[kMaxTaps];
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < coc.width; x += n) {
       const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       const int block = 6 * C * x;  // the block's first float within a row
-      for (int i = 0; i < p.taps; ++i) plan[i] = PlanColTap(hn::Set(d, p.offsets[i]) * r, block, y, h, stride);
+      for (int i = 0; i < p.taps; ++i) {
+        const V offset = hn::Set(d, p.offsets[i]) * r;
+        const Offsets o = SplitOffsets(offset);
+        hn::Store(o.f, d, plan_f.get() + i * n);
+        hn::Store(offset, d, plan_offset.get() + i * n);
+        plan_a[i] = std::clamp(y + o.kmin, 0, h - 1) * stride + block;
+        plan_b[i] = std::clamp(y + o.kmin + 1, 0, h - 1) * stride + block;
+        plan_fast[i] = o.spread == 0;
+      }
       V o0 = hn::Zero(d), o1 = hn::Zero(d), o2 = hn::Zero(d);
       for (int c = 0; c < C; ++c) {
         // Within a block, component c holds re R, re G, re B, im R, im G, im B.
@@ -621,10 +635,11 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
         acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
         for (int i = 0; i < p.taps; ++i) {
           const V wr = w.get(i, 2 * c), wi = w.get(i, 2 * c + 1);
-          if (HWY_LIKELY(plan[i].fast)) {
-            AccumulateYFast(acc, wr, wi, pl, plan[i]);
+          if (HWY_LIKELY(plan_fast[i])) {
+            AccumulateYFast(acc, wr, wi, pl, hn::Load(d, plan_f.get() + i * n), plan_a[i], plan_b[i]);
           } else {
-            AccumulateYGeneral(acc, wr, wi, pl, PlanCol(plan[i].offset, block, y, h, stride));
+            const ColFetch f = PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride);
+            AccumulateYGeneral(acc, wr, wi, pl, f);
           }
         }
         o0 = o0 + (acc.re0 + acc.im0);
