@@ -1,1 +1,9 @@
-
+# postfx_bench: Google Benchmark (Debian's libbenchmark-dev) over the postfx passes and chain.
+add_executable(postfx_bench postfx_bench.cpp peak_fma.cpp)
+# peak_fma.cpp re-includes itself through hwy/foreach_target.h, which needs this folder.
+target_include_directories(postfx_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(postfx_bench PRIVATE postfx hwy::hwy benchmark::benchmark Threads::Threads)
+# The same Highway targets as postfx's SIMD passes, so peak/fma/<target> matches pass/.../<target>.
+target_compile_definitions(postfx_bench PRIVATE
+  "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)"
+  BOKEH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

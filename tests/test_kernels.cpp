@@ -124,7 +124,8 @@ Disc blur_point(Method m, float coc_px, int components = 2) {
   s.circular_components = components;
   s.coc.lens = ThinLens{50, 1, 5, 36};
   // Pick the f-number so a point at infinity has exactly coc_px.
-  s.coc.lens.f_number = static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / coc_px);
+  s.coc.lens.f_number =
+      static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / coc_px);
   DepthOfField dof(s);
   RgbImage out(PointLight::kW, PointLight::kH);
   dof.apply(scene.color.view(), scene.depth.view(), out.view());
@@ -153,7 +154,8 @@ TEST(Bokeh, GaussianEdgeIsSofterThanCircular) {
   const Disc circ = blur_point(Method::Circular, 32.0f);
   const Disc gauss = blur_point(Method::Gaussian, 32.0f);
   const double circ_edge = circ.r_10 - circ.r_90, gauss_edge = gauss.r_10 - gauss.r_90;
-  EXPECT_GT(gauss_edge, 1.5 * circ_edge) << "circular edge " << circ_edge << " px, gaussian " << gauss_edge;
+  EXPECT_GT(gauss_edge, 1.5 * circ_edge)
+      << "circular edge " << circ_edge << " px, gaussian " << gauss_edge;
 }
 
 // A far highlight (40 m) in front of the sky: both blurred, the light slightly less. The
@@ -167,7 +169,8 @@ TEST(Bokeh, PoissonHaloFixKeepsTheEnergyOfABlurredHighlight) {
     s.method = Method::Poisson;
     s.poisson_depth_aware = depth_aware;
     s.coc.lens = ThinLens{50, 1, 5, 36};
-    s.coc.lens.f_number = static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / 32.0);
+    s.coc.lens.f_number =
+        static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / 32.0);
     DepthOfField dof(s);
     RgbImage out(PointLight::kW, PointLight::kH);
     dof.apply(scene.color.view(), scene.depth.view(), out.view());

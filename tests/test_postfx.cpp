@@ -38,7 +38,9 @@ ThinLens lens_with_infinity_coc(float coc_px, int width) {
   return l;
 }
 
-std::vector<Method> all_methods() { return {Method::Poisson, Method::Gaussian, Method::Circular}; }
+std::vector<Method> all_methods() {
+  return {Method::Poisson, Method::Gaussian, Method::Circular};
+}
 
 }  // namespace
 
@@ -61,10 +63,10 @@ TEST(Coc, PassIsSignedClampedAndHandlesSky) {
   s.coc.max_coc_px = 20;
   DepthOfField dof(s);
   Plane depth(4, 1);
-  depth.at(0, 0) = 1.0f;                                      // near: negative
-  depth.at(1, 0) = 2.0f;                                      // in focus
-  depth.at(2, 0) = 2.2f;                                      // slightly far
-  depth.at(3, 0) = std::numeric_limits<float>::infinity();    // sky: clamped far
+  depth.at(0, 0) = 1.0f;                                    // near: negative
+  depth.at(1, 0) = 2.0f;                                    // in focus
+  depth.at(2, 0) = 2.2f;                                    // slightly far
+  depth.at(3, 0) = std::numeric_limits<float>::infinity();  // sky: clamped far
   dof.prepare(4, 1);
   dof.pass_coc(depth.view());
   const float scale = thin_lens_scale_px(s.coc.lens, 4);
@@ -160,7 +162,8 @@ TEST(Dof, OutputDoesNotDependOnThreadCount) {
   RgbImage in = testutil::random_color(w, h, 3);
   Plane depth(w, h);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) depth.at(x, y) = 0.6f + 0.15f * static_cast<float>((x * 7 + y * 13) % 97);
+    for (int x = 0; x < w; ++x)
+      depth.at(x, y) = 0.6f + 0.15f * static_cast<float>((x * 7 + y * 13) % 97);
   for (Method m : all_methods()) {
     std::vector<RgbImage> outs;
     for (int threads : {1, 2, 7}) {

@@ -74,9 +74,11 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
       simd.prepare(83, 51);
       // Feed each pass the reference's inputs so a difference points at one pass.
       simd.pass_coc(f.depth.view());
-      EXPECT_LE(max_abs_diff(simd.coc(), ref.coc()), 1e-5 * s.coc.max_coc_px) << name(c, t) << " coc";
+      EXPECT_LE(max_abs_diff(simd.coc(), ref.coc()), 1e-5 * s.coc.max_coc_px)
+          << name(c, t) << " coc";
       simd.pass_downsample(f.color.view());
-      EXPECT_LE(max_abs_diff(simd.half_coc(), ref.half_coc()), 1e-5 * s.coc.max_coc_px) << name(c, t);
+      EXPECT_LE(max_abs_diff(simd.half_coc(), ref.half_coc()), 1e-5 * s.coc.max_coc_px)
+          << name(c, t);
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_LE(max_abs_diff(simd.half_color().c[ch], ref.half_color().c[ch]), 1e-6 * range)
             << name(c, t) << " downsample";

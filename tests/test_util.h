@@ -10,7 +10,8 @@
 
 namespace testutil {
 
-inline postfx::RgbImage random_color(int w, int h, std::uint32_t seed, float lo = 0.0f, float hi = 4.0f) {
+inline postfx::RgbImage random_color(int w, int h, std::uint32_t seed, float lo = 0.0f,
+                                     float hi = 4.0f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(lo, hi);
   postfx::RgbImage img(w, h);

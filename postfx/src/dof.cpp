@@ -18,21 +18,27 @@ std::string validate(const DofSettings& s) {
   const auto& c = s.coc;
   auto finite_positive = [](float v) { return std::isfinite(v) && v > 0; };
   if (c.model == CocModelKind::ThinLens) {
-    if (!finite_positive(c.lens.focal_length_mm)) e << "focal length must be > 0 mm";
-    else if (!finite_positive(c.lens.f_number)) e << "f-number must be > 0";
-    else if (!finite_positive(c.lens.sensor_width_mm)) e << "sensor width must be > 0 mm";
+    if (!finite_positive(c.lens.focal_length_mm))
+      e << "focal length must be > 0 mm";
+    else if (!finite_positive(c.lens.f_number))
+      e << "f-number must be > 0";
+    else if (!finite_positive(c.lens.sensor_width_mm))
+      e << "sensor width must be > 0 mm";
     else if (!std::isfinite(c.lens.focus_m) || c.lens.focus_m * 1000.0f <= c.lens.focal_length_mm)
       e << "focus distance (" << c.lens.focus_m << " m) must be beyond the focal length ("
         << c.lens.focal_length_mm << " mm)";
   } else {
-    if (!finite_positive(c.focal_range_m)) e << "focal range must be > 0 m";
-    else if (!std::isfinite(c.lens.focus_m) || c.lens.focus_m < 0) e << "focus distance must be >= 0 m";
+    if (!finite_positive(c.focal_range_m))
+      e << "focal range must be > 0 m";
+    else if (!std::isfinite(c.lens.focus_m) || c.lens.focus_m < 0)
+      e << "focus distance must be >= 0 m";
   }
   if (!e.str().empty()) return e.str();
   if (!std::isfinite(c.max_coc_px) || c.max_coc_px < 0 || c.max_coc_px > 256)
     return "max CoC must be 0..256 px";
   if (s.circular_components < 1 || s.circular_components > 6) return "components must be 1..6";
-  if (s.circular_radius < 1 || s.circular_radius > (kMaxTaps - 1) / 2) return "radius must be 1..64 taps";
+  if (s.circular_radius < 1 || s.circular_radius > (kMaxTaps - 1) / 2)
+    return "radius must be 1..64 taps";
   if (s.poisson_points < 12 || s.poisson_points > 64) return "Poisson points must be 12..64";
   if (s.gaussian_taps < 3 || s.gaussian_taps > 63 || s.gaussian_taps % 2 == 0)
     return "Gaussian taps must be odd, 3..63";
@@ -203,11 +209,13 @@ void DepthOfField::prepare(int width, int height) {
     }
   }
   auto& c = settings_.coc;
-  kernels_->coc = {c.model, thin_lens_scale_px(c.lens, width), c.lens.focus_m, c.focal_range_m, c.max_coc_px};
+  kernels_->coc = {c.model, thin_lens_scale_px(c.lens, width), c.lens.focus_m, c.focal_range_m,
+                   c.max_coc_px};
 }
 
 std::size_t DepthOfField::working_bytes() const {
-  std::size_t b = coc_.bytes() + half_coc_.bytes() + half_color_.bytes() + blurred_.bytes() + gauss_tmp_.bytes();
+  std::size_t b = coc_.bytes() + half_coc_.bytes() + half_color_.bytes() + blurred_.bytes() +
+                  gauss_tmp_.bytes();
   for (const Plane& p : circ_tmp_) b += p.bytes();
   return b;
 }
@@ -224,7 +232,8 @@ CircularTemp DepthOfField::circular_temp() {
 
 void DepthOfField::pass_coc(ConstImageView depth) {
   const auto& k = *kernels_;
-  pool_->parallel_for(height_, [&](int y0, int y1) { k.passes->coc(k.coc, depth, coc_.view(), y0, y1); });
+  pool_->parallel_for(height_,
+                      [&](int y0, int y1) { k.passes->coc(k.coc, depth, coc_.view(), y0, y1); });
 }
 
 void DepthOfField::pass_downsample(const ConstRgbView& color) {
@@ -242,12 +251,16 @@ void DepthOfField::pass_blur_x() {
   switch (settings_.method) {
     case Method::Poisson: {
       const RgbView out = blurred_.view();
-      pool_->parallel_for(rows, [&](int y0, int y1) { k.passes->poisson(k.poisson, in, half_coc_.view(), out, y0, y1); });
+      pool_->parallel_for(rows, [&](int y0, int y1) {
+        k.passes->poisson(k.poisson, in, half_coc_.view(), out, y0, y1);
+      });
       break;
     }
     case Method::Gaussian: {
       const RgbView out = gauss_tmp_.view();
-      pool_->parallel_for(rows, [&](int y0, int y1) { k.passes->gauss_x(k.gauss, in, half_coc_.view(), out, y0, y1); });
+      pool_->parallel_for(rows, [&](int y0, int y1) {
+        k.passes->gauss_x(k.gauss, in, half_coc_.view(), out, y0, y1);
+      });
       break;
     }
     case Method::Circular: {
@@ -266,12 +279,13 @@ void DepthOfField::pass_blur_y() {
   const RgbView out = blurred_.view();
   if (settings_.method == Method::Gaussian) {
     const ConstRgbView in = gauss_tmp_.view();
-    pool_->parallel_for(rows, [&](int y0, int y1) { k.passes->gauss_y(k.gauss, in, half_coc_.view(), out, y0, y1); });
+    pool_->parallel_for(rows, [&](int y0, int y1) {
+      k.passes->gauss_y(k.gauss, in, half_coc_.view(), out, y0, y1);
+    });
   } else if (settings_.method == Method::Circular) {
     const CircularTemp in = circular_temp();
-    pool_->parallel_for(rows, [&](int y0, int y1) {
-      k.passes->circ_y(k.circ, in, half_coc_.view(), out, y0, y1);
-    });
+    pool_->parallel_for(
+        rows, [&](int y0, int y1) { k.passes->circ_y(k.circ, in, half_coc_.view(), out, y0, y1); });
   }
 }
 
@@ -287,7 +301,8 @@ void DepthOfField::apply(const ConstRgbView& color, ConstImageView depth, const 
                          PassTimes* times) {
   const int w = color.width(), h = color.height();
   for (int ch = 0; ch < 3; ++ch)
-    if (color.c[ch].width != w || color.c[ch].height != h || out.c[ch].width != w || out.c[ch].height != h)
+    if (color.c[ch].width != w || color.c[ch].height != h || out.c[ch].width != w ||
+        out.c[ch].height != h)
       throw std::invalid_argument("colour and output planes must all be the same size");
   if (depth.width != w || depth.height != h)
     throw std::invalid_argument("depth must be the size of the colour image");

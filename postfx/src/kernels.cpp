@@ -26,14 +26,14 @@ const std::vector<CircularComponentCoeffs>& circular_coefficients(int components
     for (const CsvRow& r : kCsvRows) s.at(r.components).push_back({r.a, r.b, r.A, r.B});
     return s;
   }();
-  if (components < 1 || components > 6 ||
-      static_cast<int>(sets[components].size()) != components)
+  if (components < 1 || components > 6 || static_cast<int>(sets[components].size()) != components)
     throw std::invalid_argument("circular kernel: components must be 1..6");
   return sets[components];
 }
 
 CircularKernel make_circular_kernel(int components, int radius) {
-  if (radius < 1 || radius > 64) throw std::invalid_argument("circular kernel: radius must be 1..64");
+  if (radius < 1 || radius > 64)
+    throw std::invalid_argument("circular kernel: radius must be 1..64");
   CircularKernel k;
   k.components = components;
   k.radius = radius;
@@ -42,7 +42,8 @@ CircularKernel make_circular_kernel(int components, int radius) {
   std::vector<std::vector<std::complex<double>>> raw(components);
   for (int c = 0; c < components; ++c) {
     for (int i = -radius; i <= radius; ++i) {
-      glm::vec2 z = glsl::circularComponent(static_cast<float>(i) / radius, k.coeffs[c].a, k.coeffs[c].b);
+      glm::vec2 z =
+          glsl::circularComponent(static_cast<float>(i) / radius, k.coeffs[c].a, k.coeffs[c].b);
       raw[c].emplace_back(z.x, z.y);
     }
   }
@@ -64,7 +65,8 @@ CircularKernel make_circular_kernel(int components, int radius) {
       std::complex<float> w(static_cast<float>(raw[c][i].real() * scale),
                             static_cast<float>(raw[c][i].imag() * scale));
       k.weights[c].push_back(w);
-      glm::vec2 yw = glsl::circularYWeights(glm::vec2(w.real(), w.imag()), k.coeffs[c].A, k.coeffs[c].B);
+      glm::vec2 yw =
+          glsl::circularYWeights(glm::vec2(w.real(), w.imag()), k.coeffs[c].A, k.coeffs[c].B);
       k.y_weight_re[c].push_back(yw.x);
       k.y_weight_im[c].push_back(yw.y);
     }
@@ -78,7 +80,8 @@ std::vector<double> circular_kernel_2d(const CircularKernel& k) {
   for (int c = 0; c < k.components; ++c)
     for (int y = 0; y < taps; ++y)
       for (int x = 0; x < taps; ++x) {
-        std::complex<double> p = std::complex<double>(k.weights[c][x]) * std::complex<double>(k.weights[c][y]);
+        std::complex<double> p =
+            std::complex<double>(k.weights[c][x]) * std::complex<double>(k.weights[c][y]);
         out[y * taps + x] += k.coeffs[c].A * p.real() + k.coeffs[c].B * p.imag();
       }
   return out;

@@ -45,7 +45,9 @@ struct PoissonParams {
 };
 
 // Circular x-pass planes: index (component * 3 + channel) * 2 + (0 real, 1 imaginary).
-inline int circ_plane(int component, int channel, int part) { return (component * 3 + channel) * 2 + part; }
+inline int circ_plane(int component, int channel, int part) {
+  return (component * 3 + channel) * 2 + part;
+}
 
 // The circular x pass's output, in the layout of the implementation that made it: the
 // reference keeps 6C planes (circ_plane order); the SIMD targets keep one plane whose rows
@@ -87,7 +89,8 @@ namespace ref {
 // Linear interpolation at `centre + offset` along a run of n samples `step` floats apart.
 // The integer taps are clamped to the run (clamp to edge); the fraction comes from the
 // offset alone, so it does not lose precision far from the origin. Every path samples so.
-inline float sample_linear(const float* base, std::ptrdiff_t step, int n, int centre, float offset) {
+inline float sample_linear(const float* base, std::ptrdiff_t step, int n, int centre,
+                           float offset) {
   const float k = std::floor(offset);
   const int i = centre + static_cast<int>(k);
   const int i0 = std::clamp(i, 0, n - 1), i1 = std::clamp(i + 1, 0, n - 1);
@@ -132,7 +135,8 @@ inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageVi
   for (int i = 0; i < p.count; ++i) {
     const float ox = p.px[i] * r, oy = p.py[i] * r;
     const float s_coc = sample_bilinear(coc, x, y, ox, oy);
-    const float w = p.depth_aware ? glsl::poissonSampleWeight(s_coc, centre, p.length[i] * r) : 1.0f;
+    const float w =
+        p.depth_aware ? glsl::poissonSampleWeight(s_coc, centre, p.length[i] * r) : 1.0f;
     for (int ch = 0; ch < 3; ++ch) sum[ch] += w * sample_bilinear(in.c[ch], x, y, ox, oy);
     wsum += w;
   }

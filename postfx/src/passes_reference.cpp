@@ -55,8 +55,9 @@ void composite_rows(const ConstRgbView& color, ConstImageView coc, const ConstRg
 }  // namespace
 
 const PassKernels& reference_passes() {
-  static const PassKernels table{coc_rows,     downsample_rows, poisson_rows, gauss_x_rows,
-                                 gauss_y_rows, circ_x_rows,     circ_y_rows,  composite_rows, false};
+  static const PassKernels table{coc_rows,     downsample_rows, poisson_rows,
+                                 gauss_x_rows, gauss_y_rows,    circ_x_rows,
+                                 circ_y_rows,  composite_rows,  false};
   return table;
 }
 

@@ -225,7 +225,8 @@ struct Bilinear {
   std::ptrdiff_t base0, base1;  // loads: flat index of the top-left sample, rows y0 and y1
   VI i00, i01, i10, i11;        // gathers
 };
-HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std::ptrdiff_t stride) {
+HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h,
+                                 std::ptrdiff_t stride) {
   const D d;
   const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -235,7 +236,8 @@ HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std
   const int x0 = x + b.ox.kmin;
   b.loads = b.ox.spread == 0 && b.oy.spread == 0 && x0 >= 0 && x0 + 1 + n <= w;
   if (b.loads) {
-    const int y0 = std::clamp(y + b.oy.kmin, 0, h - 1), y1 = std::clamp(y + b.oy.kmin + 1, 0, h - 1);
+    const int y0 = std::clamp(y + b.oy.kmin, 0, h - 1),
+              y1 = std::clamp(y + b.oy.kmin + 1, 0, h - 1);
     b.base0 = y0 * stride + x0;
     b.base1 = y1 * stride + x0;
   } else {
@@ -272,7 +274,8 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
                  const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const bool simd = SameLayout(in.c[0], coc) && SameLayout(in.c[1], coc) && SameLayout(in.c[2], coc);
+  const bool simd =
+      SameLayout(in.c[0], coc) && SameLayout(in.c[1], coc) && SameLayout(in.c[2], coc);
   const V one = hn::Set(d, 1.0f);
   const int vec_end = simd ? coc.width / n * n : 0;
   for (int y = y0; y < y1; ++y) {
@@ -447,14 +450,21 @@ HWY_INLINE void AccumulateYFast(YAcc& acc, V wr, V wi, const float* const* pl, V
   const D d;
   const V wrb = wr * f, wib = wi * f;
   const V wra = wr - wrb, wia = wi - wib;
-  acc.re0 = hn::MulAdd(wrb, hn::LoadU(d, pl[0] + b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + a), acc.re0));
-  acc.re1 = hn::MulAdd(wrb, hn::LoadU(d, pl[1] + b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + a), acc.re1));
-  acc.re2 = hn::MulAdd(wrb, hn::LoadU(d, pl[2] + b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + a), acc.re2));
-  acc.im0 = hn::MulAdd(wib, hn::LoadU(d, pl[3] + b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + a), acc.im0));
-  acc.im1 = hn::MulAdd(wib, hn::LoadU(d, pl[4] + b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + a), acc.im1));
-  acc.im2 = hn::MulAdd(wib, hn::LoadU(d, pl[5] + b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + a), acc.im2));
+  acc.re0 =
+      hn::MulAdd(wrb, hn::LoadU(d, pl[0] + b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + a), acc.re0));
+  acc.re1 =
+      hn::MulAdd(wrb, hn::LoadU(d, pl[1] + b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + a), acc.re1));
+  acc.re2 =
+      hn::MulAdd(wrb, hn::LoadU(d, pl[2] + b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + a), acc.re2));
+  acc.im0 =
+      hn::MulAdd(wib, hn::LoadU(d, pl[3] + b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + a), acc.im0));
+  acc.im1 =
+      hn::MulAdd(wib, hn::LoadU(d, pl[4] + b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + a), acc.im1));
+  acc.im2 =
+      hn::MulAdd(wib, hn::LoadU(d, pl[5] + b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + a), acc.im2));
 }
-HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl, const ColFetch& f) {
+HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl,
+                                   const ColFetch& f) {
   acc.re0 = hn::MulAdd(wr, FetchCol(pl[0], f), acc.re0);
   acc.re1 = hn::MulAdd(wr, FetchCol(pl[1], f), acc.re1);
   acc.re2 = hn::MulAdd(wr, FetchCol(pl[2], f), acc.re2);
@@ -636,7 +646,8 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
         for (int i = 0; i < p.taps; ++i) {
           const V wr = w.get(i, 2 * c), wi = w.get(i, 2 * c + 1);
           if (HWY_LIKELY(plan_fast[i])) {
-            AccumulateYFast(acc, wr, wi, pl, hn::Load(d, plan_f.get() + i * n), plan_a[i], plan_b[i]);
+            AccumulateYFast(acc, wr, wi, pl, hn::Load(d, plan_f.get() + i * n), plan_a[i],
+                            plan_b[i]);
           } else {
             const ColFetch f = PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride);
             AccumulateYGeneral(acc, wr, wi, pl, f);
@@ -683,7 +694,8 @@ void CircYRows(const CircularParams& p, const CircularTemp& in, ConstImageView c
 // once, then double the result's width with two fixed lerps and an interleave.
 
 // padded[1 + i] = lerp(top[i], bottom[i], fy), with the edge samples repeated either side.
-void LerpRowsPadded(const float* top, const float* bottom, float fy, int hw, std::vector<float>& padded) {
+void LerpRowsPadded(const float* top, const float* bottom, float fy, int hw,
+                    std::vector<float>& padded) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const int vectors = (hw + n - 1) / n;
@@ -731,16 +743,19 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
     }
     int x = 0;
     for (; x + n <= coc.width; x += n) {
-      const V a = hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
+      const V a =
+          hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
       const V keep = one - a;
       for (int ch = 0; ch < 3; ++ch) {
         const V sharp = hn::LoadU(d, color.c[ch].row(y) + x);
-        hn::StoreU(hn::MulAdd(hn::LoadU(d, up[ch].data() + x), a, sharp * keep), d, out.c[ch].row(y) + x);
+        hn::StoreU(hn::MulAdd(hn::LoadU(d, up[ch].data() + x), a, sharp * keep), d,
+                   out.c[ch].row(y) + x);
       }
     }
     for (; x < coc.width; ++x)
       for (int ch = 0; ch < 3; ++ch)
-        out.c[ch].at(x, y) = glsl::mix(color.c[ch].at(x, y), up[ch][x], glsl::dofBlendFactor(coc.at(x, y)));
+        out.c[ch].at(x, y) =
+            glsl::mix(color.c[ch].at(x, y), up[ch][x], glsl::dofBlendFactor(coc.at(x, y)));
   }
 }
 
@@ -771,7 +786,9 @@ const PassKernels* simd_passes(std::int64_t target) {
   return nullptr;
 }
 
-std::int64_t simd_supported_targets() { return hwy::SupportedTargets(); }
+std::int64_t simd_supported_targets() {
+  return hwy::SupportedTargets();
+}
 
 }  // namespace postfx
 #endif  // HWY_ONCE

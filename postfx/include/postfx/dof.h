@@ -13,7 +13,8 @@ enum class Method { Poisson, Gaussian, Circular };
 enum class CocModelKind { ThinLens, FocalRange };
 
 // Which implementation runs the passes. Scalar is the reference path built from the shared
-// shader source; the others are Highway SIMD targets (HwyScalar is Highway's portable one-lane fallback).
+// shader source; the others are Highway SIMD targets (HwyScalar is Highway's portable one-lane
+// fallback).
 enum class Target { Best, Scalar, HwyScalar, Sse4, Avx2, Avx512 };
 
 struct ThinLens {
@@ -108,8 +109,8 @@ class DepthOfField {
   int width_ = 0, height_ = 0;
   Plane coc_, half_coc_;
   RgbImage half_color_, blurred_;
-  RgbImage gauss_tmp_;             // Gaussian x pass
-  std::vector<Plane> circ_tmp_;    // circular x pass: (re, im) x component x channel
+  RgbImage gauss_tmp_;           // Gaussian x pass
+  std::vector<Plane> circ_tmp_;  // circular x pass: (re, im) x component x channel
   CircularTemp circular_temp();
 };
 

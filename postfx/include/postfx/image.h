@@ -29,7 +29,8 @@ struct ConstImageView {
   std::ptrdiff_t stride = 0;
 
   ConstImageView() = default;
-  ConstImageView(const float* d, int w, int h, std::ptrdiff_t s) : data(d), width(w), height(h), stride(s) {}
+  ConstImageView(const float* d, int w, int h, std::ptrdiff_t s)
+      : data(d), width(w), height(h), stride(s) {}
   ConstImageView(const ImageView& v)  // NOLINT(google-explicit-constructor): views convert freely
       : data(v.data), width(v.width), height(v.height), stride(v.stride) {}
   const float* row(int y) const { return data + static_cast<std::ptrdiff_t>(y) * stride; }
@@ -82,7 +83,8 @@ struct ConstRgbView {
 class RgbImage {
  public:
   RgbImage() = default;
-  RgbImage(int width, int height) : c{Plane(width, height), Plane(width, height), Plane(width, height)} {}
+  RgbImage(int width, int height)
+      : c{Plane(width, height), Plane(width, height), Plane(width, height)} {}
   int width() const { return c[0].width(); }
   int height() const { return c[0].height(); }
   RgbView view() { return {{c[0].view(), c[1].view(), c[2].view()}}; }

@@ -1,0 +1,806 @@
+// Benchmarks of the postfx depth-of-field chain: every pass x method x target x resolution,
+// the whole chain, cost against pixels and against kernel radius, plus the machine's peak
+// FMA rate and memory bandwidth for context. See bench/run.sh and bench/summarize.py.
+//
+// Names: pass/<pass>/<method>/<target>/<W>x<H>/threads:<n>, chain/<method>/<target>/...,
+// linear/{pixels,radius}/..., peak/fma/<target>/threads:<n>, mem/{copy,triad}/threads:<n>.
+// Every benchmark is timed by wall clock (so Google Benchmark appends /real_time).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <unistd.h>  // sysconf
+
+#include "peak_fma.h"
+#include "postfx/dof.h"
+#include "postfx/image.h"
+
+#ifndef BOKEH_BUILD_TYPE
+#define BOKEH_BUILD_TYPE "unknown"
+#endif
+
+namespace {
+
+using postfx::DepthOfField;
+using postfx::DofSettings;
+using postfx::Method;
+using postfx::Target;
+
+// ---------------------------------------------------------------------------------------
+// The synthetic frame: a street at dusk. Sky at +inf, a skyline of lit windows far away, a
+// paved ground plane receding from 2 m to the horizon, lamp posts standing in the focus
+// plane (5 m), a box at 10 m and a glossy sphere 1.2-1.55 m from the camera. Linear HDR
+// colour with texture everywhere and a few very bright lamps and highlights. Everything is
+// a pure function of the pixel's position relative to the frame height, so every
+// resolution shows the same scene and the same frame comes out on every run.
+
+constexpr float kFocusM = 5.0f;
+constexpr float kHorizon = 0.40f;     // in frame heights from the top
+constexpr float kGroundNearM = 2.0f;  // ground depth at the bottom row
+
+std::uint32_t hash(std::uint32_t x, std::uint32_t y, std::uint32_t seed) {
+  std::uint32_t h = x * 0x8da6b343u ^ y * 0xd8163841u ^ seed * 0xcb1ab31fu;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return h;
+}
+float hash01(int x, int y, std::uint32_t seed) {
+  return static_cast<float>(
+             hash(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), seed) >> 8) *
+         (1.0f / 16777216.0f);
+}
+
+// Smooth value noise in [0, 1] and a three-octave sum of it.
+float value_noise(float x, float y, std::uint32_t seed) {
+  const float fx = std::floor(x), fy = std::floor(y);
+  const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+  float tx = x - fx, ty = y - fy;
+  tx = tx * tx * (3 - 2 * tx);
+  ty = ty * ty * (3 - 2 * ty);
+  const float a = hash01(ix, iy, seed), b = hash01(ix + 1, iy, seed);
+  const float c = hash01(ix, iy + 1, seed), d = hash01(ix + 1, iy + 1, seed);
+  return (a + (b - a) * tx) + ((c + (d - c) * tx) - (a + (b - a) * tx)) * ty;
+}
+float fbm(float x, float y, std::uint32_t seed) {
+  return 0.5f * value_noise(x, y, seed) + 0.3f * value_noise(2.1f * x, 2.1f * y, seed + 1) +
+         0.2f * value_noise(4.3f * x, 4.3f * y, seed + 2);
+}
+
+struct Sample {
+  float r, g, b, z;
+};
+
+// Row (in frame heights) where the ground plane reaches depth z.
+float ground_row(float z) {
+  return kHorizon + kGroundNearM * (1.0f - kHorizon) / z;
+}
+
+// A small round light: intensity at distance d from its centre, radius rad.
+float lamp(float d, float rad) {
+  return d < rad ? 1.0f - 0.5f * (d / rad) * (d / rad) : 0.0f;
+}
+
+// X, Y: position in frame heights (Y down); aspect: width / height.
+Sample scene(float X, float Y, float aspect) {
+  const float inf = std::numeric_limits<float>::infinity();
+
+  // Glossy red sphere, near the camera, lower right.
+  {
+    const float cx = 0.84f * aspect, cy = 0.80f, rad = 0.19f;
+    const float dx = (X - cx) / rad, dy = (Y - cy) / rad, d2 = dx * dx + dy * dy;
+    if (d2 < 1.0f) {
+      const float nz = std::sqrt(1.0f - d2);
+      const float diffuse = std::max(0.0f, -0.5f * dx - 0.6f * dy + 0.62f * nz);
+      const float grain = 0.85f + 0.3f * fbm(X * 90.0f, Y * 90.0f, 11);
+      // A sharp specular highlight of the lamps behind the camera: a very bright spot.
+      const float hx = dx + 0.35f, hy = dy + 0.4f, spec = std::exp(-(hx * hx + hy * hy) * 400.0f);
+      const float s = 250.0f * spec;
+      return {0.9f * diffuse * grain + 0.02f + s, 0.08f * diffuse * grain + 0.01f + s,
+              0.05f * diffuse * grain + 0.01f + 0.9f * s, 1.2f + 0.35f * (1.0f - nz)};
+    }
+  }
+
+  // Lamp posts in the focus plane, each with a bright lamp on top.
+  for (float px : {0.22f, 0.47f}) {
+    const float x0 = px * aspect, half_w = 0.012f, foot = ground_row(kFocusM), top = foot - 0.42f;
+    const float lx = X - x0, ly = Y - (top - 0.02f);
+    const float light = lamp(std::sqrt(lx * lx + ly * ly), 0.018f);
+    if (light > 0) return {400.0f * light, 330.0f * light, 220.0f * light, kFocusM};
+    if (std::abs(X - x0) < half_w && Y > top && Y < foot) {
+      const float stripe = 0.7f + 0.3f * std::sin((X - x0) / half_w * 3.0f);
+      const float rust = fbm(X * 200.0f, Y * 60.0f, 21);
+      return {(0.06f + 0.1f * rust) * stripe, (0.22f + 0.05f * rust) * stripe, 0.10f * stripe,
+              kFocusM};
+    }
+  }
+
+  // An orange crate at 10 m.
+  {
+    const float foot = ground_row(10.0f), x0 = 0.62f * aspect, x1 = 0.70f * aspect;
+    if (X > x0 && X < x1 && Y > foot - 0.09f && Y < foot) {
+      const float plank = std::fmod((Y - foot) * 140.0f + 100.0f, 1.0f) < 0.12f ? 0.4f : 1.0f;
+      const float wood = 0.7f + 0.3f * fbm(X * 300.0f, Y * 25.0f, 31);
+      return {1.1f * plank * wood, 0.45f * plank * wood, 0.12f * plank * wood, 10.0f};
+    }
+  }
+
+  if (Y >= kHorizon) {
+    // Paving receding to the horizon: 0.5 m tiles in world space, fading with distance.
+    const float z =
+        std::min(kGroundNearM * (1.0f - kHorizon) / std::max(Y - kHorizon, 1e-6f), 2000.0f);
+    const float wx = (X - 0.5f * aspect) * z * 36.0f / (85.0f * aspect);  // metres across
+    const bool odd =
+        (static_cast<long>(std::floor(wx / 0.5f)) + static_cast<long>(std::floor(z / 0.5f))) & 1;
+    const float contrast = std::min(1.0f, 6.0f / z);
+    const float tile = 1.0f + (odd ? 0.25f : -0.25f) * contrast;
+    const float grit = 0.8f + 0.4f * fbm(wx * 8.0f, z * 8.0f, 41);
+    const float wet = 0.12f * std::exp(-std::abs(wx - 1.2f) * 2.0f) * std::min(1.0f, z / 20.0f);
+    return {0.22f * tile * grit + wet, 0.19f * tile * grit + wet, 0.16f * tile * grit + 1.3f * wet,
+            z};
+  }
+
+  // Skyline at 150 m: blocks of random height with a few lit windows.
+  {
+    const float block_w = 0.07f;
+    const int block = static_cast<int>(std::floor(X / block_w));
+    const float height = 0.05f + 0.12f * hash01(block, 0, 51);
+    if (Y > kHorizon - height) {
+      const float wx = X / 0.009f, wy = (kHorizon - Y) / 0.014f;
+      const int cx = static_cast<int>(std::floor(wx)), cy = static_cast<int>(std::floor(wy));
+      const bool in_window = wx - cx > 0.25f && wx - cx < 0.75f && wy - cy > 0.2f && wy - cy < 0.7f;
+      const float lit = hash01(cx, cy, 52);
+      const float wall = 0.05f + 0.04f * fbm(X * 150.0f, Y * 150.0f, 53);
+      if (in_window && lit < 0.05f) {
+        const float e = 20.0f + 60.0f * hash01(cx, cy, 54);
+        return {e, 0.75f * e, 0.45f * e, 150.0f};
+      }
+      return {wall, wall * 1.05f, wall * 1.3f, 150.0f};
+    }
+  }
+
+  // Dusk sky with clouds and two very bright beacons on it.
+  const float t = Y / kHorizon;
+  const float cloud = fbm(X * 6.0f, Y * 14.0f, 61);
+  float r = 0.5f + 2.2f * t, g = 0.6f + 1.5f * t, b = 1.6f + 0.4f * t;
+  const float c = std::max(0.0f, cloud - 0.45f) * 3.0f;
+  r += c * 1.5f;
+  g += c * 1.2f;
+  b += c * 1.0f;
+  for (const auto& [bx, by] : {std::pair{0.12f, 0.10f}, std::pair{0.66f, 0.16f}}) {
+    const float dx = X - bx * aspect, dy = Y - by;
+    const float e = 500.0f * lamp(std::sqrt(dx * dx + dy * dy), 0.006f);
+    r += e;
+    g += e * 0.2f;
+    b += e * 0.15f;
+  }
+  return {r, g, b, inf};
+}
+
+struct Frame {
+  postfx::RgbImage color, out;
+  postfx::Plane depth;
+};
+
+Frame& frame(int w, int h) {
+  static std::map<std::pair<int, int>, std::unique_ptr<Frame>> cache;
+  auto& slot = cache[{w, h}];
+  if (!slot) {
+    slot = std::make_unique<Frame>();
+    Frame& f = *slot;
+    f.color = postfx::RgbImage(w, h);
+    f.out = postfx::RgbImage(w, h);
+    f.depth = postfx::Plane(w, h);
+    const float aspect = static_cast<float>(w) / static_cast<float>(h),
+                inv_h = 1.0f / static_cast<float>(h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const Sample s = scene((static_cast<float>(x) + 0.5f) * inv_h,
+                               (static_cast<float>(y) + 0.5f) * inv_h, aspect);
+        f.color.c[0].at(x, y) = s.r;
+        f.color.c[1].at(x, y) = s.g;
+        f.color.c[2].at(x, y) = s.b;
+        f.depth.at(x, y) = s.z;
+      }
+    f.out.c[0].fill(0.0f);
+    f.out.c[1].fill(0.0f);
+    f.out.c[2].fill(0.0f);
+  }
+  return *slot;
+}
+
+// 85 mm at f/2.4 focused at 5 m on a 36 mm sensor: the CoC reaches 32.7 px at infinity
+// 1920 px wide (clamped to 32), 0 on the focus band and the lamp posts, -32 (clamped) on
+// the sphere and the nearest ground.
+postfx::CocSettings coc_settings() {
+  postfx::CocSettings c;
+  c.model = postfx::CocModelKind::ThinLens;
+  c.lens.focal_length_mm = 85.0f;
+  c.lens.f_number = 2.4f;
+  c.lens.focus_m = kFocusM;
+  c.lens.sensor_width_mm = 36.0f;
+  c.max_coc_px = 32.0f;
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------
+// Methods and their useful flops.
+
+struct MethodSpec {
+  std::string name;
+  Method method = Method::Circular;
+  int components = 2, radius = 8, points = 32, gauss_taps = 13;
+};
+
+MethodSpec circular(int components, int radius = 8) {
+  MethodSpec m;
+  m.name =
+      "circular" + std::to_string(components) + (radius == 8 ? "" : "-r" + std::to_string(radius));
+  m.method = Method::Circular;
+  m.components = components;
+  m.radius = radius;
+  return m;
+}
+MethodSpec gaussian() {
+  MethodSpec m;
+  m.name = "gaussian";
+  m.method = Method::Gaussian;
+  return m;
+}
+MethodSpec poisson(int points) {
+  MethodSpec m;
+  m.name = "poisson" + std::to_string(points);
+  m.method = Method::Poisson;
+  m.points = points;
+  return m;
+}
+
+DofSettings settings_for(const MethodSpec& m, Target target, int threads) {
+  DofSettings s;
+  s.coc = coc_settings();
+  s.method = m.method;
+  s.circular_components = m.components;
+  s.circular_radius = m.radius;
+  s.poisson_points = m.points;
+  s.gaussian_taps = m.gauss_taps;
+  s.target = target;
+  s.threads = threads;
+  return s;
+}
+
+enum class Pass { Coc, Downsample, BlurX, BlurY, Composite };
+const char* pass_name(Pass p) {
+  switch (p) {
+    case Pass::Coc: return "coc";
+    case Pass::Downsample: return "downsample";
+    case Pass::BlurX: return "blur_x";
+    case Pass::BlurY: return "blur_y";
+    case Pass::Composite: return "composite";
+  }
+  return "?";
+}
+
+double quarter_pixels(int w, int h) {
+  return static_cast<double>((w + 1) / 2) * static_cast<double>((h + 1) / 2);
+}
+
+// Useful flops of one convolution pass over the frame, one FMA counted as 2 flops:
+// circular x: taps * 3 channels * components * (re, im) FMAs per quarter-res pixel; the
+// y pass in Niemitalo's form (re * A + im * B folded into the weights) as many; Gaussian
+// taps * 3 per pass. The interpolation arithmetic is not counted.
+double conv_flops(const MethodSpec& m, int w, int h, Pass p) {
+  if (p != Pass::BlurX && p != Pass::BlurY) return 0;
+  const double q = quarter_pixels(w, h);
+  switch (m.method) {
+    case Method::Circular: return q * (2.0 * m.radius + 1) * 3 * m.components * 2 * 2;
+    case Method::Gaussian: return q * m.gauss_taps * 3 * 2;
+    case Method::Poisson: return 0;
+  }
+  return 0;
+}
+
+// Least bytes a pass must read and write (each buffer touched once, no write-allocate).
+double pass_bytes(const MethodSpec& m, int w, int h, Pass p) {
+  const double P = static_cast<double>(w) * h, Q = quarter_pixels(w, h), f = sizeof(float);
+  const double circ_planes = 6.0 * m.components;
+  switch (p) {
+    case Pass::Coc: return 2 * P * f;
+    case Pass::Downsample: return 4 * P * f + 4 * Q * f;
+    case Pass::Composite: return 7 * P * f + 3 * Q * f;
+    case Pass::BlurX: return m.method == Method::Circular ? (4 + circ_planes) * Q * f : 7 * Q * f;
+    case Pass::BlurY:
+      return m.method == Method::Circular ? (circ_planes + 1 + 3) * Q * f : 7 * Q * f;
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------------------------------
+// Threads for the micro-benchmarks (the DoF passes use postfx's own pool).
+
+template <class F>
+void run_threads(int n, F&& fn) {
+  std::vector<std::thread> team;
+  for (int i = 1; i < n; ++i) team.emplace_back([&fn, i] { fn(i); });
+  fn(0);
+  for (auto& t : team) t.join();
+}
+
+double seconds_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Peak FMA GFLOP/s per (target, threads), measured once at start-up: best of 10 runs of
+// 7-15 ms per thread, so a neighbour's brief load does not drag it down. The machine's peak
+// for n threads is the best target's.
+std::map<std::pair<Target, int>, double> g_peak;
+
+constexpr std::int64_t kPeakRounds = std::int64_t{1} << 22;
+
+double measure_peak(Target t, int threads) {
+  std::vector<float> sink(static_cast<std::size_t>(threads) * 16);
+  double best = 0;
+  for (int rep = 0; rep < 10; ++rep) {
+    std::vector<double> flops(static_cast<std::size_t>(threads));
+    const double t0 = seconds_now();
+    run_threads(threads, [&](int i) {
+      flops[static_cast<std::size_t>(i)] =
+          bench::fma_loop(t, kPeakRounds, &sink[static_cast<std::size_t>(i) * 16]);
+    });
+    const double dt = seconds_now() - t0;
+    double total = 0;
+    for (double f : flops) total += f;
+    best = std::max(best, total / dt * 1e-9);
+  }
+  benchmark::DoNotOptimize(sink.data());
+  return best;
+}
+
+double peak_for(Target t, int threads) {
+  if (t == Target::Scalar) t = Target::HwyScalar;  // plain scalar code, one lane
+  const auto it = g_peak.find({t, threads});
+  return it == g_peak.end() ? 0.0 : it->second;
+}
+
+double machine_peak(int threads) {
+  double best = 0;
+  for (const auto& [key, gflops] : g_peak)
+    if (key.second == threads) best = std::max(best, gflops);
+  return best;
+}
+
+// ---------------------------------------------------------------------------------------
+// Benchmarks.
+
+// Derived counters are computed from the loop's own wall-clock time, so they are plain
+// values (Google Benchmark's rate counters would print every one of them with a "/s").
+struct LoopClock {
+  double t0 = seconds_now();
+  double seconds() const { return seconds_now() - t0; }
+};
+
+// GFLOP/s and its fractions of the measured peak, from `flops` per iteration.
+void set_flop_counters(benchmark::State& st, double flops, double secs, Target t, int threads) {
+  if (flops <= 0 || secs <= 0) return;
+  const double gflops = flops * static_cast<double>(st.iterations()) / secs * 1e-9;
+  st.counters["GFLOP/s"] = gflops;
+  if (const double peak = machine_peak(threads); peak > 0)
+    st.counters["fraction_of_peak"] = gflops / peak;
+  if (const double peak = peak_for(t, threads); peak > 0)
+    st.counters["fraction_of_target_peak"] = gflops / peak;
+}
+
+// Per-iteration amount -> rate per second, scaled (1e-6: mega, 1e-9: giga).
+double rate(const benchmark::State& st, double per_iter, double secs, double scale) {
+  return secs > 0 ? per_iter * static_cast<double>(st.iterations()) / secs * scale : 0.0;
+}
+
+void bm_peak(benchmark::State& st, Target t, int threads) {
+  constexpr std::int64_t rounds = kPeakRounds;  // 7-15 ms per thread: thread start-up is noise
+  std::vector<float> sink(static_cast<std::size_t>(threads) * 16);
+  const LoopClock clock;
+  for (auto _ : st) {
+    run_threads(threads, [&](int i) {
+      bench::fma_loop(t, rounds, &sink[static_cast<std::size_t>(i) * 16]);
+    });
+  }
+  const double secs = clock.seconds();
+  const double per_iter = static_cast<double>(rounds) * bench::fma_accumulators(t) *
+                          bench::fma_lanes(t) * 2.0 * threads;
+  st.counters["GFLOP/s"] = rate(st, per_iter, secs, 1e-9);
+  st.counters["lanes"] = bench::fma_lanes(t);
+  st.counters["accumulators"] = bench::fma_accumulators(t);
+  benchmark::DoNotOptimize(sink.data());
+}
+
+// STREAM-style copy and triad over 64 MiB arrays (far beyond the caches); bytes counted
+// the STREAM way (2 and 3 arrays per pass, no write-allocate traffic).
+constexpr std::size_t kStreamFloats = std::size_t{1} << 24;
+std::vector<float>& stream_array(int which) {
+  static std::vector<float> arrays[3];
+  auto& a = arrays[which];
+  if (a.empty()) a.assign(kStreamFloats, 1.0f + static_cast<float>(which));
+  return a;
+}
+
+void bm_stream(benchmark::State& st, bool triad, int threads) {
+  float* a = stream_array(0).data();
+  const float* b = stream_array(1).data();
+  const float* c = stream_array(2).data();
+  const float s = 0.5f;
+  const LoopClock clock;
+  for (auto _ : st) {
+    run_threads(threads, [&](int i) {
+      const std::size_t lo =
+          kStreamFloats * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
+      const std::size_t hi =
+          kStreamFloats * static_cast<std::size_t>(i + 1) / static_cast<std::size_t>(threads);
+      if (triad)
+        for (std::size_t k = lo; k < hi; ++k) a[k] = b[k] + s * c[k];
+      else
+        for (std::size_t k = lo; k < hi; ++k) a[k] = b[k];
+    });
+    benchmark::ClobberMemory();
+  }
+  const double secs = clock.seconds();
+  const double bytes = static_cast<double>(kStreamFloats) * sizeof(float) * (triad ? 3 : 2);
+  st.counters["GB/s"] = rate(st, bytes, secs, 1e-9);
+}
+
+// One DepthOfField at a time, kept while consecutive benchmarks (and the library's repeated
+// calls of one benchmark) use the same settings and size. Created with its first frame
+// already run through apply(), so every intermediate any pass reads is valid.
+DepthOfField& prepared(const MethodSpec& m, Target t, int threads, int w, int h) {
+  static std::string key;
+  static std::unique_ptr<DepthOfField> dof;
+  const std::string k = m.name + "/" + postfx::to_string(t) + "/" + std::to_string(threads) + "/" +
+                        std::to_string(w) + "x" + std::to_string(h);
+  if (k != key || !dof) {
+    dof.reset();
+    key.clear();
+    dof = std::make_unique<DepthOfField>(settings_for(m, t, threads));
+    Frame& f = frame(w, h);
+    dof->apply(f.color.view(), f.depth.view(), f.out.view());
+    key = k;
+  }
+  return *dof;
+}
+
+void bm_pass(benchmark::State& st, const MethodSpec& m, Target t, int threads, int w, int h,
+             Pass p) {
+  Frame& f = frame(w, h);
+  DepthOfField& dof = prepared(m, t, threads, w, h);
+  const postfx::ConstRgbView color = f.color.view();
+  const postfx::ConstImageView depth = f.depth.view();
+  const postfx::RgbView out = f.out.view();
+  const LoopClock clock;
+  for (auto _ : st) {
+    switch (p) {
+      case Pass::Coc: dof.pass_coc(depth); break;
+      case Pass::Downsample: dof.pass_downsample(color); break;
+      case Pass::BlurX: dof.pass_blur_x(); break;
+      case Pass::BlurY: dof.pass_blur_y(); break;
+      case Pass::Composite: dof.pass_composite(color, out); break;
+    }
+    benchmark::ClobberMemory();
+  }
+  const double secs = clock.seconds();
+  const double pixels = static_cast<double>(w) * h;
+  st.counters["MP/s"] = rate(st, pixels, secs, 1e-6);
+  st.counters["GB/s"] = rate(st, pass_bytes(m, w, h, p), secs, 1e-9);
+  set_flop_counters(st, conv_flops(m, w, h, p), secs, t, threads);
+}
+
+void bm_chain(benchmark::State& st, const MethodSpec& m, Target t, int threads, int w, int h) {
+  Frame& f = frame(w, h);
+  DepthOfField& dof = prepared(m, t, threads, w, h);
+  const postfx::ConstRgbView color = f.color.view();
+  const postfx::ConstImageView depth = f.depth.view();
+  const postfx::RgbView out = f.out.view();
+  const LoopClock clock;
+  for (auto _ : st) {
+    dof.apply(color, depth, out);
+    benchmark::ClobberMemory();
+  }
+  const double secs = clock.seconds();
+  const double pixels = static_cast<double>(w) * h;
+  st.counters["MP/s"] = rate(st, pixels, secs, 1e-6);
+  st.counters["ns_per_px"] = secs / (static_cast<double>(st.iterations()) * pixels) * 1e9;
+  // The convolution passes' useful flops over the whole frame's time.
+  set_flop_counters(st, conv_flops(m, w, h, Pass::BlurX) + conv_flops(m, w, h, Pass::BlurY), secs,
+                    t, threads);
+  const auto bytes = static_cast<double>(dof.working_bytes());
+  st.counters["working_bytes"] = bytes;
+  st.counters["working_MB"] = bytes * 1e-6;
+}
+
+// ---------------------------------------------------------------------------------------
+// Start-up report.
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
+    }
+  return "unknown";
+}
+
+// Per-core cache sizes as CPUID reports them (glibc's sysconf); Google Benchmark finds none
+// in some virtual machines.
+std::string cache_sizes() {
+  const long l1 = sysconf(_SC_LEVEL1_DCACHE_SIZE), l2 = sysconf(_SC_LEVEL2_CACHE_SIZE);
+  const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);
+  auto kib = [](long b) { return b > 0 ? std::to_string(b / 1024) + " KiB" : std::string("?"); };
+  return "L1d " + kib(l1) + ", L2 " + kib(l2) + ", L3 " + kib(l3);
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string size_name(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
+
+void print_working_memory() {
+  struct Row {
+    MethodSpec m;
+    const char* seed;
+  };
+  const Row rows[] = {
+      {poisson(32), "1.5"}, {gaussian(), "1.5"}, {circular(1), "3.75"}, {circular(2), "6"}};
+  std::fprintf(stderr,
+               "\nWorking memory: DepthOfField::working_bytes(), float32 planes, full-res CoC "
+               "included\n(MB = 1e6 bytes). The seed's figures are for 1280x720 in half floats; "
+               "the fp16\ncolumns halve ours, with and without the full-res CoC plane.\n");
+  std::fprintf(stderr, "  %-10s %11s %11s %13s %17s %8s\n", "method", "1280x720", "1920x1080",
+               "720p as fp16", "720p fp16, no CoC", "seed");
+  for (const Row& r : rows) {
+    double mb[2] = {0, 0}, coc_mb = 0;
+    int i = 0;
+    for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+      DepthOfField dof(settings_for(r.m, Target::Scalar, 1));
+      dof.prepare(w, h);
+      mb[i] = static_cast<double>(dof.working_bytes()) * 1e-6;
+      if (i == 0)
+        coc_mb = static_cast<double>(dof.coc().stride) * dof.coc().height * sizeof(float) * 1e-6;
+      ++i;
+    }
+    std::fprintf(stderr, "  %-10s %8.2f MB %8.2f MB %10.2f MB %14.2f MB %5s MB\n", r.m.name.c_str(),
+                 mb[0], mb[1], mb[0] / 2, (mb[0] - coc_mb) / 2, r.seed);
+    benchmark::AddCustomContext("working_MB_1280x720_" + r.m.name, fixed(mb[0], 3));
+    benchmark::AddCustomContext("working_MB_1920x1080_" + r.m.name, fixed(mb[1], 3));
+  }
+}
+
+void print_header() {
+  const std::string cpu = cpu_model();
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const Target best = postfx::best_target();
+  std::string targets;
+  for (Target t : postfx::available_targets())
+    targets += std::string(targets.empty() ? "" : ",") + postfx::to_string(t);
+  std::fprintf(stderr, "postfx_bench  %s\n", utc_now().c_str());
+  std::fprintf(stderr, "  cpu:         %s, %u hardware threads\n", cpu.c_str(), cores);
+  std::fprintf(stderr, "  caches:      %s (CPUID)\n", cache_sizes().c_str());
+  std::fprintf(stderr, "  build:       %s, %s\n", BOKEH_BUILD_TYPE, __VERSION__);
+  std::fprintf(stderr, "  targets:     %s (best: %s)\n", targets.c_str(), postfx::to_string(best));
+  std::fprintf(stderr,
+               "  frame:       synthetic street, 85 mm f/2.4 focused at %.0f m, max CoC 32 px "
+               "(%.1f px at infinity 1920 wide)\n",
+               static_cast<double>(kFocusM),
+               static_cast<double>(postfx::thin_lens_scale_px(coc_settings().lens, 1920)));
+  benchmark::AddCustomContext("cpu_model", cpu);
+  benchmark::AddCustomContext("hardware_threads", std::to_string(cores));
+  benchmark::AddCustomContext("caches_cpuid", cache_sizes());
+  benchmark::AddCustomContext("postfx_build_type", BOKEH_BUILD_TYPE);
+  benchmark::AddCustomContext("compiler", __VERSION__);
+  benchmark::AddCustomContext("date_utc", utc_now());
+  benchmark::AddCustomContext("available_targets", targets);
+  benchmark::AddCustomContext("best_target", postfx::to_string(best));
+  std::fprintf(stderr,
+               "  (Google Benchmark's own 'Library was built as DEBUG' warning, if shown, is about "
+               "Debian's\n"
+               "   libbenchmark build, not about postfx.)\n");
+  if (std::string(BOKEH_BUILD_TYPE) != "Release")
+    std::fprintf(
+        stderr,
+        "  WARNING: postfx_bench was not built as Release; timings are not representative\n");
+
+  std::fprintf(stderr,
+               "\nPeak FMA rate (independent accumulators in registers, best of 10 x 7-15 ms):\n");
+  for (Target t : postfx::available_targets()) {
+    if (t == Target::Scalar || !bench::fma_available(t)) continue;
+    for (int threads : {1, 2}) {
+      const double g = measure_peak(t, threads);
+      g_peak[{t, threads}] = g;
+      std::fprintf(stderr, "  %-10s threads:%d %8.1f GFLOP/s  (%d lanes x %d accumulators)\n",
+                   postfx::to_string(t), threads, g, bench::fma_lanes(t),
+                   bench::fma_accumulators(t));
+      benchmark::AddCustomContext(
+          std::string("peak_gflops_") + postfx::to_string(t) + "_threads" + std::to_string(threads),
+          fixed(g, 2));
+    }
+  }
+  for (int threads : {1, 2}) {
+    std::fprintf(stderr,
+                 "  machine peak, threads:%d: %.1f GFLOP/s (fraction_of_peak divides by this)\n",
+                 threads, machine_peak(threads));
+    benchmark::AddCustomContext("peak_gflops_threads" + std::to_string(threads),
+                                fixed(machine_peak(threads), 2));
+  }
+  if (machine_peak(2) < 1.6 * machine_peak(1) && cores >= 2)
+    std::fprintf(stderr,
+                 "  WARNING: two threads reach only %.2fx one thread's peak: something else is "
+                 "probably\n  using the CPU, and every threads:2 result below will be low.\n",
+                 machine_peak(2) / machine_peak(1));
+  print_working_memory();
+  std::fprintf(stderr, "\n");
+}
+
+// ---------------------------------------------------------------------------------------
+// Registration.
+
+template <class Fn>
+void add(const std::string& name, Fn&& fn) {
+  benchmark::RegisterBenchmark(name.c_str(), std::forward<Fn>(fn))
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
+void register_all() {
+  const std::vector<Target> targets = postfx::available_targets();
+  const Target best = postfx::best_target();
+  const std::pair<int, int> sizes[] = {{1280, 720}, {1920, 1080}};
+  const int thread_counts[] = {1, 2};
+
+  for (Target t : targets) {
+    if (t == Target::Scalar || !bench::fma_available(t)) continue;
+    for (int n : thread_counts)
+      add(std::string("peak/fma/") + postfx::to_string(t) + "/threads:" + std::to_string(n),
+          [t, n](benchmark::State& st) { bm_peak(st, t, n); });
+  }
+  for (int n : thread_counts) {
+    add("mem/copy/threads:" + std::to_string(n),
+        [n](benchmark::State& st) { bm_stream(st, false, n); });
+    add("mem/triad/threads:" + std::to_string(n),
+        [n](benchmark::State& st) { bm_stream(st, true, n); });
+  }
+
+  // Passes, grouped so consecutive benchmarks share one prepared DepthOfField.
+  const MethodSpec pass_methods[] = {circular(1), circular(2), gaussian(), poisson(32)};
+  for (auto [w, h] : sizes)
+    for (Target t : targets)
+      for (int n : thread_counts) {
+        const std::string tail = std::string("/") + postfx::to_string(t) + "/" + size_name(w, h) +
+                                 "/threads:" + std::to_string(n);
+        bool first = true;
+        for (const MethodSpec& m : pass_methods) {
+          std::vector<Pass> passes;
+          if (first) passes = {Pass::Coc, Pass::Downsample, Pass::Composite};  // method-independent
+          passes.push_back(Pass::BlurX);
+          if (m.method != Method::Poisson) passes.push_back(Pass::BlurY);  // Poisson: one pass
+          for (Pass p : passes) {
+            const bool any = p == Pass::Coc || p == Pass::Downsample || p == Pass::Composite;
+            add(std::string("pass/") + pass_name(p) + "/" + (any ? "any" : m.name) + tail,
+                [m, t, n, w = w, h = h, p](benchmark::State& st) {
+                  bm_pass(st, m, t, n, w, h, p);
+                });
+          }
+          first = false;
+        }
+      }
+
+  // The whole chain.
+  const MethodSpec chain_methods[] = {circular(1), circular(2), gaussian(),
+                                      poisson(12), poisson(32), poisson(64)};
+  for (auto [w, h] : sizes)
+    for (Target t : targets) {
+      if (t == Target::Scalar && w != 1280) continue;
+      for (int n : thread_counts)
+        for (const MethodSpec& m : chain_methods)
+          add("chain/" + m.name + "/" + postfx::to_string(t) + "/" + size_name(w, h) +
+                  "/threads:" + std::to_string(n),
+              [m, t, n, w = w, h = h](benchmark::State& st) { bm_chain(st, m, t, n, w, h); });
+    }
+
+  // Linearity, best target, one thread: cost against pixels, and against circular radius.
+  const std::pair<int, int> lin_sizes[] = {{640, 360}, {1280, 720}, {1920, 1080}, {2560, 1440}};
+  for (const MethodSpec& m : {circular(2), gaussian(), poisson(32)})
+    for (auto [w, h] : lin_sizes)
+      add("linear/pixels/" + m.name + "/" + postfx::to_string(best) + "/" + size_name(w, h) +
+              "/threads:1",
+          [m, best, w = w, h = h](benchmark::State& st) { bm_chain(st, m, best, 1, w, h); });
+  for (int r : {4, 8, 12, 16}) {
+    MethodSpec m = circular(2, r);
+    m.name = "circular2-r" + std::to_string(r);
+    add("linear/radius/" + m.name + "/" + postfx::to_string(best) + "/1920x1080/threads:1",
+        [m, best](benchmark::State& st) { bm_chain(st, m, best, 1, 1920, 1080); });
+  }
+}
+
+// --dump_frame=DIR: writes the 1920x1080 input (colour, depth-derived CoC) and the output of
+// each method at the best target as PFM (float, linear), for a look at what is measured.
+void write_pfm(const std::string& path, const postfx::ConstRgbView& v) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write " + path);
+  std::fprintf(f, "PF\n%d %d\n-1.0\n", v.width(), v.height());
+  std::vector<float> row(static_cast<std::size_t>(v.width()) * 3);
+  for (int y = v.height() - 1; y >= 0; --y) {  // PFM stores the bottom row first
+    for (int x = 0; x < v.width(); ++x)
+      for (int ch = 0; ch < 3; ++ch)
+        row[static_cast<std::size_t>(x) * 3 + static_cast<std::size_t>(ch)] = v.c[ch].at(x, y);
+    std::fwrite(row.data(), sizeof(float), row.size(), f);
+  }
+  std::fclose(f);
+}
+
+int dump_frames(const std::string& dir) {
+  const int w = 1920, h = 1080;
+  const Frame& f = frame(w, h);
+  write_pfm(dir + "/input_color.pfm", f.color.view());
+  for (const MethodSpec& m : {circular(2), gaussian(), poisson(32)}) {
+    DepthOfField dof(settings_for(m, postfx::best_target(), 2));
+    postfx::RgbImage out(w, h);
+    dof.apply(f.color.view(), f.depth.view(), out.view());
+    write_pfm(dir + "/output_" + m.name + ".pfm", out.view());
+    if (m.method == Method::Circular) {  // CoC as grey: 0.5 in focus, 0 at -32 px, 1 at +32 px
+      postfx::RgbImage coc(w, h);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          for (int ch = 0; ch < 3; ++ch) coc.c[ch].at(x, y) = 0.5f + dof.coc().at(x, y) / 64.0f;
+      write_pfm(dir + "/input_coc.pfm", coc.view());
+    }
+  }
+  std::fprintf(stderr, "wrote %s/{input_color,input_coc,output_*}.pfm\n", dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool listing = false;  // --benchmark_list_tests: names only, no start-up measurements
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--dump_frame=", 0) == 0) return dump_frames(a.substr(13));
+    if (a.rfind("--benchmark_list_tests", 0) == 0 && a.find("=false") == std::string::npos &&
+        a.find("=0") == std::string::npos)
+      listing = true;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (!listing) print_header();
+  register_all();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing (as root), then builds and runs the
+# whole test suite three ways: Release with warnings as errors, Debug with ASan+UBSan, and
+# ThreadSanitizer for the threaded post-FX code. Also checks formatting against .clang-format.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc 2>/dev/null || echo 2)
+
+bash scripts/deps.sh
+
+step() { printf '\n== %s\n' "$*"; }
+
+build_and_test() {  # name, then extra CMake flags
+  local name=$1
+  shift
+  step "build ($name)"
+  cmake -S . -B "build/$name" -DBOKEH_WERROR=ON "$@" >"build/$name.configure.log" 2>&1 ||
+    { cat "build/$name.configure.log"; return 1; }
+  cmake --build "build/$name" -j"$jobs" ${BUILD_TARGET:+--target "$BUILD_TARGET"}
+  step "test ($name)"
+  ctest --test-dir "build/$name" --output-on-failure -j"$jobs" ${CTEST_FILTER:+-R "$CTEST_FILTER"}
+}
+
+mkdir -p build
+if command -v clang-format >/dev/null; then
+  step "format (clang-format --dry-run against .clang-format)"
+  git ls-files '*.cpp' '*.h' | xargs clang-format --dry-run --Werror
+fi
+
+build_and_test release -DCMAKE_BUILD_TYPE=Release
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  build_and_test asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DBOKEH_SANITIZE=ON -DBOKEH_BUILD_BENCH=OFF
+# TSan: the post-FX suite, which drives the thread pool at 1, 2 and 7 threads.
+TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh)\.' BUILD_TARGET=postfx_tests \
+  build_and_test tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOKEH_TSAN=ON -DBOKEH_BUILD_BENCH=OFF
+step "all test builds passed"
