@@ -28,3 +28,21 @@ target_include_directories(postfx
 target_link_libraries(postfx PUBLIC glm::glm PRIVATE hwy::hwy Threads::Threads)
 # Compile the SIMD passes for Highway's portable fallback, SSE4, AVX2 and AVX-512 only.
 target_compile_definitions(postfx PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
+
+# One source per shader: shaders/common.glsl is compiled above as C++ (src/glsl.h) and here
+# validated as GLSL 4.50, so the GL path can include the very same file.
+find_program(GLSLANG_VALIDATOR glslangValidator)
+if(GLSLANG_VALIDATOR)
+  set(_stamp ${CMAKE_CURRENT_BINARY_DIR}/generated/common_glsl.validated)
+  add_custom_command(
+    OUTPUT ${_stamp}
+    COMMAND ${GLSLANG_VALIDATOR} -G -S frag -o ${CMAKE_CURRENT_BINARY_DIR}/generated/common_check.spv
+            ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common_check.frag
+    COMMAND ${CMAKE_COMMAND} -E touch ${_stamp}
+    DEPENDS shaders/common.glsl shaders/common_check.frag
+    COMMENT "Validating postfx/shaders/common.glsl as GLSL 4.50")
+  add_custom_target(postfx_glsl_check ALL DEPENDS ${_stamp})
+else()
+  message(WARNING "glslangValidator (Debian: glslang-tools) not found: "
+                  "postfx/shaders/common.glsl is not validated as GLSL")
+endif()

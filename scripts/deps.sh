@@ -15,6 +15,7 @@ packages=(
   libglm-dev libhwy-dev        # postfx: vector maths, Highway SIMD
   libopenimageio-dev           # dof: reading and writing EXR, PNG, JPEG, TIFF
   libgtest-dev libbenchmark-dev
+  glslang-tools                # glslangValidator: the shared shader source must be valid GLSL
 )
 
 mode=install
