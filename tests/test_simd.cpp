@@ -62,9 +62,21 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
     s.coc.focal_range_m = 4;
     s.coc.max_coc_px = 24;
     s.target = Target::Scalar;
+    // The reference, pass by pass, keeping the quarter-res colour before the separable blurs
+    // write over it.
     DepthOfField ref(s);
+    ref.prepare(83, 51);
+    ref.pass_coc(f.depth.view());
+    ref.pass_downsample(f.color.view());
+    RgbImage ref_half(ref.half_color().width(), ref.half_color().height());
+    for (int ch = 0; ch < 3; ++ch)
+      for (int y = 0; y < ref_half.height(); ++y)
+        for (int x = 0; x < ref_half.width(); ++x)
+          ref_half.c[ch].at(x, y) = ref.half_color().c[ch].at(x, y);
+    ref.pass_blur_x();
+    ref.pass_blur_y();
     RgbImage ref_out(83, 51);
-    ref.apply(f.color.view(), f.depth.view(), ref_out.view());
+    ref.pass_composite(f.color.view(), ref_out.view());
     const float tol = c.components >= 3 ? 1e-4f : 2e-5f;
     const float range = 4.0f;  // colour values are in [0, 4)
     for (Target t : available_targets()) {
@@ -72,7 +84,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
       s.target = t;
       DepthOfField simd(s);
       simd.prepare(83, 51);
-      // Feed each pass the reference's inputs so a difference points at one pass.
+      // Compare after every pass, so a difference points at the pass that made it.
       simd.pass_coc(f.depth.view());
       EXPECT_LE(max_abs_diff(simd.coc(), ref.coc()), 1e-5 * s.coc.max_coc_px)
           << name(c, t) << " coc";
@@ -80,7 +92,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
       EXPECT_LE(max_abs_diff(simd.half_coc(), ref.half_coc()), 1e-5 * s.coc.max_coc_px)
           << name(c, t);
       for (int ch = 0; ch < 3; ++ch)
-        EXPECT_LE(max_abs_diff(simd.half_color().c[ch], ref.half_color().c[ch]), 1e-6 * range)
+        EXPECT_LE(max_abs_diff(simd.half_color().c[ch], ref_half.c[ch].view()), 1e-6 * range)
             << name(c, t) << " downsample";
       simd.pass_blur_x();
       simd.pass_blur_y();

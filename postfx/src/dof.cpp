@@ -196,7 +196,10 @@ void DepthOfField::prepare(int width, int height) {
   coc_ = Plane(width, height);
   half_coc_ = Plane(hw, hh);
   half_color_ = RgbImage(hw, hh);
-  blurred_ = RgbImage(hw, hh);
+  // The separable blurs are done with the quarter-res colour once their first pass has run,
+  // so their second pass writes over it; only Poisson, which reads and writes in one pass,
+  // needs its own output image.
+  blurred_ = settings_.method == Method::Poisson ? RgbImage(hw, hh) : RgbImage();
   gauss_tmp_ = RgbImage();
   circ_tmp_.clear();
   if (settings_.method == Method::Gaussian) gauss_tmp_ = RgbImage(hw, hh);
@@ -218,6 +221,14 @@ std::size_t DepthOfField::working_bytes() const {
                   gauss_tmp_.bytes();
   for (const Plane& p : circ_tmp_) b += p.bytes();
   return b;
+}
+
+RgbView DepthOfField::blur_output() {
+  return settings_.method == Method::Poisson ? blurred_.view() : half_color_.view();
+}
+
+ConstRgbView DepthOfField::blurred() const {
+  return settings_.method == Method::Poisson ? blurred_.view() : half_color_.view();
 }
 
 CircularTemp DepthOfField::circular_temp() {
@@ -250,7 +261,7 @@ void DepthOfField::pass_blur_x() {
   const int rows = half_coc_.height();
   switch (settings_.method) {
     case Method::Poisson: {
-      const RgbView out = blurred_.view();
+      const RgbView out = blur_output();
       pool_->parallel_for(rows, [&](int y0, int y1) {
         k.passes->poisson(k.poisson, in, half_coc_.view(), out, y0, y1);
       });
@@ -276,7 +287,7 @@ void DepthOfField::pass_blur_x() {
 void DepthOfField::pass_blur_y() {
   const auto& k = *kernels_;
   const int rows = half_coc_.height();
-  const RgbView out = blurred_.view();
+  const RgbView out = blur_output();
   if (settings_.method == Method::Gaussian) {
     const ConstRgbView in = gauss_tmp_.view();
     pool_->parallel_for(rows, [&](int y0, int y1) {
@@ -291,9 +302,9 @@ void DepthOfField::pass_blur_y() {
 
 void DepthOfField::pass_composite(const ConstRgbView& color, const RgbView& out) {
   const auto& k = *kernels_;
-  const ConstRgbView blurred = blurred_.view();
+  const ConstRgbView blurred_view = blurred();
   pool_->parallel_for(height_, [&](int y0, int y1) {
-    k.passes->composite(color, coc_.view(), blurred, out, y0, y1);
+    k.passes->composite(color, coc_.view(), blurred_view, out, y0, y1);
   });
 }
 

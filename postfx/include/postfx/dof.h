@@ -95,7 +95,9 @@ class DepthOfField {
   ConstImageView coc() const { return coc_.view(); }
   ConstImageView half_coc() const { return half_coc_.view(); }
   ConstRgbView half_color() const { return half_color_.view(); }
-  ConstRgbView blurred() const { return blurred_.view(); }
+  // The blur's quarter-res output. Gaussian and circular write it over half_color(), which
+  // their first pass has finished with; only Poisson keeps a separate image.
+  ConstRgbView blurred() const;
 
   // Bytes of the buffers this method allocated for the current size (full-res CoC included).
   std::size_t working_bytes() const;
@@ -112,6 +114,7 @@ class DepthOfField {
   RgbImage gauss_tmp_;           // Gaussian x pass
   std::vector<Plane> circ_tmp_;  // circular x pass: (re, im) x component x channel
   CircularTemp circular_temp();
+  RgbView blur_output();
 };
 
 }  // namespace postfx
