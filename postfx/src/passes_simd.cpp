@@ -312,9 +312,9 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
   }
 }
 
-// The 1-D passes plan every tap's fetch once per vector, then run channel by channel over
-// the plans. A plan is small: the fast case (all lanes share the integer offset and stay
-// inside the image) keeps two flat indices; any other keeps the offsets and re-plans in full.
+// How the 1-D passes fetch one tap for one vector, shared by every plane the tap reads. The
+// fast case (all lanes share the integer offset and stay inside the image) keeps two flat
+// indices; any other keeps the offsets and re-plans in full (PlanRow / PlanCol).
 struct TapPlan {
   V f, offset;
   std::ptrdiff_t a, b;
@@ -352,16 +352,6 @@ HWY_INLINE TapPlan PlanColTap(V offset, int x, int y, int height, std::ptrdiff_t
   t.fast = o.spread == 0;
   return t;
 }
-HWY_INLINE V FetchColTap(const float* plane, const TapPlan& t, int x, int y, int height,
-                         std::ptrdiff_t stride) {
-  const D d;
-  if (HWY_LIKELY(t.fast)) {
-    const V a = hn::LoadU(d, plane + t.a), b = hn::LoadU(d, plane + t.b);
-    return hn::MulAdd(t.f, b - a, a);
-  }
-  return FetchCol(plane, PlanCol(t.offset, x, y, height, stride));
-}
-
 // Accumulators as nested structs rather than arrays, which the compiler keeps in registers:
 // one per component, part (real, imaginary) and channel, so the FMA chains stay short.
 template <int C>
