@@ -83,7 +83,8 @@ class DepthOfField {
   void apply(const ConstRgbView& color, ConstImageView depth, const RgbView& out,
              PassTimes* times = nullptr);
 
-  // The passes one by one, for tests and benchmarks. Each uses buffers of the last prepare().
+  // The passes one by one, for tests and benchmarks, in this order (the separable blurs'
+  // second pass overwrites the quarter-res colour). Each uses the buffers of the last prepare().
   void prepare(int width, int height);
   void pass_coc(ConstImageView depth);
   void pass_downsample(const ConstRgbView& color);
