@@ -31,23 +31,18 @@ endif()
 # Everything comes from Debian packages; nothing is downloaded or vendored.
 find_package(glm CONFIG REQUIRED)
 find_package(hwy CONFIG REQUIRED)
-find_package(OpenImageIO CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-# Debian 12's OpenImageIO package lists /usr/include/opencv4 among the imported target's
-# include directories although it does not depend on OpenCV, which makes CMake's generate step
-# fail where libopencv-dev is not installed. Keep only the directories that exist.
-get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-if(_oiio_includes)
-  set(_oiio_existing "")
-  foreach(_dir IN LISTS _oiio_includes)
-    if(EXISTS "${_dir}" OR _dir MATCHES "^\\$<")
-      list(APPEND _oiio_existing "${_dir}")
-    endif()
-  endforeach()
-  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
-                        INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
-endif()
+# OpenImageIO is found by hand rather than through its CMake package: Debian 12's
+# OpenImageIOConfig.cmake fails unless the command-line tools (openimageio-tools, which pulls
+# in Qt) are installed, and it lists /usr/include/opencv4 as an include directory although
+# the library does not need OpenCV. The headers and the two libraries are all we use.
+find_path(OIIO_INCLUDE_DIR OpenImageIO/imageio.h REQUIRED)
+find_library(OIIO_LIBRARY OpenImageIO REQUIRED)
+find_library(OIIO_UTIL_LIBRARY OpenImageIO_Util REQUIRED)
+add_library(OpenImageIO::OpenImageIO INTERFACE IMPORTED)
+target_include_directories(OpenImageIO::OpenImageIO INTERFACE "${OIIO_INCLUDE_DIR}")
+target_link_libraries(OpenImageIO::OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTIL_LIBRARY}")
 
 add_subdirectory(postfx)
 add_subdirectory(assets)
