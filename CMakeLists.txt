@@ -45,6 +45,7 @@ target_include_directories(OpenImageIO::OpenImageIO INTERFACE "${OIIO_INCLUDE_DI
 target_link_libraries(OpenImageIO::OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTIL_LIBRARY}")
 
 add_subdirectory(postfx)
+add_subdirectory(engine)
 add_subdirectory(assets)
 add_subdirectory(cli)
 

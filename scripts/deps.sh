@@ -14,6 +14,7 @@ packages=(
   cmake make g++               # toolchain (CMake >= 3.22, C++20)
   libglm-dev libhwy-dev        # postfx: vector maths, Highway SIMD
   libopenimageio-dev           # dof: reading and writing EXR, PNG, JPEG, TIFF
+  libtinygltf-dev              # engine: glTF 2.0 scenes (load, and write for the generator)
   libgtest-dev libbenchmark-dev
   glslang-tools                # glslangValidator: the shared shader source must be valid GLSL
 )

@@ -1,0 +1,92 @@
+// The renderer's internal data: set-up triangles, tiles and the per-tile kernels that the
+// SIMD translation unit (raster_simd.cpp) compiles once per Highway target.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/renderer.h"
+#include "texture.h"
+
+namespace engine::detail {
+
+// Sub-pixel precision of snapped vertex positions: 8 bits.
+inline constexpr int kSubpixelBits = 8;
+inline constexpr int kSubpixel = 1 << kSubpixelBits;
+inline constexpr int kTileSize = 64;  // pixels; tiles are square
+// Vertices are snapped relative to the viewport centre and clipped to this guard band, so
+// snapped coordinates fit 22 bits and an edge function's variation across one tile stays
+// below 2^29: tile-relative edge values fit int32 (see TileEdge).
+inline constexpr float kGuardBandPixels = 8192.0f;
+inline constexpr int kMaxFrameSize = 8192;
+inline constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
+
+// One screen-space triangle after clipping, culling and snapping, ready to rasterise.
+// Edge i is inside where a[i] * px + b[i] * row + c[i] >= 0 for integer pixel column px and
+// row (row 0 at the top); the top-left rule is folded into c.
+struct SetupTriangle {
+  std::int32_t a[3], b[3];
+  std::int64_t c[3];
+  std::int32_t x0, x1, y0, y1;  // pixel bounds, inclusive
+  // Screen-linear planes over (px, row), each (a, b, c) for a px + b row + c: q = 1/w, and
+  // each attribute times q, so that attribute = plane / q is perspective-correct.
+  glm::vec3 q_plane;
+  glm::vec3 u_plane, v_plane;              // TEXCOORD_0 (zero when the mesh has none)
+  glm::vec3 nx_plane, ny_plane, nz_plane;  // normal (flipped for back faces)
+  std::uint32_t mesh, source_triangle;
+  std::int32_t material;  // -1: default
+  bool back_face;         // seen from behind (double-sided material): flip the normal
+  bool alpha_mask;        // coverage depends on the base colour's alpha
+};
+
+struct MaterialData {
+  glm::vec4 base_color{1.0f};
+  glm::vec3 emissive{0.0f};
+  const MipTexture* base_texture = nullptr;
+  const MipTexture* emissive_texture = nullptr;
+  bool alpha_mask = false;
+  float alpha_cutoff = 0.5f;
+  bool double_sided = false;
+};
+
+// A tile's buffers, reused from frame to frame by the worker that renders it.
+struct alignas(64) TileBuffers {
+  float depth_q[kTileSize * kTileSize];  // 1/w, 0 = nothing drawn (sky)
+  std::uint32_t triangle[kTileSize * kTileSize];
+  // The G-buffer, planar for the SIMD light pass.
+  float albedo[3][kTileSize * kTileSize];
+  float normal[3][kTileSize * kTileSize];
+  float emissive[3][kTileSize * kTileSize];
+  float depth[kTileSize * kTileSize];  // metres; +inf for sky
+};
+
+// Decides a masked triangle's alpha test at one pixel: true when the fragment is kept.
+using AlphaTest = bool (*)(const void* context, const SetupTriangle& tri, int px, int row);
+
+// The light and the camera as the light pass needs them, in world space.
+struct LightPassInput {
+  glm::vec3 camera_position, forward, right, up;  // right/up scaled by tan(fov/2) (and aspect)
+  int width, height;
+  Shading shading;
+  Environment environment;
+  const std::vector<Light>* lights;
+};
+
+// Coverage and depth for every triangle of one tile's bin, in bin order.
+struct RasterTileJob {
+  int tile_x0, tile_y0, tile_w, tile_h;
+  const SetupTriangle* const* triangles;  // in submission order
+  const std::uint32_t* ids;               // visibility-buffer id of each
+  std::size_t count;
+  AlphaTest alpha_test;
+  const void* alpha_context;
+};
+
+void raster_tile(const RasterTileJob& job, TileBuffers& tile);
+// The light pass over one tile's G-buffer into the frame's colour planes.
+void light_tile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, int tile_y0,
+                int tile_w, int tile_h, Frame& frame);
+
+}  // namespace engine::detail

@@ -1,0 +1,296 @@
+// The per-tile kernels, vectorised across pixels with Highway and compiled once per target:
+// coverage and depth tests (8 pixels a step on AVX2) and the deferred light pass.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "raster_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "raster.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace engine::detail {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+using DF = hn::ScalableTag<float>;
+using DI = hn::RebindToSigned<DF>;
+using DU = hn::RebindToUnsigned<DF>;
+using VF = hn::Vec<DF>;
+using VI = hn::Vec<DI>;
+
+// The edge value at a tile-local start point, clamped: beyond +-2^29 the sign cannot change
+// within one tile (the variation there stays below 2^29), so the clamp keeps every test's
+// outcome and lets the steps run in int32.
+HWY_INLINE std::int32_t TileEdge(std::int64_t value) {
+  constexpr std::int64_t kLimit = std::int64_t{1} << 29;
+  return static_cast<std::int32_t>(std::clamp(value, -kLimit, kLimit));
+}
+
+void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const int lanes = static_cast<int>(hn::Lanes(df));
+  const VI iota_i = hn::Iota(di, 0);
+  const VF iota_f = hn::Iota(df, 0.0f);
+  const int tile_x1 = job.tile_x0 + job.tile_w - 1;
+  const int tile_y1 = job.tile_y0 + job.tile_h - 1;
+
+  for (std::size_t k = 0; k < job.count; ++k) {
+    const SetupTriangle& t = *job.triangles[k];
+    const int x0 = std::max(t.x0, job.tile_x0), x1 = std::min(t.x1, tile_x1);
+    const int y0 = std::max(t.y0, job.tile_y0), y1 = std::min(t.y1, tile_y1);
+    if (x0 > x1 || y0 > y1) continue;
+    // Start each row on a lane-aligned column of the tile so vectors never cross a tile row.
+    const int xs = job.tile_x0 + ((x0 - job.tile_x0) & ~(lanes - 1));
+    const auto tri_id = hn::BitCast(df, hn::Set(du, job.ids[k]));
+    const VI past_last_column = hn::Set(di, x1 - xs + 1);
+
+    VI row_edge[3], step_x[3];
+    std::int32_t step_y[3];
+    for (int e = 0; e < 3; ++e) {
+      const std::int32_t start =
+          TileEdge(std::int64_t{t.a[e]} * xs + std::int64_t{t.b[e]} * y0 + t.c[e]);
+      row_edge[e] = hn::Add(hn::Set(di, start), hn::Mul(iota_i, hn::Set(di, t.a[e])));
+      step_x[e] = hn::Set(di, t.a[e] * lanes);
+      step_y[e] = t.b[e];
+    }
+    const VF qa = hn::Set(df, t.q_plane.x);
+
+    for (int row = y0; row <= y1; ++row) {
+      VI e0 = row_edge[0], e1 = row_edge[1], e2 = row_edge[2];
+      const VF q_row = hn::Set(df, t.q_plane.y * static_cast<float>(row) + t.q_plane.z);
+      float* depth_row = tile.depth_q + (row - job.tile_y0) * kTileSize;
+      float* id_row = reinterpret_cast<float*>(tile.triangle + (row - job.tile_y0) * kTileSize);
+      for (int x = xs; x <= x1; x += lanes) {
+        // Inside all three edges: the sign bit of e0 | e1 | e2 is clear.
+        const VI all = hn::Or(hn::Or(e0, e1), e2);
+        // (Highway 1.0 has no integer >=: "not negative" is AndNot of Lt.)
+        auto inside = hn::AndNot(hn::Lt(all, hn::Zero(di)),
+                                 hn::Lt(hn::Add(hn::Set(di, x - xs), iota_i), past_last_column));
+        if (!hn::AllFalse(di, inside)) {
+          const int local = x - job.tile_x0;
+          const VF q = hn::MulAdd(qa, hn::Add(hn::Set(df, static_cast<float>(x)), iota_f), q_row);
+          const VF zbuf = hn::Load(df, depth_row + local);
+          auto pass = hn::And(hn::RebindMask(df, inside), hn::Gt(q, zbuf));
+          if (t.alpha_mask && !hn::AllFalse(df, pass)) {
+            alignas(64) std::int32_t keep[hn::MaxLanes(di)];
+            hn::Store(hn::VecFromMask(di, hn::RebindMask(di, pass)), di, keep);
+            for (int l = 0; l < lanes; ++l)
+              if (keep[l] != 0 && !job.alpha_test(job.alpha_context, t, x + l, row)) keep[l] = 0;
+            pass = hn::RebindMask(df, hn::Ne(hn::Load(di, keep), hn::Zero(di)));
+          }
+          hn::BlendedStore(q, pass, df, depth_row + local);
+          hn::BlendedStore(tri_id, pass, df, id_row + local);
+        }
+        e0 = hn::Add(e0, step_x[0]);
+        e1 = hn::Add(e1, step_x[1]);
+        e2 = hn::Add(e2, step_x[2]);
+      }
+      for (int e = 0; e < 3; ++e) row_edge[e] = hn::Add(row_edge[e], hn::Set(di, step_y[e]));
+    }
+  }
+}
+
+HWY_INLINE VF InvSqrt(VF x) {
+  const DF df;
+  return hn::Div(hn::Set(df, 1.0f), hn::Sqrt(x));
+}
+
+HWY_INLINE VF Dot3(VF ax, VF ay, VF az, VF bx, VF by, VF bz) {
+  return hn::MulAdd(ax, bx, hn::MulAdd(ay, by, hn::Mul(az, bz)));
+}
+
+void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, int tile_y0,
+               int tile_w, int tile_h, Frame& frame) {
+  const DF df;
+  const int lanes = static_cast<int>(hn::Lanes(df));
+  const VF iota_f = hn::Iota(df, 0.0f);
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f);
+  const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+  const Environment& env = in.environment;
+  const float inv_pi = 0.318309886f;
+  // Blinn-Phong with a dielectric's 4 % reflectance and a fixed exponent, energy-normalised.
+  constexpr float kSpecularF0 = 0.04f;
+  const float specular_scale = kSpecularF0 * (64.0f + 8.0f) / (8.0f * 3.14159265f);
+
+  for (int ly = 0; ly < tile_h; ++ly) {
+    const int row = tile_y0 + ly;
+    const float ndc_y =
+        1.0f - 2.0f * (static_cast<float>(row) + 0.5f) / static_cast<float>(in.height);
+    const std::ptrdiff_t out_offset = static_cast<std::ptrdiff_t>(row) * frame.stride();
+    for (int lx = 0; lx < tile_w; lx += lanes) {
+      const int i = ly * kTileSize + lx;
+      const int px = tile_x0 + lx;
+      const VF ndc_x =
+          hn::Sub(hn::Mul(hn::Add(hn::Add(hn::Set(df, static_cast<float>(px)), iota_f), half),
+                          hn::Set(df, 2.0f / static_cast<float>(in.width))),
+                  one);
+      const VF vy = hn::Set(df, ndc_y);
+      // The view ray with unit forward component, so position = camera + depth * ray.
+      const VF rx = hn::MulAdd(ndc_x, hn::Set(df, in.right.x),
+                               hn::MulAdd(vy, hn::Set(df, in.up.x), hn::Set(df, in.forward.x)));
+      const VF ry = hn::MulAdd(ndc_x, hn::Set(df, in.right.y),
+                               hn::MulAdd(vy, hn::Set(df, in.up.y), hn::Set(df, in.forward.y)));
+      const VF rz = hn::MulAdd(ndc_x, hn::Set(df, in.right.z),
+                               hn::MulAdd(vy, hn::Set(df, in.up.z), hn::Set(df, in.forward.z)));
+      const VF depth = hn::Load(df, tile.depth + i);
+      const auto sky = hn::Eq(depth, inf);
+      const VF ar = hn::Load(df, tile.albedo[0] + i), ag = hn::Load(df, tile.albedo[1] + i),
+               ab = hn::Load(df, tile.albedo[2] + i);
+      const VF nx = hn::Load(df, tile.normal[0] + i), ny = hn::Load(df, tile.normal[1] + i),
+               nz = hn::Load(df, tile.normal[2] + i);
+      const VF er = hn::Load(df, tile.emissive[0] + i), eg = hn::Load(df, tile.emissive[1] + i),
+               eb = hn::Load(df, tile.emissive[2] + i);
+      VF cr, cg, cb;
+      switch (in.shading) {
+        case Shading::Unlit:
+          cr = hn::Add(ar, er);
+          cg = hn::Add(ag, eg);
+          cb = hn::Add(ab, eb);
+          break;
+        case Shading::Depth:
+          cr = cg = cb = hn::IfThenZeroElse(sky, hn::Div(one, hn::Add(one, depth)));
+          break;
+        case Shading::Normal:
+          cr = hn::MulAdd(nx, half, half);
+          cg = hn::MulAdd(ny, half, half);
+          cb = hn::MulAdd(nz, half, half);
+          break;
+        case Shading::Lit:
+        default: {
+          // Hemispheric ambient: ground below, zenith above, blended by the normal's height.
+          const VF up_t = hn::MulAdd(ny, half, half);
+          const VF amb = hn::Set(df, env.ambient * env.exposure);
+          const auto hemi = [&](float g, float s) {
+            return hn::Mul(amb, hn::MulAdd(up_t, hn::Set(df, s - g), hn::Set(df, g)));
+          };
+          cr = hn::MulAdd(ar, hemi(env.ground.r, env.sky_zenith.r), er);
+          cg = hn::MulAdd(ag, hemi(env.ground.g, env.sky_zenith.g), eg);
+          cb = hn::MulAdd(ab, hemi(env.ground.b, env.sky_zenith.b), eb);
+          const VF safe_depth = hn::IfThenZeroElse(sky, depth);
+          const VF posx = hn::MulAdd(safe_depth, rx, hn::Set(df, in.camera_position.x));
+          const VF posy = hn::MulAdd(safe_depth, ry, hn::Set(df, in.camera_position.y));
+          const VF posz = hn::MulAdd(safe_depth, rz, hn::Set(df, in.camera_position.z));
+          const VF inv_ray = InvSqrt(Dot3(rx, ry, rz, rx, ry, rz));
+          const VF vx = hn::Neg(hn::Mul(rx, inv_ray)), vy2 = hn::Neg(hn::Mul(ry, inv_ray)),
+                   vz = hn::Neg(hn::Mul(rz, inv_ray));
+          for (const Light& light : *in.lights) {
+            VF lx, lyv, lz, irradiance;
+            const float strength = light.intensity * env.exposure;
+            if (light.type == LightType::Directional) {
+              lx = hn::Set(df, -light.direction.x);
+              lyv = hn::Set(df, -light.direction.y);
+              lz = hn::Set(df, -light.direction.z);
+              irradiance = hn::Set(df, strength);
+            } else {
+              const VF dx = hn::Sub(hn::Set(df, light.position.x), posx);
+              const VF dy = hn::Sub(hn::Set(df, light.position.y), posy);
+              const VF dz = hn::Sub(hn::Set(df, light.position.z), posz);
+              const VF d2 = hn::Max(Dot3(dx, dy, dz, dx, dy, dz), hn::Set(df, 1e-8f));
+              const VF inv_d = hn::Div(one, hn::Sqrt(d2));
+              lx = hn::Mul(dx, inv_d);
+              lyv = hn::Mul(dy, inv_d);
+              lz = hn::Mul(dz, inv_d);
+              // Inverse square, windowed to zero at the range (KHR_lights_punctual's advice).
+              VF falloff = hn::Div(hn::Set(df, strength), d2);
+              if (light.range > 0.0f) {
+                const VF r2 = hn::Mul(d2, hn::Set(df, 1.0f / (light.range * light.range)));
+                const VF window = hn::Max(zero, hn::Sub(one, hn::Mul(r2, r2)));
+                falloff = hn::Mul(falloff, window);
+              }
+              if (light.type == LightType::Spot) {
+                const float cos_outer = std::cos(light.outer_cone);
+                const float cos_inner = std::cos(light.inner_cone);
+                const float scale = 1.0f / std::max(1e-4f, cos_inner - cos_outer);
+                const VF cd =
+                    hn::Neg(Dot3(lx, lyv, lz, hn::Set(df, light.direction.x),
+                                 hn::Set(df, light.direction.y), hn::Set(df, light.direction.z)));
+                VF a = hn::Mul(hn::Sub(cd, hn::Set(df, cos_outer)), hn::Set(df, scale));
+                a = hn::Min(one, hn::Max(zero, a));
+                falloff = hn::Mul(falloff, hn::Mul(a, a));
+              }
+              irradiance = falloff;
+            }
+            const VF n_dot_l = hn::Max(zero, Dot3(nx, ny, nz, lx, lyv, lz));
+            const VF e = hn::Mul(irradiance, n_dot_l);
+            // Blinn-Phong half vector; the 64th power by six squarings.
+            const VF hx = hn::Add(lx, vx), hy = hn::Add(lyv, vy2), hz = hn::Add(lz, vz);
+            const VF inv_h = InvSqrt(hn::Max(Dot3(hx, hy, hz, hx, hy, hz), hn::Set(df, 1e-12f)));
+            VF s = hn::Max(zero, hn::Mul(Dot3(nx, ny, nz, hx, hy, hz), inv_h));
+            for (int p = 0; p < 6; ++p) s = hn::Mul(s, s);
+            const VF spec = hn::Mul(hn::Mul(s, hn::Set(df, specular_scale)), e);
+            const VF diffuse = hn::Mul(e, hn::Set(df, inv_pi));
+            cr = hn::MulAdd(hn::Set(df, light.color.r), hn::MulAdd(ar, diffuse, spec), cr);
+            cg = hn::MulAdd(hn::Set(df, light.color.g), hn::MulAdd(ag, diffuse, spec), cg);
+            cb = hn::MulAdd(hn::Set(df, light.color.b), hn::MulAdd(ab, diffuse, spec), cb);
+          }
+          // The sky gradient behind everything, by the ray's elevation.
+          const VF elevation = hn::Mul(ry, inv_ray);
+          const VF t_up = hn::Sqrt(hn::Max(zero, elevation));
+          const VF t_down = hn::Sqrt(hn::Max(zero, hn::Neg(elevation)));
+          const auto sky_channel = [&](float horizon, float zenith, float ground) {
+            const VF above = hn::MulAdd(t_up, hn::Set(df, zenith - horizon), hn::Set(df, horizon));
+            const VF below =
+                hn::MulAdd(t_down, hn::Set(df, ground - horizon), hn::Set(df, horizon));
+            return hn::Mul(hn::Set(df, env.exposure),
+                           hn::IfThenElse(hn::Ge(elevation, zero), above, below));
+          };
+          cr = hn::IfThenElse(sky, sky_channel(env.sky_horizon.r, env.sky_zenith.r, env.ground.r),
+                              cr);
+          cg = hn::IfThenElse(sky, sky_channel(env.sky_horizon.g, env.sky_zenith.g, env.ground.g),
+                              cg);
+          cb = hn::IfThenElse(sky, sky_channel(env.sky_horizon.b, env.sky_zenith.b, env.ground.b),
+                              cb);
+          break;
+        }
+      }
+      if (in.shading == Shading::Unlit || in.shading == Shading::Normal) {
+        cr = hn::IfThenZeroElse(sky, cr);
+        cg = hn::IfThenZeroElse(sky, cg);
+        cb = hn::IfThenZeroElse(sky, cb);
+      }
+      const int remaining = tile_w - lx;
+      float* out_r = frame.red() + out_offset + px;
+      float* out_g = frame.green() + out_offset + px;
+      float* out_b = frame.blue() + out_offset + px;
+      float* out_d = frame.depth() + out_offset + px;
+      if (remaining >= lanes) {
+        hn::StoreU(cr, df, out_r);
+        hn::StoreU(cg, df, out_g);
+        hn::StoreU(cb, df, out_b);
+        hn::StoreU(depth, df, out_d);
+      } else {
+        const auto m = hn::FirstN(df, static_cast<std::size_t>(remaining));
+        hn::BlendedStore(cr, m, df, out_r);
+        hn::BlendedStore(cg, m, df, out_g);
+        hn::BlendedStore(cb, m, df, out_b);
+        hn::BlendedStore(depth, m, df, out_d);
+      }
+    }
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace engine::detail
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace engine::detail {
+HWY_EXPORT(RasterTile);
+HWY_EXPORT(LightTile);
+
+void raster_tile(const RasterTileJob& job, TileBuffers& tile) {
+  HWY_DYNAMIC_DISPATCH(RasterTile)(job, tile);
+}
+void light_tile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, int tile_y0,
+                int tile_w, int tile_h, Frame& frame) {
+  HWY_DYNAMIC_DISPATCH(LightTile)(in, tile, tile_x0, tile_y0, tile_w, tile_h, frame);
+}
+}  // namespace engine::detail
+#endif  // HWY_ONCE

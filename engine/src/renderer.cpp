@@ -1,0 +1,592 @@
+// The frame, phase by phase: transform vertices; clip, cull, snap and bin triangles in fixed
+// chunks (so bin order is submission order whatever the thread count); then per tile, while
+// its buffers are in cache: coverage and depth into a visibility buffer, the G-buffer from
+// it, and the light pass.
+#include "engine/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <tuple>
+
+#include "raster.h"
+#include "tile_pool.h"
+
+namespace engine {
+
+Frame::Frame(int width, int height) : width_(width), height_(height) {
+  stride_ = (static_cast<std::ptrdiff_t>(width) + 15) / 16 * 16;
+  for (auto& p : planes_) p.assign(static_cast<std::size_t>(stride_) * height, 0.0f);
+}
+
+Camera look_at(const glm::vec3& position, const glm::vec3& target, const glm::vec3& up,
+               float yfov) {
+  Camera c;
+  c.position = position;
+  c.forward = glm::normalize(target - position);
+  const glm::vec3 right = glm::normalize(glm::cross(c.forward, up));
+  c.up = glm::cross(right, c.forward);
+  c.yfov = yfov;
+  return c;
+}
+
+using namespace detail;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+constexpr std::uint32_t kTrianglesPerChunk = 4096;
+constexpr int kChunkShift = 20;  // visibility id = chunk << 20 | index within the chunk
+constexpr int kVerticesPerTask = 16384;
+
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+  return q;
+}
+
+// A clip-space vertex (X, Y scaled so the viewport is |X|, |Y| <= W; W = view depth) and
+// where it lies on the source triangle.
+struct ClipVertex {
+  float x, y, w;
+  glm::vec3 bary;
+};
+
+// The frustum of one frame: what the set-up needs from the camera.
+struct FrameGeometry {
+  glm::vec3 row_x, row_y, row_w;  // world -> clip rows
+  float off_x, off_y, off_w;
+  float znear, zfar;
+  float guard_x, guard_y;  // guard band as multiples of W
+  int width, height;
+};
+
+struct Chunk {
+  std::uint32_t mesh = 0, first_triangle = 0, triangle_count = 0;
+  std::vector<SetupTriangle> triangles;
+  std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into triangles
+  std::size_t setup_count = 0;
+};
+
+// The plane f(px, row) = a px + b row + c through three (column, row, value) points.
+glm::vec3 plane_through(const double X[3], const double R[3], const double f[3]) {
+  const double d = (X[1] - X[0]) * (R[2] - R[0]) - (X[2] - X[0]) * (R[1] - R[0]);
+  const double a = ((f[1] - f[0]) * (R[2] - R[0]) - (f[2] - f[0]) * (R[1] - R[0])) / d;
+  const double b = ((X[1] - X[0]) * (f[2] - f[0]) - (X[2] - X[0]) * (f[1] - f[0])) / d;
+  const double c = f[0] - a * X[0] - b * R[0];
+  return {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
+}
+
+// Sutherland-Hodgman against one plane; dist(v) >= 0 is inside.
+template <typename Dist>
+int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, Dist dist) {
+  int m = 0;
+  for (int i = 0; i < n; ++i) {
+    const ClipVertex& a = in[i];
+    const ClipVertex& b = in[(i + 1) % n];
+    const float da = dist(a), db = dist(b);
+    if (da >= 0.0f) out[m++] = a;
+    if ((da >= 0.0f) != (db >= 0.0f)) {
+      // Interpolate from the same end whichever way the edge is walked, so a neighbour that
+      // shares the edge gets the very same new vertex (no cracks along clipped edges).
+      const bool a_first = std::tie(a.x, a.y, a.w) < std::tie(b.x, b.y, b.w);
+      const ClipVertex& p = a_first ? a : b;
+      const ClipVertex& q = a_first ? b : a;
+      const float dp = a_first ? da : db, dq = a_first ? db : da;
+      const float t = dp / (dp - dq);
+      ClipVertex v{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y), p.w + t * (q.w - p.w),
+                   p.bary + t * (q.bary - p.bary)};
+      out[m++] = v;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  const Scene& scene;
+  TilePool pool;
+  std::vector<MipTexture> textures;
+  std::vector<MaterialData> materials;       // the scene's, then the default one last
+  std::vector<std::vector<glm::vec3>> clip;  // per mesh: (X, Y, W) per vertex
+  std::vector<Chunk> chunks;
+  struct VertexTask {
+    std::uint32_t mesh, first, count;
+  };
+  std::vector<VertexTask> vertex_tasks;
+  std::vector<std::unique_ptr<TileBuffers>> tile_buffers;  // one per worker
+  std::vector<std::vector<const SetupTriangle*>> tile_lists;
+  std::vector<std::vector<std::uint32_t>> tile_ids;
+  int tiles_x = 0, tiles_y = 0;
+  FrameGeometry geometry{};
+
+  Impl(const Scene& s, int threads) : scene(s), pool(threads) {
+    textures.reserve(scene.textures.size());
+    for (const Texture& t : scene.textures) {
+      const bool valid = t.image >= 0 && static_cast<std::size_t>(t.image) < scene.images.size();
+      textures.emplace_back(
+          valid ? MipTexture(scene.images[static_cast<std::size_t>(t.image)], t.sampler)
+                : MipTexture());
+    }
+    const auto texture_of = [&](const TextureRef& ref) -> const MipTexture* {
+      if (ref.texture < 0 || static_cast<std::size_t>(ref.texture) >= textures.size())
+        return nullptr;
+      const MipTexture& t = textures[static_cast<std::size_t>(ref.texture)];
+      return t.empty() ? nullptr : &t;
+    };
+    for (const Material& m : scene.materials) {
+      MaterialData d;
+      d.base_color = m.base_color;
+      d.emissive = m.emissive;
+      d.base_texture = texture_of(m.base_color_texture);
+      d.emissive_texture = texture_of(m.emissive_texture);
+      d.alpha_mask = m.alpha_mode == AlphaMode::Mask;
+      d.alpha_cutoff = m.alpha_cutoff;
+      d.double_sided = m.double_sided;
+      materials.push_back(d);
+    }
+    materials.push_back(MaterialData{});  // glTF's default material: white, single-sided
+
+    clip.resize(scene.meshes.size());
+    for (std::uint32_t mi = 0; mi < scene.meshes.size(); ++mi) {
+      const Mesh& mesh = scene.meshes[mi];
+      clip[mi].resize(mesh.positions.size());
+      for (std::size_t v = 0; v < mesh.positions.size(); v += kVerticesPerTask)
+        vertex_tasks.push_back({mi, static_cast<std::uint32_t>(v),
+                                static_cast<std::uint32_t>(std::min<std::size_t>(
+                                    kVerticesPerTask, mesh.positions.size() - v))});
+      const std::uint32_t tris = static_cast<std::uint32_t>(mesh.indices.size() / 3);
+      for (std::uint32_t t = 0; t < tris; t += kTrianglesPerChunk) {
+        Chunk c;
+        c.mesh = mi;
+        c.first_triangle = t;
+        c.triangle_count = std::min(kTrianglesPerChunk, tris - t);
+        chunks.push_back(std::move(c));
+      }
+    }
+    for (int w = 0; w < pool.size(); ++w) tile_buffers.push_back(std::make_unique<TileBuffers>());
+    tile_lists.resize(static_cast<std::size_t>(pool.size()));
+    tile_ids.resize(static_cast<std::size_t>(pool.size()));
+  }
+
+  const MaterialData& material(std::int32_t index) const {
+    return index >= 0 && static_cast<std::size_t>(index) < materials.size() - 1
+               ? materials[static_cast<std::size_t>(index)]
+               : materials.back();
+  }
+
+  void transform_vertices(const VertexTask& task) {
+    const Mesh& mesh = scene.meshes[task.mesh];
+    glm::vec3* out = clip[task.mesh].data();
+    const FrameGeometry& g = geometry;
+    for (std::uint32_t v = task.first; v < task.first + task.count; ++v) {
+      const glm::vec3 p = mesh.positions[v];
+      out[v] = {glm::dot(g.row_x, p) + g.off_x, glm::dot(g.row_y, p) + g.off_y,
+                glm::dot(g.row_w, p) + g.off_w};
+    }
+  }
+
+  // Snaps, culls and sets up one (possibly clipped) triangle; false when nothing is drawn.
+  bool setup_triangle(const ClipVertex (&v)[3], const Chunk& chunk, std::uint32_t source,
+                      std::int32_t material_index, SetupTriangle& t) const {
+    const FrameGeometry& g = geometry;
+    const MaterialData& mat = material(material_index);
+    const float half_w = 0.5f * static_cast<float>(g.width);
+    const float half_h = 0.5f * static_cast<float>(g.height);
+    constexpr float kLimit = kGuardBandPixels * kSubpixel;
+    std::int64_t xs[3], ys[3];
+    double qs[3];
+    for (int i = 0; i < 3; ++i) {
+      const float inv_w = 1.0f / v[i].w;
+      const float sx = std::clamp(v[i].x * inv_w * half_w * kSubpixel, -kLimit, kLimit);
+      const float sy = std::clamp(v[i].y * inv_w * half_h * kSubpixel, -kLimit, kLimit);
+      xs[i] = std::llround(sx);
+      ys[i] = std::llround(sy);
+      qs[i] = 1.0 / static_cast<double>(v[i].w);
+    }
+    const std::int64_t area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
+    if (area == 0) return false;
+    int order[3] = {0, 1, 2};
+    t.back_face = area < 0;
+    if (t.back_face) {
+      if (!mat.double_sided) return false;
+      std::swap(order[1], order[2]);  // make it counter-clockwise
+    }
+    std::int64_t X[3], Y[3];
+    glm::vec3 t_bary[3];  // each vertex as a barycentric point of the source triangle
+    for (int i = 0; i < 3; ++i) {
+      X[i] = xs[order[i]];
+      Y[i] = ys[order[i]];
+      t_bary[i] = v[order[i]].bary;
+    }
+    // Pixel centres in the same fixed-point frame: p = 256 * (px, -row) + origin.
+    const std::int64_t origin_x =
+        kSubpixel / 2 - static_cast<std::int64_t>(g.width) * kSubpixel / 2;
+    const std::int64_t origin_y =
+        static_cast<std::int64_t>(g.height) * kSubpixel / 2 - kSubpixel / 2;
+    for (int e = 0; e < 3; ++e) {
+      const int a = e, b = (e + 1) % 3;
+      const std::int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
+      // Top-left rule (y up, counter-clockwise): left edges run downwards, top edges leftwards.
+      const bool top_left = dy < 0 || (dy == 0 && dx < 0);
+      const std::int64_t A = -dy, B = dx;
+      const std::int64_t C = A * (origin_x - X[a]) + B * (origin_y - Y[a]) - (top_left ? 0 : 1);
+      t.a[e] = static_cast<std::int32_t>(A);
+      t.b[e] = static_cast<std::int32_t>(-B);
+      t.c[e] = floor_div(C, kSubpixel);
+    }
+    const std::int64_t min_x = std::min({X[0], X[1], X[2]}), max_x = std::max({X[0], X[1], X[2]});
+    const std::int64_t min_y = std::min({Y[0], Y[1], Y[2]}), max_y = std::max({Y[0], Y[1], Y[2]});
+    const std::int64_t px0 = -floor_div(-(min_x - origin_x), kSubpixel);  // ceil
+    const std::int64_t px1 = floor_div(max_x - origin_x, kSubpixel);
+    const std::int64_t row0 = -floor_div(-(origin_y - max_y), kSubpixel);
+    const std::int64_t row1 = floor_div(origin_y - min_y, kSubpixel);
+    t.x0 = static_cast<std::int32_t>(std::max<std::int64_t>(px0, 0));
+    t.x1 = static_cast<std::int32_t>(std::min<std::int64_t>(px1, g.width - 1));
+    t.y0 = static_cast<std::int32_t>(std::max<std::int64_t>(row0, 0));
+    t.y1 = static_cast<std::int32_t>(std::min<std::int64_t>(row1, g.height - 1));
+    if (t.x0 > t.x1 || t.y0 > t.y1) return false;
+
+    // Attribute planes over (column, row) from the snapped positions: each vertex's value
+    // (mapped from the source triangle where clipping made the vertex) times its q.
+    double col[3], row[3], q[3];
+    for (int i = 0; i < 3; ++i) {
+      col[i] = static_cast<double>(X[i] - origin_x) / kSubpixel;
+      row[i] = static_cast<double>(origin_y - Y[i]) / kSubpixel;
+      q[i] = qs[order[i]];
+    }
+    t.q_plane = plane_through(col, row, q);
+    const Mesh& mesh = scene.meshes[chunk.mesh];
+    const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(source)];
+    const auto attribute_plane = [&](auto value_at_source) {
+      double f[3];
+      for (int i = 0; i < 3; ++i) {
+        const glm::vec3& b = t_bary[i];
+        f[i] = (b.x * value_at_source(idx[0]) + b.y * value_at_source(idx[1]) +
+                b.z * value_at_source(idx[2])) *
+               q[i];
+      }
+      return plane_through(col, row, f);
+    };
+    const float flip = t.back_face ? -1.0f : 1.0f;
+    t.nx_plane = attribute_plane([&](std::uint32_t k) { return flip * mesh.normals[k].x; });
+    t.ny_plane = attribute_plane([&](std::uint32_t k) { return flip * mesh.normals[k].y; });
+    t.nz_plane = attribute_plane([&](std::uint32_t k) { return flip * mesh.normals[k].z; });
+    if (mesh.uvs.empty()) {
+      t.u_plane = t.v_plane = glm::vec3(0.0f);
+    } else {
+      t.u_plane = attribute_plane([&](std::uint32_t k) { return mesh.uvs[k].x; });
+      t.v_plane = attribute_plane([&](std::uint32_t k) { return mesh.uvs[k].y; });
+    }
+    t.mesh = chunk.mesh;
+    t.source_triangle = source;
+    t.material = material_index;
+    t.alpha_mask = mat.alpha_mask;
+    return true;
+  }
+
+  void setup_chunk(Chunk& chunk) {
+    const Mesh& mesh = scene.meshes[chunk.mesh];
+    const std::vector<glm::vec3>& cv = clip[chunk.mesh];
+    const FrameGeometry& g = geometry;
+    chunk.triangles.clear();
+    const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * tiles_y;
+    if (chunk.bins.size() != tile_count) chunk.bins.assign(tile_count, {});
+    for (auto& b : chunk.bins) b.clear();
+
+    const bool far_finite = std::isfinite(g.zfar);
+    for (std::uint32_t k = 0; k < chunk.triangle_count; ++k) {
+      const std::uint32_t tri = chunk.first_triangle + k;
+      ClipVertex v[3];
+      bool finite = true;
+      for (int i = 0; i < 3; ++i) {
+        const glm::vec3 c = cv[mesh.indices[3 * tri + static_cast<std::uint32_t>(i)]];
+        finite = finite && std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+        v[i] = {c.x, c.y, c.z, glm::vec3(i == 0, i == 1, i == 2)};
+      }
+      if (!finite) continue;
+      // Trivial rejection: all three vertices outside one side of the view volume.
+      const auto all_out = [&](auto outside) {
+        return outside(v[0]) && outside(v[1]) && outside(v[2]);
+      };
+      if (all_out([](const ClipVertex& p) { return p.x > p.w; }) ||
+          all_out([](const ClipVertex& p) { return p.x < -p.w; }) ||
+          all_out([](const ClipVertex& p) { return p.y > p.w; }) ||
+          all_out([](const ClipVertex& p) { return p.y < -p.w; }) ||
+          all_out([&](const ClipVertex& p) { return p.w < g.znear; }) ||
+          (far_finite && all_out([&](const ClipVertex& p) { return p.w > g.zfar; })))
+        continue;
+
+      const std::int32_t material_index = mesh.material;
+      const auto needs = [&](auto dist) {
+        return dist(v[0]) < 0 || dist(v[1]) < 0 || dist(v[2]) < 0;
+      };
+      const auto d_near = [&](const ClipVertex& p) { return p.w - g.znear; };
+      const auto d_far = [&](const ClipVertex& p) { return g.zfar - p.w; };
+      const auto d_left = [&](const ClipVertex& p) { return p.x + g.guard_x * p.w; };
+      const auto d_right = [&](const ClipVertex& p) { return g.guard_x * p.w - p.x; };
+      const auto d_bottom = [&](const ClipVertex& p) { return p.y + g.guard_y * p.w; };
+      const auto d_top = [&](const ClipVertex& p) { return g.guard_y * p.w - p.y; };
+      const bool clip_needed = needs(d_near) || (far_finite && needs(d_far)) || needs(d_left) ||
+                               needs(d_right) || needs(d_bottom) || needs(d_top);
+      SetupTriangle st;
+      if (!clip_needed) {
+        if (setup_triangle(v, chunk, tri, material_index, st)) chunk.triangles.push_back(st);
+        continue;
+      }
+      // Homogeneous clipping: the near plane for real, the guard band for the rest.
+      ClipVertex buf_a[12], buf_b[12];
+      int n = 3;
+      std::copy(v, v + 3, buf_a);
+      ClipVertex* cur = buf_a;
+      ClipVertex* nxt = buf_b;
+      const auto apply = [&](auto dist) {
+        if (n == 0 || !needs(dist)) {
+          // needs() looked at the original three only; recheck the polygon's own vertices.
+          bool any = false;
+          for (int i = 0; i < n; ++i) any = any || dist(cur[i]) < 0;
+          if (!any) return;
+        }
+        n = clip_polygon(cur, n, nxt, dist);
+        std::swap(cur, nxt);
+      };
+      apply(d_near);
+      if (far_finite) apply(d_far);
+      apply(d_left);
+      apply(d_right);
+      apply(d_bottom);
+      apply(d_top);
+      for (int i = 1; i + 1 < n; ++i) {
+        const ClipVertex piece[3] = {cur[0], cur[i], cur[i + 1]};
+        if (setup_triangle(piece, chunk, tri, material_index, st)) chunk.triangles.push_back(st);
+      }
+    }
+    // Bin: every tile the bounding box touches, less those wholly outside one edge.
+    for (std::uint32_t idx = 0; idx < chunk.triangles.size(); ++idx) {
+      const SetupTriangle& t = chunk.triangles[idx];
+      const int tx0 = t.x0 / kTileSize, tx1 = t.x1 / kTileSize;
+      const int ty0 = t.y0 / kTileSize, ty1 = t.y1 / kTileSize;
+      const bool single = tx0 == tx1 && ty0 == ty1;
+      for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx) {
+          if (!single && tile_outside(t, tx, ty)) continue;
+          chunk.bins[static_cast<std::size_t>(ty) * tiles_x + tx].push_back(idx);
+        }
+    }
+    chunk.setup_count = chunk.triangles.size();
+  }
+
+  // True when some edge is negative at every pixel centre of the tile (its corners suffice).
+  bool tile_outside(const SetupTriangle& t, int tx, int ty) const {
+    const std::int64_t x0 = static_cast<std::int64_t>(tx) * kTileSize;
+    const std::int64_t y0 = static_cast<std::int64_t>(ty) * kTileSize;
+    const std::int64_t x1 = std::min<std::int64_t>(x0 + kTileSize, geometry.width) - 1;
+    const std::int64_t y1 = std::min<std::int64_t>(y0 + kTileSize, geometry.height) - 1;
+    for (int e = 0; e < 3; ++e) {
+      const std::int64_t bx = t.a[e] >= 0 ? x1 : x0;  // the corner where the edge is largest
+      const std::int64_t by = t.b[e] >= 0 ? y1 : y0;
+      if (t.a[e] * bx + t.b[e] * by + t.c[e] < 0) return true;
+    }
+    return false;
+  }
+
+  const SetupTriangle& triangle_of(std::uint32_t id) const {
+    return chunks[id >> kChunkShift].triangles[id & ((1u << kChunkShift) - 1)];
+  }
+
+  // The surface at a pixel: perspective-correct normal and uv from the attribute planes,
+  // and the uv's derivatives per pixel, analytic (d(F/q) = (dF - (F/q) dq) / q).
+  struct Surface {
+    glm::vec3 normal;
+    glm::vec2 uv, duv_dx, duv_dy;
+    float depth;
+  };
+  static Surface surface_at(const SetupTriangle& t, int px, int row, bool want_normal) {
+    const float x = static_cast<float>(px), y = static_cast<float>(row);
+    const auto eval = [&](const glm::vec3& p) { return p.x * x + p.y * y + p.z; };
+    Surface s;
+    const float q = eval(t.q_plane);
+    const float inv_q = 1.0f / q;
+    s.depth = inv_q;
+    if (want_normal) {
+      const glm::vec3 n(eval(t.nx_plane), eval(t.ny_plane), eval(t.nz_plane));
+      const float len2 = glm::dot(n, n);
+      s.normal = len2 > 0.0f ? n / std::sqrt(len2) : glm::vec3(0.0f, 1.0f, 0.0f);
+    } else {
+      s.normal = glm::vec3(0.0f);
+    }
+    s.uv = glm::vec2(eval(t.u_plane), eval(t.v_plane)) * inv_q;
+    s.duv_dx = (glm::vec2(t.u_plane.x, t.v_plane.x) - s.uv * t.q_plane.x) * inv_q;
+    s.duv_dy = (glm::vec2(t.u_plane.y, t.v_plane.y) - s.uv * t.q_plane.y) * inv_q;
+    return s;
+  }
+
+  static float footprint(const Surface& s, const MipTexture& tex) {
+    const glm::vec2 size(static_cast<float>(tex.width()), static_cast<float>(tex.height()));
+    const float fx = glm::length(s.duv_dx * size), fy = glm::length(s.duv_dy * size);
+    const float f = std::max(fx, fy);
+    return std::isfinite(f) ? f : 1.0f;
+  }
+
+  static bool alpha_test(const void* context, const SetupTriangle& t, int px, int row) {
+    const Impl& self = *static_cast<const Impl*>(context);
+    const MaterialData& mat = self.material(t.material);
+    float alpha = mat.base_color.a;
+    if (mat.base_texture != nullptr) {
+      const Surface s = surface_at(t, px, row, false);
+      alpha *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture)).a;
+    }
+    return alpha >= mat.alpha_cutoff;
+  }
+
+  void render_tile(int tile_index, int worker, const LightPassInput& light_in, Frame& frame,
+                   double& raster_ms, double& light_ms) {
+    const auto start = Clock::now();
+    const int tx = tile_index % tiles_x, ty = tile_index / tiles_x;
+    const int x0 = tx * kTileSize, y0 = ty * kTileSize;
+    const int w = std::min(kTileSize, geometry.width - x0);
+    const int h = std::min(kTileSize, geometry.height - y0);
+    TileBuffers& tile = *tile_buffers[static_cast<std::size_t>(worker)];
+    std::fill(std::begin(tile.depth_q), std::end(tile.depth_q), 0.0f);
+    std::fill(std::begin(tile.triangle), std::end(tile.triangle), kNoTriangle);
+
+    // This tile's triangles in submission order: chunk by chunk, each bin in order.
+    auto& list = tile_lists[static_cast<std::size_t>(worker)];
+    auto& ids = tile_ids[static_cast<std::size_t>(worker)];
+    list.clear();
+    ids.clear();
+    for (std::uint32_t c = 0; c < chunks.size(); ++c)
+      for (std::uint32_t i : chunks[c].bins[static_cast<std::size_t>(tile_index)]) {
+        list.push_back(&chunks[c].triangles[i]);
+        ids.push_back(c << kChunkShift | i);
+      }
+    RasterTileJob job{x0, y0, w, h, list.data(), ids.data(), list.size(), &Impl::alpha_test, this};
+    raster_tile(job, tile);
+
+    // The G-buffer from the visibility buffer.
+    const Shading shading = light_in.shading;
+    const bool want_normal = shading == Shading::Lit || shading == Shading::Normal;
+    const bool want_material = shading == Shading::Lit || shading == Shading::Unlit;
+    for (int ly = 0; ly < h; ++ly)
+      for (int lx = 0; lx < w; ++lx) {
+        const int i = ly * kTileSize + lx;
+        const std::uint32_t id = tile.triangle[i];
+        if (id == kNoTriangle) {
+          tile.depth[i] = std::numeric_limits<float>::infinity();
+          for (int c = 0; c < 3; ++c)
+            tile.albedo[c][i] = tile.normal[c][i] = tile.emissive[c][i] = 0.0f;
+          continue;
+        }
+        const SetupTriangle& t = triangle_of(id);
+        const Surface s = surface_at(t, x0 + lx, y0 + ly, want_normal);
+        tile.depth[i] = s.depth;
+        for (int c = 0; c < 3; ++c) tile.normal[c][i] = s.normal[c];
+        glm::vec3 albedo(0.0f), emissive(0.0f);
+        if (want_material) {
+          const MaterialData& mat = material(t.material);
+          glm::vec4 base = mat.base_color;
+          if (mat.base_texture != nullptr)
+            base *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture));
+          albedo = glm::vec3(base);
+          emissive = mat.emissive;
+          if (mat.emissive_texture != nullptr && emissive != glm::vec3(0.0f))
+            emissive *=
+                glm::vec3(mat.emissive_texture->sample(s.uv, footprint(s, *mat.emissive_texture)));
+        }
+        for (int c = 0; c < 3; ++c) {
+          tile.albedo[c][i] = albedo[c];
+          tile.emissive[c][i] = emissive[c];
+        }
+      }
+    const auto lit = Clock::now();
+    raster_ms += std::chrono::duration<double, std::milli>(lit - start).count();
+    light_tile(light_in, tile, x0, y0, w, h, frame);
+    light_ms += ms_since(lit);
+  }
+};
+
+Renderer::Renderer(const Scene& scene, int threads)
+    : impl_(std::make_unique<Impl>(scene, threads)) {}
+Renderer::~Renderer() = default;
+int Renderer::threads() const {
+  return impl_->pool.size();
+}
+
+void Renderer::render(const Camera& camera, const RenderSettings& settings, Frame& frame) {
+  Impl& im = *impl_;
+  const int width = std::clamp(settings.width, 1, kMaxFrameSize);
+  const int height = std::clamp(settings.height, 1, kMaxFrameSize);
+  if (frame.width() != width || frame.height() != height) frame = Frame(width, height);
+  stats_ = RenderStats{};
+  stats_.triangles_in = im.scene.triangle_count();
+
+  const auto t0 = Clock::now();
+  // The camera frame; the aspect always follows the image so pixels stay square.
+  const glm::vec3 forward = glm::normalize(camera.forward);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+  const glm::vec3 up = glm::cross(right, forward);
+  const float tan_half = std::tan(0.5f * camera.yfov);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  FrameGeometry& g = im.geometry;
+  g.row_x = right / (tan_half * aspect);
+  g.row_y = up / tan_half;
+  g.row_w = forward;
+  g.off_x = -glm::dot(g.row_x, camera.position);
+  g.off_y = -glm::dot(g.row_y, camera.position);
+  g.off_w = -glm::dot(g.row_w, camera.position);
+  g.znear = camera.znear > 0.0f ? camera.znear : 0.01f;
+  g.zfar = camera.zfar > g.znear ? camera.zfar : std::numeric_limits<float>::infinity();
+  g.width = width;
+  g.height = height;
+  // Keep a little margin inside the snapping limit so rounding never leaves the band.
+  g.guard_x = (kGuardBandPixels - 16.0f) / (0.5f * static_cast<float>(width));
+  g.guard_y = (kGuardBandPixels - 16.0f) / (0.5f * static_cast<float>(height));
+  im.tiles_x = (width + kTileSize - 1) / kTileSize;
+  im.tiles_y = (height + kTileSize - 1) / kTileSize;
+
+  im.pool.run(static_cast<int>(im.vertex_tasks.size()), [&](int i, int) {
+    im.transform_vertices(im.vertex_tasks[static_cast<std::size_t>(i)]);
+  });
+  im.pool.run(static_cast<int>(im.chunks.size()),
+              [&](int i, int) { im.setup_chunk(im.chunks[static_cast<std::size_t>(i)]); });
+  for (const Chunk& c : im.chunks) stats_.triangles_setup += c.setup_count;
+  stats_.setup_ms = ms_since(t0);
+
+  const auto t1 = Clock::now();
+  LightPassInput light_in;
+  light_in.camera_position = camera.position;
+  light_in.forward = forward;
+  light_in.right = right * (tan_half * aspect);
+  light_in.up = up * tan_half;
+  light_in.width = width;
+  light_in.height = height;
+  light_in.shading = settings.shading;
+  light_in.environment = settings.environment;
+  light_in.lights = &im.scene.lights;
+  const int tiles = im.tiles_x * im.tiles_y;
+  std::vector<double> raster(static_cast<std::size_t>(im.pool.size()), 0.0);
+  std::vector<double> light(static_cast<std::size_t>(im.pool.size()), 0.0);
+  im.pool.run(tiles, [&](int i, int worker) {
+    im.render_tile(i, worker, light_in, frame, raster[static_cast<std::size_t>(worker)],
+                   light[static_cast<std::size_t>(worker)]);
+  });
+  const double tile_wall = ms_since(t1);
+  // Split the tile phase's wall time in proportion to the work each stage did.
+  double r = 0, l = 0;
+  for (std::size_t i = 0; i < raster.size(); ++i) {
+    r += raster[i];
+    l += light[i];
+  }
+  stats_.raster_ms = r + l > 0 ? tile_wall * r / (r + l) : 0.0;
+  stats_.light_ms = tile_wall - stats_.raster_ms;
+  stats_.tiles = static_cast<std::size_t>(tiles);
+}
+
+}  // namespace engine

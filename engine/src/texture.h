@@ -1,0 +1,156 @@
+// Textures as the renderer samples them: decoded to linear RGBA float with a full mip chain,
+// sampled with the glTF sampler's wrap and filter modes (trilinear where it asks for mipmaps).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "engine/scene.h"
+
+namespace engine {
+
+class MipTexture {
+ public:
+  MipTexture() = default;
+  // image: sRGB-encoded RGBA8 (alpha linear); decoded to linear and box-filtered down to 1x1.
+  MipTexture(const Image& image, const Sampler& sampler);
+
+  bool empty() const { return levels_.empty(); }
+  int width() const { return levels_.empty() ? 0 : levels_[0].width; }
+  int height() const { return levels_.empty() ? 0 : levels_[0].height; }
+  int level_count() const { return static_cast<int>(levels_.size()); }
+
+  // uv in texture space (0..1 spans the image once), footprint: the larger of |d(uv)/dx| and
+  // |d(uv)/dy| scaled to level-0 texels, i.e. texels per pixel.
+  [[gnu::always_inline]] glm::vec4 sample(glm::vec2 uv, float texels_per_pixel) const;
+  // The texel of one level at integer coordinates, wrapped.
+  glm::vec4 texel(int level, int x, int y) const;
+
+ private:
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<glm::vec4> texels;
+  };
+  [[gnu::always_inline]] glm::vec4 bilinear(const Level& level, glm::vec2 uv) const;
+  [[gnu::always_inline]] glm::vec4 nearest(const Level& level, glm::vec2 uv) const;
+  std::vector<Level> levels_;
+  Sampler sampler_;
+};
+
+// sRGB transfer function, decode (8-bit code value / 255 -> linear).
+float srgb_to_linear(float encoded);
+
+// Sampling is inlined into the renderer's G-buffer loop, which calls it for most pixels.
+namespace texture_detail {
+
+inline int wrap_coordinate(int i, int n, Wrap mode) {
+  switch (mode) {
+    case Wrap::ClampToEdge: return std::clamp(i, 0, n - 1);
+    case Wrap::MirroredRepeat: {
+      const int period = 2 * n;
+      int m = i % period;
+      if (m < 0) m += period;
+      return m < n ? m : period - 1 - m;
+    }
+    case Wrap::Repeat:
+    default: {
+      int m = i % n;
+      return m < 0 ? m + n : m;
+    }
+  }
+}
+
+// Without SSE4.1 in the baseline, std::floor is a library call; this is two instructions.
+// (Callers keep |v| well inside int range.)
+inline int floor_to_int(float v) {
+  const int i = static_cast<int>(v);
+  return i - (static_cast<float>(i) > v ? 1 : 0);
+}
+
+// log2 for level selection: the exponent plus a quadratic fit of log2 on the mantissa's
+// [1, 2) (error below 0.01 of a level), several times cheaper than std::log2.
+inline float fast_log2(float v) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const float exponent = static_cast<float>(static_cast<int>((bits >> 23) & 255) - 127);
+  bits = (bits & 0x007FFFFFu) | 0x3F800000u;
+  float m;
+  std::memcpy(&m, &bits, sizeof m);
+  return exponent + (-0.34267148f * m + 2.02801444f) * m - 1.68534296f;
+}
+
+}  // namespace texture_detail
+
+inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
+  const Level& l = levels_[static_cast<std::size_t>(level)];
+  x = texture_detail::wrap_coordinate(x, l.width, sampler_.wrap_s);
+  y = texture_detail::wrap_coordinate(y, l.height, sampler_.wrap_t);
+  return l.texels[static_cast<std::size_t>(y) * l.width + x];
+}
+
+[[gnu::always_inline]] inline glm::vec4 MipTexture::nearest(const Level& l, glm::vec2 uv) const {
+  const int x = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.x * l.width)),
+                                                l.width, sampler_.wrap_s);
+  const int y = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.y * l.height)),
+                                                l.height, sampler_.wrap_t);
+  return l.texels[static_cast<std::size_t>(y) * l.width + x];
+}
+
+[[gnu::always_inline]] inline glm::vec4 MipTexture::bilinear(const Level& l, glm::vec2 uv) const {
+  const float fx = uv.x * static_cast<float>(l.width) - 0.5f;
+  const float fy = uv.y * static_cast<float>(l.height) - 0.5f;
+  const int x0i = texture_detail::floor_to_int(fx), y0i = texture_detail::floor_to_int(fy);
+  const float tx = fx - static_cast<float>(x0i), ty = fy - static_cast<float>(y0i);
+  int x0, x1, y0, y1;
+  // Repeat on power-of-two sizes (the common case) wraps with a mask, not a division.
+  if (sampler_.wrap_s == Wrap::Repeat && (l.width & (l.width - 1)) == 0) {
+    x0 = x0i & (l.width - 1);
+    x1 = (x0i + 1) & (l.width - 1);
+  } else {
+    x0 = texture_detail::wrap_coordinate(x0i, l.width, sampler_.wrap_s);
+    x1 = texture_detail::wrap_coordinate(x0i + 1, l.width, sampler_.wrap_s);
+  }
+  if (sampler_.wrap_t == Wrap::Repeat && (l.height & (l.height - 1)) == 0) {
+    y0 = y0i & (l.height - 1);
+    y1 = (y0i + 1) & (l.height - 1);
+  } else {
+    y0 = texture_detail::wrap_coordinate(y0i, l.height, sampler_.wrap_t);
+    y1 = texture_detail::wrap_coordinate(y0i + 1, l.height, sampler_.wrap_t);
+  }
+  const glm::vec4* r0 = &l.texels[static_cast<std::size_t>(y0) * l.width];
+  const glm::vec4* r1 = &l.texels[static_cast<std::size_t>(y1) * l.width];
+  const glm::vec4 top = r0[x0] + tx * (r0[x1] - r0[x0]);
+  const glm::vec4 bottom = r1[x0] + tx * (r1[x1] - r1[x0]);
+  return top + ty * (bottom - top);
+}
+
+[[gnu::always_inline]] inline glm::vec4 MipTexture::sample(glm::vec2 uv,
+                                                           float texels_per_pixel) const {
+  if (levels_.empty()) return glm::vec4(1.0f);
+  // Guard the integer conversions against absurd coordinates (huge repeats, NaN).
+  if (!(std::abs(uv.x) < 1.0e6f) || !(std::abs(uv.y) < 1.0e6f)) uv = glm::vec2(0.0f);
+  const float lod = texels_per_pixel > 1.0f ? texture_detail::fast_log2(texels_per_pixel) : 0.0f;
+  if (lod <= 0.0f || levels_.size() == 1) {  // magnification, or no mip chain
+    const bool linear = lod <= 0.0f ? sampler_.mag_linear : sampler_.min_linear;
+    return linear ? bilinear(levels_[0], uv) : nearest(levels_[0], uv);
+  }
+  const float max_level = static_cast<float>(levels_.size() - 1);
+  const float l = std::min(lod, max_level);
+  const int l0 = static_cast<int>(l);
+  const int l1 = std::min(l0 + 1, static_cast<int>(max_level));
+  const float t = l - static_cast<float>(l0);
+  const auto one = [&](int level) {
+    const Level& lv = levels_[static_cast<std::size_t>(level)];
+    return sampler_.min_linear ? bilinear(lv, uv) : nearest(lv, uv);
+  };
+  const glm::vec4 a = one(l0);
+  if (t <= 0.0f || l1 == l0) return a;
+  return a + t * (one(l1) - a);
+}
+
+}  // namespace engine
