@@ -7,5 +7,6 @@ add_executable(dof
   kernel.cpp
   convert.cpp
   example.cpp
+  render.cpp
 )
-target_link_libraries(dof PRIVATE postfx example_scene OpenImageIO::OpenImageIO)
+target_link_libraries(dof PRIVATE postfx engine example_scene OpenImageIO::OpenImageIO)

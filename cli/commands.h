@@ -20,5 +20,6 @@ int run_apply(std::span<const std::string> args);
 int run_kernel(std::span<const std::string> args);
 int run_example(std::span<const std::string> args);
 int run_convert(std::span<const std::string> args);
+int run_render(std::span<const std::string> args);
 
 }  // namespace dofcli

@@ -308,4 +308,33 @@ void write_plane_exr(const std::string& path, postfx::ConstImageView plane,
   write_atomically(path, spec, OIIO::TypeDesc::FLOAT, px.data());
 }
 
+void write_rgbz_exr(const std::string& path, const postfx::ConstRgbView& img,
+                    postfx::ConstImageView depth, bool half) {
+  if (lower_extension(path) != ".exr")
+    throw UsageError("colour with a depth channel needs an .exr output, not " + quoted(path));
+  const int w = img.width(), h = img.height();
+  constexpr float kHalfMax = 65504.0f;
+  std::vector<float> px(static_cast<std::size_t>(w) * h * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = &px[(static_cast<std::size_t>(y) * w + x) * 4];
+      for (int ch = 0; ch < 3; ++ch) {
+        const float v = img.c[ch].at(x, y);
+        p[ch] = half ? std::clamp(v, -kHalfMax, kHalfMax) : v;
+      }
+      p[3] = depth.at(x, y);
+    }
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"R", "G", "B", "Z"};
+  spec.alpha_channel = -1;
+  spec.z_channel = 3;
+  // Depth stays 32-bit float even when the colour is half: +inf and metres need the range.
+  if (half)
+    spec.channelformats = {OIIO::TypeDesc::HALF, OIIO::TypeDesc::HALF, OIIO::TypeDesc::HALF,
+                           OIIO::TypeDesc::FLOAT};
+  spec.attribute("oiio:ColorSpace", "Linear");
+  spec.attribute("compression", "zip");
+  write_atomically(path, spec, OIIO::TypeDesc::FLOAT, px.data());
+}
+
 }  // namespace dofcli

@@ -59,6 +59,11 @@ void write_rgb(const std::string& path, const postfx::ConstRgbView& img, OutputK
 void write_plane_exr(const std::string& path, postfx::ConstImageView plane,
                      const std::string& channel);
 
+// Linear float R, G, B and a depth channel Z (metres) in one EXR, which `dof apply` reads
+// as --color FILE --depth FILE (Z is the default depth channel).
+void write_rgbz_exr(const std::string& path, const postfx::ConstRgbView& img,
+                    postfx::ConstImageView depth, bool half);
+
 // The sRGB transfer curve (IEC 61966-2-1), both ways, on [0, 1].
 float srgb_to_linear(float v);
 float linear_to_srgb(float v);

@@ -14,7 +14,9 @@ namespace {
 
 using dofcli::Subcommand;
 
-constexpr std::array<Subcommand, 4> kSubcommands = {{
+constexpr std::array<Subcommand, 5> kSubcommands = {{
+    {"render", "render a glTF scene on the CPU: linear colour + depth (metres) EXR for apply",
+     dofcli::run_render},
     {"apply", "depth of field on a colour image + depth map, writes EXR or tone-mapped PNG/JPEG",
      dofcli::run_apply},
     {"kernel", "print the circular kernel's weights and measured quality as CSV",
