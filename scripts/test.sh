@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing (as root), then builds and runs the
 # whole test suite three ways: Release with warnings as errors, Debug with ASan+UBSan, and
-# ThreadSanitizer for the threaded post-FX code. Also checks formatting against .clang-format.
+# ThreadSanitizer for the threaded code (post-FX passes, renderer). Also checks formatting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -16,7 +16,8 @@ build_and_test() {  # name, then extra CMake flags
   step "build ($name)"
   cmake -S . -B "build/$name" -DBOKEH_WERROR=ON "$@" >"build/$name.configure.log" 2>&1 ||
     { cat "build/$name.configure.log"; return 1; }
-  cmake --build "build/$name" -j"$jobs" ${BUILD_TARGET:+--target "$BUILD_TARGET"}
+  # shellcheck disable=SC2086  # BUILD_TARGETS is a list of target names
+  cmake --build "build/$name" -j"$jobs" ${BUILD_TARGETS:+--target $BUILD_TARGETS}
   step "test ($name)"
   ctest --test-dir "build/$name" --output-on-failure -j"$jobs" ${CTEST_FILTER:+-R "$CTEST_FILTER"}
 }
@@ -30,7 +31,8 @@ fi
 build_and_test release -DCMAKE_BUILD_TYPE=Release
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   build_and_test asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DBOKEH_SANITIZE=ON -DBOKEH_BUILD_BENCH=OFF
-# TSan: the post-FX suite, which drives the thread pool at 1, 2 and 7 threads.
-TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh)\.' BUILD_TARGET=postfx_tests \
+# TSan: the threaded code: the post-FX suite (its pool at 1, 2 and 7 threads) and the renderer.
+TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Raster)\.' \
+  BUILD_TARGETS="postfx_tests engine_tests" \
   build_and_test tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOKEH_TSAN=ON -DBOKEH_BUILD_BENCH=OFF
 step "all test builds passed"

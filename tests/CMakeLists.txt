@@ -6,8 +6,14 @@ target_link_libraries(postfx_tests PRIVATE postfx GTest::gtest_main)
 gtest_discover_tests(postfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The dof command: runs the built executable on small generated inputs (ctest -R cli).
-add_executable(test_cli test_cli.cpp cli_test_helpers.cpp)
+add_executable(test_cli test_cli.cpp test_cli_render.cpp cli_test_helpers.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO)
-target_compile_definitions(test_cli PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\"")
-add_dependencies(test_cli dof)
+target_compile_definitions(test_cli PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\""
+                                           "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
+add_dependencies(test_cli dof scenes)
 gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# engine: glTF loading and the software renderer.
+add_executable(engine_tests test_gltf.cpp test_raster.cpp)
+target_link_libraries(engine_tests PRIVATE engine GTest::gtest_main)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

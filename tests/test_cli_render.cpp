@@ -1,0 +1,92 @@
+// dof render: a generated scene to EXR (colour + depth channel Z) that dof apply reads,
+// and its bad-input cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli_test_helpers.h"
+
+namespace {
+
+const std::string kTeapots = std::string(BOKEH_SCENE_DIR) + "/teapots.glb";
+
+void expect_failure(const std::vector<std::string>& args, int status,
+                    const std::vector<std::string>& words, const std::string& must_not_exist) {
+  const clitest::RunResult r = clitest::run_dof(args);
+  EXPECT_EQ(r.status, status) << r.err;
+  for (const std::string& w : words) EXPECT_NE(r.err.find(w), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(must_not_exist));
+}
+
+TEST(CliRender, RendersSceneCameraToExrThatApplyReads) {
+  clitest::TempDir dir;
+  const std::string out = dir / "frame.exr";
+  const clitest::RunResult r =
+      clitest::run_dof({"render", kTeapots, "--out", out, "--width", "160", "--height", "90"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("raster"), std::string::npos) << r.out;
+  const clitest::Image img = clitest::read_image(out);
+  ASSERT_EQ(img.width, 160);
+  ASSERT_EQ(img.height, 90);
+  ASSERT_EQ(img.names, (std::vector<std::string>{"R", "G", "B", "Z"}));
+  // Sky at the top (depth +inf), floor at the bottom at a few metres, lit colour > 0.
+  EXPECT_TRUE(std::isinf(img.at(80, 0, 3)));
+  const float floor_depth = img.at(80, 89, 3);
+  EXPECT_GT(floor_depth, 0.5f);
+  EXPECT_LT(floor_depth, 5.0f);
+  EXPECT_GT(img.at(80, 89, 0) + img.at(80, 89, 1) + img.at(80, 89, 2), 0.0f);
+
+  const std::string blurred = dir / "blurred.exr";
+  const clitest::RunResult a =
+      clitest::run_dof({"apply", "--color", out, "--depth", out, "--out", blurred, "--focus", "4"});
+  EXPECT_EQ(a.status, 0) << a.err;
+  EXPECT_TRUE(std::filesystem::exists(blurred));
+}
+
+TEST(CliRender, CameraFromFlagsAndSeparateDepth) {
+  clitest::TempDir dir;
+  const std::string out = dir / "c.png", depth = dir / "d.exr";
+  const clitest::RunResult r =
+      clitest::run_dof({"render", kTeapots, "--out", out, "--depth-out", depth, "--width", "64",
+                        "--height", "48", "--camera-position", "0,10,0.01", "--camera-target",
+                        "0,0,0", "--focal-length", "50", "--shading", "unlit"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const clitest::Image d = clitest::read_image(depth);
+  // Looking straight down from 10 m onto the floor: depth 10 at the centre.
+  EXPECT_NEAR(d.at(32, 24, 0), 10.0f, 0.05f);
+  EXPECT_EQ(clitest::read_image(out).width, 64);
+}
+
+TEST(CliRender, MissingScene) {
+  clitest::TempDir dir;
+  expect_failure({"render", dir / "none.glb", "--out", dir / "o.exr"}, 1, {"none.glb"},
+                 dir / "o.exr");
+}
+
+TEST(CliRender, CorruptScene) {
+  clitest::TempDir dir;
+  const std::string bad = dir / "bad.gltf";
+  clitest::write_text(bad, "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
+  expect_failure({"render", bad, "--out", dir / "o.exr"}, 1, {"bad.gltf"}, dir / "o.exr");
+}
+
+TEST(CliRender, BadFlags) {
+  clitest::TempDir dir;
+  const std::string out = dir / "o.exr";
+  expect_failure({"render", kTeapots, "--out", out, "--shading", "shiny"}, 2, {"--shading"}, out);
+  expect_failure({"render", kTeapots, "--out", out, "--camera-position", "1,2,3"}, 2,
+                 {"--camera-target"}, out);
+  expect_failure(
+      {"render", kTeapots, "--out", out, "--camera-position", "1,2", "--camera-target", "0,0,0"}, 2,
+      {"X,Y,Z"}, out);
+  expect_failure({"render", kTeapots, "--out", out, "--width", "0"}, 2, {"--width"}, out);
+  expect_failure({"render", kTeapots, "--out", out, "--fov-y", "40", "--focal-length", "50"}, 2,
+                 {"--fov-y"}, out);
+  expect_failure({"render", "--out", out}, 2, {"no scene"}, out);
+  expect_failure({"render", kTeapots, "--out", dir / "o.bmp"}, 2, {"o.bmp"}, dir / "o.bmp");
+}
+
+}  // namespace
