@@ -7,3 +7,8 @@ target_link_libraries(postfx_bench PRIVATE postfx hwy::hwy benchmark::benchmark 
 target_compile_definitions(postfx_bench PRIVATE
   "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)"
   BOKEH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# engine_bench: the software renderer's frame stages on the project scenes.
+add_executable(engine_bench engine_bench.cpp)
+target_link_libraries(engine_bench PRIVATE engine benchmark::benchmark)
+target_compile_definitions(engine_bench PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")
