@@ -15,5 +15,5 @@ gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES
 
 # engine: glTF loading and the software renderer.
 add_executable(engine_tests test_gltf.cpp test_raster.cpp)
-target_link_libraries(engine_tests PRIVATE engine GTest::gtest_main)
+target_link_libraries(engine_tests PRIVATE engine hwy::hwy GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -10,6 +10,8 @@
 #include <random>
 #include <vector>
 
+#include <hwy/targets.h>
+
 #include "engine/renderer.h"
 
 namespace {
@@ -385,6 +387,108 @@ TEST(Raster, SameFrameForAnyThreadCount) {
               << "threads " << threads << " plane " << p << " at " << x << "," << y;
         }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A textured, lit scene that exercises every SIMD kernel: coverage, alpha, gathers, light.
+Scene textured_scene(engine::Wrap wrap, float uv_lo, float uv_hi, float depth) {
+  Scene scene;
+  engine::Image img;
+  img.width = img.height = 64;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x)
+      img.rgba.insert(img.rgba.end(),
+                      {static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(y * 4),
+                       static_cast<std::uint8_t>(((x / 8 + y / 8) & 1) * 200 + 20), 255});
+  scene.images.push_back(img);
+  engine::Texture tex;
+  tex.image = 0;
+  tex.sampler.wrap_s = tex.sampler.wrap_t = wrap;
+  scene.textures.push_back(tex);
+  engine::Material m;
+  m.base_color_texture.texture = 0;
+  scene.materials.push_back(m);
+  Mesh quad = triangle_mesh({{-1, -1, -depth},
+                             {1, -1, -depth * 1.6f},
+                             {1, 1, -depth * 1.6f},
+                             {-1, -1, -depth},
+                             {1, 1, -depth * 1.6f},
+                             {-1, 1, -depth}},
+                            0);
+  quad.uvs = {{uv_lo, uv_hi}, {uv_hi, uv_hi}, {uv_hi, uv_lo},
+              {uv_lo, uv_hi}, {uv_hi, uv_lo}, {uv_lo, uv_lo}};
+  scene.meshes.push_back(quad);
+  engine::Light sun;
+  sun.type = engine::LightType::Directional;
+  sun.direction = glm::normalize(glm::vec3(0.3f, -0.2f, -1.0f));
+  sun.intensity = 2.0f;
+  scene.lights.push_back(sun);
+  return scene;
+}
+
+// The material pass gathers texels for runs of pixels that share a gather-ready texture
+// (repeat wrap) and samples one pixel at a time otherwise. Inside [0.25, 0.75] of uv, at
+// footprints under two texels, repeat and mirrored-repeat read the same texels, so the two
+// paths must agree.
+TEST(Raster, GatherAndPerPixelTexturePathsAgree) {
+  Frame gathered, per_pixel;
+  for (const float depth : {1.2f, 3.0f}) {  // footprints below and above one texel
+    Scene a = textured_scene(engine::Wrap::Repeat, 0.25f, 0.75f, depth);
+    Scene b = textured_scene(engine::Wrap::MirroredRepeat, 0.25f, 0.75f, depth);
+    Renderer ra(a, 1), rb(b, 1);
+    ra.render(unit_camera(), settings(96, 96), gathered);
+    rb.render(unit_camera(), settings(96, 96), per_pixel);
+    int compared = 0;
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const std::ptrdiff_t i = y * gathered.stride() + x;
+        if (!std::isfinite(gathered.depth()[i])) continue;
+        for (int p = 0; p < 3; ++p)
+          ASSERT_NEAR(gathered.plane(p)[i], per_pixel.plane(p)[i], 2e-5f)
+              << "depth " << depth << " at " << x << "," << y;
+        ++compared;
+      }
+    EXPECT_GT(compared, 500);
+  }
+}
+
+// Every SIMD target this CPU runs against Highway's scalar target: coverage is integer and
+// exact everywhere; colours differ only by rounding (FMA contraction, target math).
+TEST(Raster, SimdTargetsAgreeWithScalar) {
+  const std::int64_t compiled = HWY_SCALAR | HWY_SSE4 | HWY_AVX2 | HWY_AVX3;
+  const std::int64_t supported = hwy::SupportedTargets() & compiled;
+  Scene scene = textured_scene(engine::Wrap::Repeat, -1.5f, 2.5f, 1.5f);
+  const auto render_with = [&](std::int64_t target) {
+    hwy::SetSupportedTargetsForTest(target);
+    Renderer r(scene, 2);
+    Frame f;
+    r.render(unit_camera(), settings(101, 77, Shading::Lit), f);
+    hwy::SetSupportedTargetsForTest(0);
+    return f;
+  };
+  const Frame reference = render_with(HWY_SCALAR);
+  int targets = 0;
+  for (std::int64_t t = supported & ~std::int64_t{HWY_SCALAR}; t != 0; t &= t - 1) {
+    const std::int64_t target = t & -t;
+    const Frame f = render_with(target);
+    for (int y = 0; y < 77; ++y)
+      for (int x = 0; x < 101; ++x) {
+        const std::ptrdiff_t i = y * f.stride() + x;
+        ASSERT_EQ(std::isfinite(f.depth()[i]), std::isfinite(reference.depth()[i]))
+            << hwy::TargetName(target) << " coverage at " << x << "," << y;
+        for (int p = 0; p < 4; ++p) {
+          const float a = f.plane(p)[i], b = reference.plane(p)[i];
+          if (std::isinf(a) && std::isinf(b)) continue;
+          ASSERT_NEAR(a, b, 1e-4f * std::max(1.0f, std::abs(b)))
+              << hwy::TargetName(target) << " plane " << p << " at " << x << "," << y;
+        }
+      }
+    ++targets;
+  }
+  RecordProperty("targets_compared", targets);
 }
 
 }  // namespace

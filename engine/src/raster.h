@@ -60,7 +60,23 @@ struct alignas(64) TileBuffers {
   float normal[3][kTileSize * kTileSize];
   float emissive[3][kTileSize * kTileSize];
   float depth[kTileSize * kTileSize];  // metres; +inf for sky
+  // What the material pass reads: the material (index into the frame's MaterialData table,
+  // -1 for sky), uv and its derivatives per pixel.
+  std::int32_t material[kTileSize * kTileSize];
+  float uv[2][kTileSize * kTileSize];
+  float duv_dx[2][kTileSize * kTileSize];
+  float duv_dy[2][kTileSize * kTileSize];
 };
+
+// The material pass over one tile: albedo and emissive from the material and its textures.
+// Runs of pixels sharing a material whose textures allow it are sampled with gathers; the
+// rest go through shade_pixel, one at a time.
+struct ShadeJob {
+  const MaterialData* materials;
+  int tile_w, tile_h;
+  void (*shade_pixel)(const MaterialData& material, TileBuffers& tile, int index);
+};
+void shade_tile(const ShadeJob& job, TileBuffers& tile);
 
 // Decides a masked triangle's alpha test at one pixel: true when the fragment is kept.
 using AlphaTest = bool (*)(const void* context, const SetupTriangle& tri, int px, int row);

@@ -97,6 +97,144 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
   }
 }
 
+// log2 as texture.h's fast_log2: the exponent plus a quadratic on the mantissa.
+HWY_INLINE VF FastLog2(VF v) {
+  const DF df;
+  const DI di;
+  const VI bits = hn::BitCast(di, v);
+  const VF exponent = hn::ConvertTo(
+      df, hn::Sub(hn::And(hn::ShiftRight<23>(bits), hn::Set(di, 255)), hn::Set(di, 127)));
+  const VF m =
+      hn::BitCast(df, hn::Or(hn::And(bits, hn::Set(di, 0x007FFFFF)), hn::Set(di, 0x3F800000)));
+  const VF poly = hn::MulAdd(hn::MulAdd(hn::Set(df, -0.34267148f), m, hn::Set(df, 2.02801444f)), m,
+                             hn::Set(df, -1.68534296f));
+  return hn::Add(exponent, poly);
+}
+
+struct Rgba {
+  VF r, g, b, a;
+};
+
+// One level's bilinear lookup, per lane its own level; repeat wrap on power-of-two sizes,
+// so masking keeps every index inside its level whatever the coordinates.
+HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u, VF v) {
+  const DF df;
+  const DI di;
+  const VI w = hn::GatherIndex(di, tv.level_width, level);
+  const VI h = hn::GatherIndex(di, tv.level_height, level);
+  const VI offset = hn::GatherIndex(di, tv.level_offset, level);
+  const VF fx = hn::Sub(hn::Mul(u, hn::ConvertTo(df, w)), hn::Set(df, 0.5f));
+  const VF fy = hn::Sub(hn::Mul(v, hn::ConvertTo(df, h)), hn::Set(df, 0.5f));
+  const VF flx = hn::Floor(fx), fly = hn::Floor(fy);
+  const VF tx = hn::Sub(fx, flx), ty = hn::Sub(fy, fly);
+  const VI ix = hn::ConvertTo(di, flx), iy = hn::ConvertTo(di, fly);
+  const VI one = hn::Set(di, 1);
+  const VI mx = hn::Sub(w, one), my = hn::Sub(h, one);
+  const VI x0 = hn::And(ix, mx), x1 = hn::And(hn::Add(ix, one), mx);
+  const VI row0 = hn::Add(offset, hn::Mul(hn::And(iy, my), w));
+  const VI row1 = hn::Add(offset, hn::Mul(hn::And(hn::Add(iy, one), my), w));
+  const VI i00 = hn::ShiftLeft<2>(hn::Add(row0, x0)), i01 = hn::ShiftLeft<2>(hn::Add(row0, x1));
+  const VI i10 = hn::ShiftLeft<2>(hn::Add(row1, x0)), i11 = hn::ShiftLeft<2>(hn::Add(row1, x1));
+  const auto channel = [&](int c) {
+    const VI cc = hn::Set(di, c);
+    const VF a00 = hn::GatherIndex(df, tv.texels, hn::Add(i00, cc));
+    const VF a01 = hn::GatherIndex(df, tv.texels, hn::Add(i01, cc));
+    const VF a10 = hn::GatherIndex(df, tv.texels, hn::Add(i10, cc));
+    const VF a11 = hn::GatherIndex(df, tv.texels, hn::Add(i11, cc));
+    const VF top = hn::MulAdd(tx, hn::Sub(a01, a00), a00);
+    const VF bottom = hn::MulAdd(tx, hn::Sub(a11, a10), a10);
+    return hn::MulAdd(ty, hn::Sub(bottom, top), top);
+  };
+  return {channel(0), channel(1), channel(2), channel(3)};
+}
+
+// Trilinear, as MipTexture::sample for a gather-ready texture.
+HWY_INLINE Rgba SampleGather(const MipTexture& texture, VF u, VF v, VF dudx, VF dvdx, VF dudy,
+                             VF dvdy) {
+  const DF df;
+  const DI di;
+  const MipTexture::GatherView tv = texture.gather_view();
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const auto sane =
+      hn::And(hn::Lt(hn::Abs(u), hn::Set(df, 1.0e6f)), hn::Lt(hn::Abs(v), hn::Set(df, 1.0e6f)));
+  u = hn::IfThenElseZero(sane, u);
+  v = hn::IfThenElseZero(sane, v);
+  const VF w0 = hn::Set(df, static_cast<float>(texture.width()));
+  const VF h0 = hn::Set(df, static_cast<float>(texture.height()));
+  const VF ax = hn::Mul(dudx, w0), bx = hn::Mul(dvdx, h0);
+  const VF ay = hn::Mul(dudy, w0), by = hn::Mul(dvdy, h0);
+  VF footprint = hn::Max(hn::Sqrt(hn::MulAdd(ax, ax, hn::Mul(bx, bx))),
+                         hn::Sqrt(hn::MulAdd(ay, ay, hn::Mul(by, by))));
+  footprint = hn::IfThenElse(hn::IsFinite(footprint), footprint, one);
+  const VF lod = hn::IfThenElse(hn::Gt(footprint, one), FastLog2(footprint), zero);
+  const VF l = hn::Max(zero, hn::Min(lod, hn::Set(df, static_cast<float>(tv.levels - 1))));
+  const VF l0f = hn::Floor(l);
+  const VF t = hn::Sub(l, l0f);
+  const VI l0 = hn::ConvertTo(di, l0f);
+  const VI l1 = hn::Min(hn::Add(l0, hn::Set(di, 1)), hn::Set(di, tv.levels - 1));
+  const Rgba a = BilinearGather(tv, l0, u, v);
+  const Rgba b = BilinearGather(tv, l1, u, v);
+  return {hn::MulAdd(t, hn::Sub(b.r, a.r), a.r), hn::MulAdd(t, hn::Sub(b.g, a.g), a.g),
+          hn::MulAdd(t, hn::Sub(b.b, a.b), a.b), hn::MulAdd(t, hn::Sub(b.a, a.a), a.a)};
+}
+
+void ShadeTile(const ShadeJob& job, TileBuffers& tile) {
+  const DF df;
+  const DI di;
+  const int lanes = static_cast<int>(hn::Lanes(df));
+  const auto gatherable = [](const MipTexture* t) { return t == nullptr || t->gather_ready(); };
+  for (int ly = 0; ly < job.tile_h; ++ly)
+    for (int lx = 0; lx < job.tile_w; lx += lanes) {
+      const int i = ly * kTileSize + lx;
+      const int valid = std::min(lanes, job.tile_w - lx);
+      int shared = -1;
+      bool uniform = true;
+      for (int l = 0; l < valid; ++l) {
+        const int m = tile.material[i + l];
+        if (m < 0) continue;
+        if (shared < 0) shared = m;
+        uniform = uniform && m == shared;
+      }
+      const MaterialData* mat = shared >= 0 ? &job.materials[shared] : nullptr;
+      if (mat == nullptr || !uniform || !gatherable(mat->base_texture) ||
+          !gatherable(mat->emissive_texture)) {
+        for (int l = 0; l < valid; ++l) {
+          const int m = tile.material[i + l];
+          if (m >= 0) {
+            job.shade_pixel(job.materials[m], tile, i + l);
+          } else {
+            for (int c = 0; c < 3; ++c) tile.albedo[c][i + l] = tile.emissive[c][i + l] = 0.0f;
+          }
+        }
+        continue;
+      }
+      const auto sky = hn::RebindMask(df, hn::Lt(hn::Load(di, tile.material + i), hn::Zero(di)));
+      const VF u = hn::Load(df, tile.uv[0] + i), v = hn::Load(df, tile.uv[1] + i);
+      const VF dudx = hn::Load(df, tile.duv_dx[0] + i), dvdx = hn::Load(df, tile.duv_dx[1] + i);
+      const VF dudy = hn::Load(df, tile.duv_dy[0] + i), dvdy = hn::Load(df, tile.duv_dy[1] + i);
+      VF albedo[3] = {hn::Set(df, mat->base_color.r), hn::Set(df, mat->base_color.g),
+                      hn::Set(df, mat->base_color.b)};
+      if (mat->base_texture != nullptr) {
+        const Rgba t = SampleGather(*mat->base_texture, u, v, dudx, dvdx, dudy, dvdy);
+        albedo[0] = hn::Mul(albedo[0], t.r);
+        albedo[1] = hn::Mul(albedo[1], t.g);
+        albedo[2] = hn::Mul(albedo[2], t.b);
+      }
+      VF emissive[3] = {hn::Set(df, mat->emissive.r), hn::Set(df, mat->emissive.g),
+                        hn::Set(df, mat->emissive.b)};
+      if (mat->emissive_texture != nullptr && mat->emissive != glm::vec3(0.0f)) {
+        const Rgba t = SampleGather(*mat->emissive_texture, u, v, dudx, dvdx, dudy, dvdy);
+        emissive[0] = hn::Mul(emissive[0], t.r);
+        emissive[1] = hn::Mul(emissive[1], t.g);
+        emissive[2] = hn::Mul(emissive[2], t.b);
+      }
+      for (int c = 0; c < 3; ++c) {
+        hn::Store(hn::IfThenZeroElse(sky, albedo[c]), df, tile.albedo[c] + i);
+        hn::Store(hn::IfThenZeroElse(sky, emissive[c]), df, tile.emissive[c] + i);
+      }
+    }
+}
+
 HWY_INLINE VF InvSqrt(VF x) {
   const DF df;
   return hn::Div(hn::Set(df, 1.0f), hn::Sqrt(x));
@@ -284,6 +422,11 @@ HWY_AFTER_NAMESPACE();
 namespace engine::detail {
 HWY_EXPORT(RasterTile);
 HWY_EXPORT(LightTile);
+HWY_EXPORT(ShadeTile);
+
+void shade_tile(const ShadeJob& job, TileBuffers& tile) {
+  HWY_DYNAMIC_DISPATCH(ShadeTile)(job, tile);
+}
 
 void raster_tile(const RasterTileJob& job, TileBuffers& tile) {
   HWY_DYNAMIC_DISPATCH(RasterTile)(job, tile);

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include "raster.h"
@@ -124,6 +125,7 @@ struct Renderer::Impl {
   std::vector<std::unique_ptr<TileBuffers>> tile_buffers;  // one per worker
   std::vector<std::vector<const SetupTriangle*>> tile_lists;
   std::vector<std::vector<std::uint32_t>> tile_ids;
+  std::vector<std::vector<Light>> tile_light_lists;  // per worker
   int tiles_x = 0, tiles_y = 0;
   FrameGeometry geometry{};
 
@@ -174,6 +176,7 @@ struct Renderer::Impl {
     for (int w = 0; w < pool.size(); ++w) tile_buffers.push_back(std::make_unique<TileBuffers>());
     tile_lists.resize(static_cast<std::size_t>(pool.size()));
     tile_ids.resize(static_cast<std::size_t>(pool.size()));
+    tile_light_lists.resize(static_cast<std::size_t>(pool.size()));
   }
 
   const MaterialData& material(std::int32_t index) const {
@@ -435,6 +438,25 @@ struct Renderer::Impl {
     return std::isfinite(f) ? f : 1.0f;
   }
 
+  // One pixel's albedo and emissive, for the material pass's pixels that are not gathered.
+  static void shade_pixel(const MaterialData& mat, TileBuffers& tile, int i) {
+    Surface s;
+    s.uv = {tile.uv[0][i], tile.uv[1][i]};
+    s.duv_dx = {tile.duv_dx[0][i], tile.duv_dx[1][i]};
+    s.duv_dy = {tile.duv_dy[0][i], tile.duv_dy[1][i]};
+    glm::vec4 base = mat.base_color;
+    if (mat.base_texture != nullptr)
+      base *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture));
+    glm::vec3 emissive = mat.emissive;
+    if (mat.emissive_texture != nullptr && emissive != glm::vec3(0.0f))
+      emissive *=
+          glm::vec3(mat.emissive_texture->sample(s.uv, footprint(s, *mat.emissive_texture)));
+    for (int c = 0; c < 3; ++c) {
+      tile.albedo[c][i] = base[c];
+      tile.emissive[c][i] = emissive[c];
+    }
+  }
+
   static bool alpha_test(const void* context, const SetupTriangle& t, int px, int row) {
     const Impl& self = *static_cast<const Impl*>(context);
     const MaterialData& mat = self.material(t.material);
@@ -444,6 +466,51 @@ struct Renderer::Impl {
       alpha *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture)).a;
     }
     return alpha >= mat.alpha_cutoff;
+  }
+
+  // Tiled light culling: the lights whose range reaches the box around what this tile sees
+  // (its view-ray frustum between the nearest and farthest depth drawn). The range window
+  // is exactly zero beyond it, so culling changes no pixel.
+  const std::vector<Light>& lights_reaching(const TileBuffers& tile, int x0, int y0, int w, int h,
+                                            const LightPassInput& in, int worker) {
+    std::vector<Light>& out = tile_light_lists[static_cast<std::size_t>(worker)];
+    out.clear();
+    float near = std::numeric_limits<float>::infinity(), far = 0.0f;
+    for (int ly = 0; ly < h; ++ly)
+      for (int lx = 0; lx < w; ++lx) {
+        const float d = tile.depth[ly * kTileSize + lx];
+        if (std::isfinite(d)) {
+          near = std::min(near, d);
+          far = std::max(far, d);
+        }
+      }
+    if (!(near <= far)) return out;  // only sky: no light is needed
+    glm::vec3 lo(std::numeric_limits<float>::infinity()),
+        hi(-std::numeric_limits<float>::infinity());
+    for (const int cx : {x0, x0 + w})
+      for (const int cy : {y0, y0 + h}) {
+        const float ndc_x = 2.0f * static_cast<float>(cx) / static_cast<float>(in.width) - 1.0f;
+        const float ndc_y = 1.0f - 2.0f * static_cast<float>(cy) / static_cast<float>(in.height);
+        const glm::vec3 ray = in.forward + ndc_x * in.right + ndc_y * in.up;
+        for (const float d : {near, far}) {
+          const glm::vec3 p = in.camera_position + d * ray;
+          lo = glm::min(lo, p);
+          hi = glm::max(hi, p);
+        }
+      }
+    // A little slack for rounding in the reconstructed positions.
+    const glm::vec3 slack = 1e-3f * (hi - lo) + glm::vec3(1e-3f);
+    lo -= slack;
+    hi += slack;
+    for (const Light& light : scene.lights) {
+      if (light.type != LightType::Directional && light.range > 0.0f) {
+        const glm::vec3 nearest = glm::clamp(light.position, lo, hi);
+        const glm::vec3 d = nearest - light.position;
+        if (glm::dot(d, d) > light.range * light.range) continue;
+      }
+      out.push_back(light);
+    }
+    return out;
   }
 
   void render_tile(int tile_index, int worker, const LightPassInput& light_in, Frame& frame,
@@ -470,44 +537,50 @@ struct Renderer::Impl {
     RasterTileJob job{x0, y0, w, h, list.data(), ids.data(), list.size(), &Impl::alpha_test, this};
     raster_tile(job, tile);
 
-    // The G-buffer from the visibility buffer.
+    // The G-buffer from the visibility buffer: geometry per pixel here, then the material
+    // pass (textures, vectorised where a run of pixels shares a material).
     const Shading shading = light_in.shading;
     const bool want_normal = shading == Shading::Lit || shading == Shading::Normal;
     const bool want_material = shading == Shading::Lit || shading == Shading::Unlit;
+    const std::int32_t default_material = static_cast<std::int32_t>(materials.size() - 1);
     for (int ly = 0; ly < h; ++ly)
       for (int lx = 0; lx < w; ++lx) {
         const int i = ly * kTileSize + lx;
         const std::uint32_t id = tile.triangle[i];
         if (id == kNoTriangle) {
           tile.depth[i] = std::numeric_limits<float>::infinity();
-          for (int c = 0; c < 3; ++c)
-            tile.albedo[c][i] = tile.normal[c][i] = tile.emissive[c][i] = 0.0f;
+          tile.material[i] = -1;
+          for (int c = 0; c < 3; ++c) tile.normal[c][i] = 0.0f;
           continue;
         }
         const SetupTriangle& t = triangle_of(id);
         const Surface s = surface_at(t, x0 + lx, y0 + ly, want_normal);
         tile.depth[i] = s.depth;
         for (int c = 0; c < 3; ++c) tile.normal[c][i] = s.normal[c];
-        glm::vec3 albedo(0.0f), emissive(0.0f);
-        if (want_material) {
-          const MaterialData& mat = material(t.material);
-          glm::vec4 base = mat.base_color;
-          if (mat.base_texture != nullptr)
-            base *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture));
-          albedo = glm::vec3(base);
-          emissive = mat.emissive;
-          if (mat.emissive_texture != nullptr && emissive != glm::vec3(0.0f))
-            emissive *=
-                glm::vec3(mat.emissive_texture->sample(s.uv, footprint(s, *mat.emissive_texture)));
-        }
-        for (int c = 0; c < 3; ++c) {
-          tile.albedo[c][i] = albedo[c];
-          tile.emissive[c][i] = emissive[c];
-        }
+        tile.material[i] =
+            t.material >= 0 && t.material < default_material ? t.material : default_material;
+        tile.uv[0][i] = s.uv.x;
+        tile.uv[1][i] = s.uv.y;
+        tile.duv_dx[0][i] = s.duv_dx.x;
+        tile.duv_dx[1][i] = s.duv_dx.y;
+        tile.duv_dy[0][i] = s.duv_dy.x;
+        tile.duv_dy[1][i] = s.duv_dy.y;
       }
+    if (want_material) {
+      shade_tile(ShadeJob{materials.data(), w, h, &Impl::shade_pixel}, tile);
+    } else {
+      for (int ly = 0; ly < h; ++ly)
+        for (int c = 0; c < 3; ++c) {
+          std::fill_n(tile.albedo[c] + ly * kTileSize, w, 0.0f);
+          std::fill_n(tile.emissive[c] + ly * kTileSize, w, 0.0f);
+        }
+    }
     const auto lit = Clock::now();
     raster_ms += std::chrono::duration<double, std::milli>(lit - start).count();
-    light_tile(light_in, tile, x0, y0, w, h, frame);
+    LightPassInput tile_in = light_in;
+    if (shading == Shading::Lit)
+      tile_in.lights = &lights_reaching(tile, x0, y0, w, h, light_in, worker);
+    light_tile(tile_in, tile, x0, y0, w, h, frame);
     light_ms += ms_since(lit);
   }
 };

@@ -17,22 +17,31 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
   std::array<float, 256> decode{};
   for (int i = 0; i < 256; ++i) decode[static_cast<std::size_t>(i)] = srgb_to_linear(i / 255.0f);
 
-  Level base;
-  base.width = image.width;
-  base.height = image.height;
-  base.texels.resize(static_cast<std::size_t>(image.width) * image.height);
-  for (std::size_t i = 0; i < base.texels.size(); ++i) {
-    const std::uint8_t* p = &image.rgba[i * 4];
-    base.texels[i] = {decode[p[0]], decode[p[1]], decode[p[2]], p[3] / 255.0f};
+  // Level sizes first, so every level lives in one array.
+  std::vector<std::pair<int, int>> sizes = {{image.width, image.height}};
+  while (sampler_.mipmaps && (sizes.back().first > 1 || sizes.back().second > 1))
+    sizes.emplace_back(std::max(1, sizes.back().first / 2), std::max(1, sizes.back().second / 2));
+  std::size_t total = 0;
+  for (const auto& [w, h] : sizes) {
+    level_offset_.push_back(static_cast<std::int32_t>(total));
+    level_width_.push_back(w);
+    level_height_.push_back(h);
+    total += static_cast<std::size_t>(w) * h;
   }
-  levels_.push_back(std::move(base));
+  texels_.resize(total);
+  for (std::size_t l = 0; l < sizes.size(); ++l)
+    levels_.push_back({sizes[l].first, sizes[l].second, texels_.data() + level_offset_[l]});
+
+  glm::vec4* base = texels_.data();
+  for (std::size_t i = 0; i < static_cast<std::size_t>(image.width) * image.height; ++i) {
+    const std::uint8_t* p = &image.rgba[i * 4];
+    base[i] = {decode[p[0]], decode[p[1]], decode[p[2]], p[3] / 255.0f};
+  }
   // Box filter; an odd edge folds its last texel into the last output texel's footprint.
-  while (levels_.back().width > 1 || levels_.back().height > 1) {
-    const Level& src = levels_.back();
-    Level dst;
-    dst.width = std::max(1, src.width / 2);
-    dst.height = std::max(1, src.height / 2);
-    dst.texels.resize(static_cast<std::size_t>(dst.width) * dst.height);
+  for (std::size_t l = 1; l < levels_.size(); ++l) {
+    const Level& src = levels_[l - 1];
+    const Level& dst = levels_[l];
+    glm::vec4* out = texels_.data() + level_offset_[l];
     for (int y = 0; y < dst.height; ++y) {
       const int y0 = std::min(2 * y, src.height - 1);
       const int y1 = std::min(2 * y + 1, src.height - 1);
@@ -40,16 +49,17 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
         const int x0 = std::min(2 * x, src.width - 1);
         const int x1 = std::min(2 * x + 1, src.width - 1);
         const auto at = [&](int xx, int yy) {
-          return src.texels[static_cast<std::size_t>(yy) * src.width + xx];
+          return src.texels[static_cast<std::ptrdiff_t>(yy) * src.width + xx];
         };
-        dst.texels[static_cast<std::size_t>(y) * dst.width + x] =
+        out[static_cast<std::ptrdiff_t>(y) * dst.width + x] =
             0.25f * (at(x0, y0) + at(x1, y0) + at(x0, y1) + at(x1, y1));
       }
     }
-    levels_.push_back(std::move(dst));
-    if (!sampler_.mipmaps) break;  // one level is all a non-mipmapped sampler reads
   }
-  if (!sampler_.mipmaps) levels_.resize(1);
+  const auto power_of_two = [](int n) { return (n & (n - 1)) == 0; };
+  gather_ready_ = sampler_.wrap_s == Wrap::Repeat && sampler_.wrap_t == Wrap::Repeat &&
+                  sampler_.mag_linear && sampler_.min_linear && power_of_two(image.width) &&
+                  power_of_two(image.height) && total < (std::size_t{1} << 29);
 }
 
 }  // namespace engine

@@ -31,14 +31,34 @@ class MipTexture {
   // The texel of one level at integer coordinates, wrapped.
   glm::vec4 texel(int level, int x, int y) const;
 
+  // What the SIMD G-buffer pass needs to sample with gathers: every level's texels in one
+  // array (RGBA float, level after level), and per level its first texel and size. Only
+  // textures the gather path handles exactly (repeat wrap, power-of-two sizes, linear
+  // filters) offer it; others are sampled one pixel at a time.
+  struct GatherView {
+    const float* texels = nullptr;
+    const std::int32_t* level_offset = nullptr;  // in texels
+    const std::int32_t* level_width = nullptr;
+    const std::int32_t* level_height = nullptr;
+    int levels = 0;
+  };
+  bool gather_ready() const { return gather_ready_; }
+  GatherView gather_view() const {
+    return {reinterpret_cast<const float*>(texels_.data()), level_offset_.data(),
+            level_width_.data(), level_height_.data(), static_cast<int>(levels_.size())};
+  }
+
  private:
   struct Level {
     int width = 0, height = 0;
-    std::vector<glm::vec4> texels;
+    const glm::vec4* texels = nullptr;  // into texels_
   };
   [[gnu::always_inline]] glm::vec4 bilinear(const Level& level, glm::vec2 uv) const;
   [[gnu::always_inline]] glm::vec4 nearest(const Level& level, glm::vec2 uv) const;
   std::vector<Level> levels_;
+  std::vector<glm::vec4> texels_;
+  std::vector<std::int32_t> level_offset_, level_width_, level_height_;
+  bool gather_ready_ = false;
   Sampler sampler_;
 };
 
@@ -90,7 +110,7 @@ inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
   const Level& l = levels_[static_cast<std::size_t>(level)];
   x = texture_detail::wrap_coordinate(x, l.width, sampler_.wrap_s);
   y = texture_detail::wrap_coordinate(y, l.height, sampler_.wrap_t);
-  return l.texels[static_cast<std::size_t>(y) * l.width + x];
+  return l.texels[static_cast<std::ptrdiff_t>(y) * l.width + x];
 }
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::nearest(const Level& l, glm::vec2 uv) const {
@@ -98,7 +118,7 @@ inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
                                                 l.width, sampler_.wrap_s);
   const int y = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.y * l.height)),
                                                 l.height, sampler_.wrap_t);
-  return l.texels[static_cast<std::size_t>(y) * l.width + x];
+  return l.texels[static_cast<std::ptrdiff_t>(y) * l.width + x];
 }
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::bilinear(const Level& l, glm::vec2 uv) const {
@@ -122,8 +142,8 @@ inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
     y0 = texture_detail::wrap_coordinate(y0i, l.height, sampler_.wrap_t);
     y1 = texture_detail::wrap_coordinate(y0i + 1, l.height, sampler_.wrap_t);
   }
-  const glm::vec4* r0 = &l.texels[static_cast<std::size_t>(y0) * l.width];
-  const glm::vec4* r1 = &l.texels[static_cast<std::size_t>(y1) * l.width];
+  const glm::vec4* r0 = l.texels + static_cast<std::ptrdiff_t>(y0) * l.width;
+  const glm::vec4* r1 = l.texels + static_cast<std::ptrdiff_t>(y1) * l.width;
   const glm::vec4 top = r0[x0] + tx * (r0[x1] - r0[x0]);
   const glm::vec4 bottom = r1[x0] + tx * (r1[x1] - r1[x0]);
   return top + ty * (bottom - top);
@@ -144,13 +164,14 @@ inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
   const int l0 = static_cast<int>(l);
   const int l1 = std::min(l0 + 1, static_cast<int>(max_level));
   const float t = l - static_cast<float>(l0);
-  const auto one = [&](int level) {
-    const Level& lv = levels_[static_cast<std::size_t>(level)];
-    return sampler_.min_linear ? bilinear(lv, uv) : nearest(lv, uv);
-  };
-  const glm::vec4 a = one(l0);
-  if (t <= 0.0f || l1 == l0) return a;
-  return a + t * (one(l1) - a);
+  const Level& level0 = levels_[static_cast<std::size_t>(l0)];
+  const Level& level1 = levels_[static_cast<std::size_t>(l1)];
+  if (!sampler_.min_linear) {
+    const glm::vec4 a = nearest(level0, uv);
+    return a + t * (nearest(level1, uv) - a);
+  }
+  const glm::vec4 a = bilinear(level0, uv);
+  return a + t * (bilinear(level1, uv) - a);
 }
 
 }  // namespace engine
