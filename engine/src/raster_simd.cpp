@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "raster.h"
 
@@ -178,67 +179,104 @@ HWY_INLINE Rgba SampleGather(const MipTexture& texture, VF u, VF v, VF dudx, VF 
           hn::MulAdd(t, hn::Sub(b.b, a.b), a.b), hn::MulAdd(t, hn::Sub(b.a, a.a), a.a)};
 }
 
+// Albedo and emissive of one material for every lane; the caller keeps the lanes it wants.
+HWY_INLINE void ShadeMaterial(const MaterialData& mat, const TileBuffers& tile, int i,
+                              VF (&albedo)[3], VF (&emissive)[3]) {
+  const DF df;
+  const VF u = hn::Load(df, tile.uv[0] + i), v = hn::Load(df, tile.uv[1] + i);
+  const VF dudx = hn::Load(df, tile.duv_dx[0] + i), dvdx = hn::Load(df, tile.duv_dx[1] + i);
+  const VF dudy = hn::Load(df, tile.duv_dy[0] + i), dvdy = hn::Load(df, tile.duv_dy[1] + i);
+  albedo[0] = hn::Set(df, mat.base_color.r);
+  albedo[1] = hn::Set(df, mat.base_color.g);
+  albedo[2] = hn::Set(df, mat.base_color.b);
+  if (mat.base_texture != nullptr) {
+    const Rgba t = SampleGather(*mat.base_texture, u, v, dudx, dvdx, dudy, dvdy);
+    albedo[0] = hn::Mul(albedo[0], t.r);
+    albedo[1] = hn::Mul(albedo[1], t.g);
+    albedo[2] = hn::Mul(albedo[2], t.b);
+  }
+  emissive[0] = hn::Set(df, mat.emissive.r);
+  emissive[1] = hn::Set(df, mat.emissive.g);
+  emissive[2] = hn::Set(df, mat.emissive.b);
+  if (mat.emissive_texture != nullptr && mat.emissive != glm::vec3(0.0f)) {
+    const Rgba t = SampleGather(*mat.emissive_texture, u, v, dudx, dvdx, dudy, dvdy);
+    emissive[0] = hn::Mul(emissive[0], t.r);
+    emissive[1] = hn::Mul(emissive[1], t.g);
+    emissive[2] = hn::Mul(emissive[2], t.b);
+  }
+}
+
 void ShadeTile(const ShadeJob& job, TileBuffers& tile) {
   const DF df;
   const DI di;
   const int lanes = static_cast<int>(hn::Lanes(df));
-  const auto gatherable = [](const MipTexture* t) { return t == nullptr || t->gather_ready(); };
+  const auto gatherable = [](const MaterialData& m) {
+    return (m.base_texture == nullptr || m.base_texture->gather_ready()) &&
+           (m.emissive_texture == nullptr || m.emissive_texture->gather_ready());
+  };
   for (int ly = 0; ly < job.tile_h; ++ly)
     for (int lx = 0; lx < job.tile_w; lx += lanes) {
       const int i = ly * kTileSize + lx;
       const int valid = std::min(lanes, job.tile_w - lx);
-      int shared = -1;
-      bool uniform = true;
+      VF albedo[3] = {hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+      VF emissive[3] = {hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+      // Each distinct gather-ready material of the vector once, over all lanes, kept where
+      // the lane has it (two at most, usually); the others one pixel at a time.
+      std::uint32_t done = 0;  // lanes already shaded or sky
+      for (int l = 0; l < valid; ++l)
+        if (tile.material[i + l] < 0) done |= 1u << l;
+      bool scalar_lanes = false;
+      const VI lane_material = hn::Load(di, tile.material + i);
       for (int l = 0; l < valid; ++l) {
+        if (done & (1u << l)) continue;
         const int m = tile.material[i + l];
-        if (m < 0) continue;
-        if (shared < 0) shared = m;
-        uniform = uniform && m == shared;
-      }
-      const MaterialData* mat = shared >= 0 ? &job.materials[shared] : nullptr;
-      if (mat == nullptr || !uniform || !gatherable(mat->base_texture) ||
-          !gatherable(mat->emissive_texture)) {
-        for (int l = 0; l < valid; ++l) {
-          const int m = tile.material[i + l];
-          if (m >= 0) {
-            job.shade_pixel(job.materials[m], tile, i + l);
-          } else {
-            for (int c = 0; c < 3; ++c) tile.albedo[c][i + l] = tile.emissive[c][i + l] = 0.0f;
-          }
+        const MaterialData& mat = job.materials[m];
+        std::uint32_t these = 0;
+        for (int k = l; k < valid; ++k)
+          if (!(done & (1u << k)) && tile.material[i + k] == m) these |= 1u << k;
+        done |= these;
+        if (!gatherable(mat)) {
+          scalar_lanes = true;
+          continue;
         }
-        continue;
-      }
-      const auto sky = hn::RebindMask(df, hn::Lt(hn::Load(di, tile.material + i), hn::Zero(di)));
-      const VF u = hn::Load(df, tile.uv[0] + i), v = hn::Load(df, tile.uv[1] + i);
-      const VF dudx = hn::Load(df, tile.duv_dx[0] + i), dvdx = hn::Load(df, tile.duv_dx[1] + i);
-      const VF dudy = hn::Load(df, tile.duv_dy[0] + i), dvdy = hn::Load(df, tile.duv_dy[1] + i);
-      VF albedo[3] = {hn::Set(df, mat->base_color.r), hn::Set(df, mat->base_color.g),
-                      hn::Set(df, mat->base_color.b)};
-      if (mat->base_texture != nullptr) {
-        const Rgba t = SampleGather(*mat->base_texture, u, v, dudx, dvdx, dudy, dvdy);
-        albedo[0] = hn::Mul(albedo[0], t.r);
-        albedo[1] = hn::Mul(albedo[1], t.g);
-        albedo[2] = hn::Mul(albedo[2], t.b);
-      }
-      VF emissive[3] = {hn::Set(df, mat->emissive.r), hn::Set(df, mat->emissive.g),
-                        hn::Set(df, mat->emissive.b)};
-      if (mat->emissive_texture != nullptr && mat->emissive != glm::vec3(0.0f)) {
-        const Rgba t = SampleGather(*mat->emissive_texture, u, v, dudx, dvdx, dudy, dvdy);
-        emissive[0] = hn::Mul(emissive[0], t.r);
-        emissive[1] = hn::Mul(emissive[1], t.g);
-        emissive[2] = hn::Mul(emissive[2], t.b);
+        VF a[3], e[3];
+        ShadeMaterial(mat, tile, i, a, e);
+        const auto keep = hn::RebindMask(df, hn::Eq(lane_material, hn::Set(di, m)));
+        for (int c = 0; c < 3; ++c) {
+          albedo[c] = hn::IfThenElse(keep, a[c], albedo[c]);
+          emissive[c] = hn::IfThenElse(keep, e[c], emissive[c]);
+        }
       }
       for (int c = 0; c < 3; ++c) {
-        hn::Store(hn::IfThenZeroElse(sky, albedo[c]), df, tile.albedo[c] + i);
-        hn::Store(hn::IfThenZeroElse(sky, emissive[c]), df, tile.emissive[c] + i);
+        hn::Store(albedo[c], df, tile.albedo[c] + i);
+        hn::Store(emissive[c], df, tile.emissive[c] + i);
       }
+      if (scalar_lanes)
+        for (int l = 0; l < valid; ++l) {
+          const int m = tile.material[i + l];
+          if (m >= 0 && !gatherable(job.materials[m]))
+            job.shade_pixel(job.materials[m], tile, i + l);
+        }
     }
 }
 
+// 1/sqrt(x): the hardware estimate and one Newton step (relative error ~1e-7), several
+// times cheaper than a square root and a division.
 HWY_INLINE VF InvSqrt(VF x) {
   const DF df;
-  return hn::Div(hn::Set(df, 1.0f), hn::Sqrt(x));
+  const VF r = hn::ApproximateReciprocalSqrt(x);
+  const VF half_x = hn::Mul(x, hn::Set(df, 0.5f));
+  return hn::Mul(r, hn::NegMulAdd(half_x, hn::Mul(r, r), hn::Set(df, 1.5f)));
 }
+
+// A light's per-frame constants, computed once per tile rather than per vector.
+struct LightConstants {
+  LightType type;
+  glm::vec3 to_light;  // directional: the unit vector towards the light
+  glm::vec3 position, direction, color;
+  float strength, inv_range2, cos_outer, spot_scale;
+  bool ranged;
+};
 
 HWY_INLINE VF Dot3(VF ax, VF ay, VF az, VF bx, VF by, VF bz) {
   return hn::MulAdd(ax, bx, hn::MulAdd(ay, by, hn::Mul(az, bz)));
@@ -256,6 +294,24 @@ void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, i
   // Blinn-Phong with a dielectric's 4 % reflectance and a fixed exponent, energy-normalised.
   constexpr float kSpecularF0 = 0.04f;
   const float specular_scale = kSpecularF0 * (64.0f + 8.0f) / (8.0f * 3.14159265f);
+  std::vector<LightConstants> lights;
+  if (in.shading == Shading::Lit) {
+    lights.reserve(in.lights->size());
+    for (const Light& l : *in.lights) {
+      LightConstants c;
+      c.type = l.type;
+      c.to_light = -l.direction;
+      c.position = l.position;
+      c.direction = l.direction;
+      c.color = l.color;
+      c.strength = l.intensity * env.exposure;
+      c.ranged = l.range > 0.0f;
+      c.inv_range2 = c.ranged ? 1.0f / (l.range * l.range) : 0.0f;
+      c.cos_outer = std::cos(l.outer_cone);
+      c.spot_scale = 1.0f / std::max(1e-4f, std::cos(l.inner_cone) - c.cos_outer);
+      lights.push_back(c);
+    }
+  }
 
   for (int ly = 0; ly < tile_h; ++ly) {
     const int row = tile_y0 + ly;
@@ -318,38 +374,35 @@ void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, i
           const VF inv_ray = InvSqrt(Dot3(rx, ry, rz, rx, ry, rz));
           const VF vx = hn::Neg(hn::Mul(rx, inv_ray)), vy2 = hn::Neg(hn::Mul(ry, inv_ray)),
                    vz = hn::Neg(hn::Mul(rz, inv_ray));
-          for (const Light& light : *in.lights) {
+          for (const LightConstants& light : lights) {
             VF lx, lyv, lz, irradiance;
-            const float strength = light.intensity * env.exposure;
             if (light.type == LightType::Directional) {
-              lx = hn::Set(df, -light.direction.x);
-              lyv = hn::Set(df, -light.direction.y);
-              lz = hn::Set(df, -light.direction.z);
-              irradiance = hn::Set(df, strength);
+              lx = hn::Set(df, light.to_light.x);
+              lyv = hn::Set(df, light.to_light.y);
+              lz = hn::Set(df, light.to_light.z);
+              irradiance = hn::Set(df, light.strength);
             } else {
               const VF dx = hn::Sub(hn::Set(df, light.position.x), posx);
               const VF dy = hn::Sub(hn::Set(df, light.position.y), posy);
               const VF dz = hn::Sub(hn::Set(df, light.position.z), posz);
               const VF d2 = hn::Max(Dot3(dx, dy, dz, dx, dy, dz), hn::Set(df, 1e-8f));
-              const VF inv_d = hn::Div(one, hn::Sqrt(d2));
+              const VF inv_d = InvSqrt(d2);
               lx = hn::Mul(dx, inv_d);
               lyv = hn::Mul(dy, inv_d);
               lz = hn::Mul(dz, inv_d);
               // Inverse square, windowed to zero at the range (KHR_lights_punctual's advice).
-              VF falloff = hn::Div(hn::Set(df, strength), d2);
-              if (light.range > 0.0f) {
-                const VF r2 = hn::Mul(d2, hn::Set(df, 1.0f / (light.range * light.range)));
+              VF falloff = hn::Mul(hn::Set(df, light.strength), hn::Mul(inv_d, inv_d));
+              if (light.ranged) {
+                const VF r2 = hn::Mul(d2, hn::Set(df, light.inv_range2));
                 const VF window = hn::Max(zero, hn::Sub(one, hn::Mul(r2, r2)));
                 falloff = hn::Mul(falloff, window);
               }
               if (light.type == LightType::Spot) {
-                const float cos_outer = std::cos(light.outer_cone);
-                const float cos_inner = std::cos(light.inner_cone);
-                const float scale = 1.0f / std::max(1e-4f, cos_inner - cos_outer);
                 const VF cd =
                     hn::Neg(Dot3(lx, lyv, lz, hn::Set(df, light.direction.x),
                                  hn::Set(df, light.direction.y), hn::Set(df, light.direction.z)));
-                VF a = hn::Mul(hn::Sub(cd, hn::Set(df, cos_outer)), hn::Set(df, scale));
+                VF a = hn::Mul(hn::Sub(cd, hn::Set(df, light.cos_outer)),
+                               hn::Set(df, light.spot_scale));
                 a = hn::Min(one, hn::Max(zero, a));
                 falloff = hn::Mul(falloff, hn::Mul(a, a));
               }

@@ -75,14 +75,25 @@ struct Chunk {
   std::size_t setup_count = 0;
 };
 
-// The plane f(px, row) = a px + b row + c through three (column, row, value) points.
-glm::vec3 plane_through(const double X[3], const double R[3], const double f[3]) {
-  const double d = (X[1] - X[0]) * (R[2] - R[0]) - (X[2] - X[0]) * (R[1] - R[0]);
-  const double a = ((f[1] - f[0]) * (R[2] - R[0]) - (f[2] - f[0]) * (R[1] - R[0])) / d;
-  const double b = ((X[1] - X[0]) * (f[2] - f[0]) - (X[2] - X[0]) * (f[1] - f[0])) / d;
-  const double c = f[0] - a * X[0] - b * R[0];
-  return {static_cast<float>(a), static_cast<float>(b), static_cast<float>(c)};
-}
+// Planes f(px, row) = a px + b row + c through three (column, row, value) points. The
+// triangle's part is computed once and reused for every attribute.
+struct PlaneBasis {
+  double x0, r0, e1x, e1r, e2x, e2r;  // (col, row) of vertex 0 and the two edge vectors / det
+  PlaneBasis(const double X[3], const double R[3]) : x0(X[0]), r0(R[0]) {
+    const double inv_d = 1.0 / ((X[1] - X[0]) * (R[2] - R[0]) - (X[2] - X[0]) * (R[1] - R[0]));
+    e1x = (R[2] - R[0]) * inv_d;
+    e1r = (X[2] - X[0]) * inv_d;
+    e2x = (R[1] - R[0]) * inv_d;
+    e2r = (X[1] - X[0]) * inv_d;
+  }
+  glm::vec3 plane(const double f[3]) const {
+    const double d1 = f[1] - f[0], d2 = f[2] - f[0];
+    const double a = d1 * e1x - d2 * e2x;
+    const double b = d2 * e2r - d1 * e1r;
+    return {static_cast<float>(a), static_cast<float>(b),
+            static_cast<float>(f[0] - a * x0 - b * r0)};
+  }
+};
 
 // Sutherland-Hodgman against one plane; dist(v) >= 0 is inside.
 template <typename Dist>
@@ -265,7 +276,8 @@ struct Renderer::Impl {
       row[i] = static_cast<double>(origin_y - Y[i]) / kSubpixel;
       q[i] = qs[order[i]];
     }
-    t.q_plane = plane_through(col, row, q);
+    const PlaneBasis basis(col, row);
+    t.q_plane = basis.plane(q);
     const Mesh& mesh = scene.meshes[chunk.mesh];
     const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(source)];
     const auto attribute_plane = [&](auto value_at_source) {
@@ -276,7 +288,7 @@ struct Renderer::Impl {
                 b.z * value_at_source(idx[2])) *
                q[i];
       }
-      return plane_through(col, row, f);
+      return basis.plane(f);
     };
     const float flip = t.back_face ? -1.0f : 1.0f;
     t.nx_plane = attribute_plane([&](std::uint32_t k) { return flip * mesh.normals[k].x; });
