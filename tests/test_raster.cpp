@@ -394,7 +394,8 @@ TEST(Raster, SameFrameForAnyThreadCount) {
 namespace {
 
 // A textured, lit scene that exercises every SIMD kernel: coverage, alpha, gathers, light.
-Scene textured_scene(engine::Wrap wrap, float uv_lo, float uv_hi, float depth) {
+Scene textured_scene(engine::Wrap wrap, float uv_lo, float uv_hi, float depth,
+                     bool cut_out = false) {
   Scene scene;
   engine::Image img;
   img.width = img.height = 64;
@@ -402,7 +403,8 @@ Scene textured_scene(engine::Wrap wrap, float uv_lo, float uv_hi, float depth) {
     for (int x = 0; x < 64; ++x)
       img.rgba.insert(img.rgba.end(),
                       {static_cast<std::uint8_t>(x * 4), static_cast<std::uint8_t>(y * 4),
-                       static_cast<std::uint8_t>(((x / 8 + y / 8) & 1) * 200 + 20), 255});
+                       static_cast<std::uint8_t>(((x / 8 + y / 8) & 1) * 200 + 20),
+                       static_cast<std::uint8_t>(cut_out ? ((x * 7 + y * 3) & 255) : 255)});
   scene.images.push_back(img);
   engine::Texture tex;
   tex.image = 0;
@@ -410,6 +412,7 @@ Scene textured_scene(engine::Wrap wrap, float uv_lo, float uv_hi, float depth) {
   scene.textures.push_back(tex);
   engine::Material m;
   m.base_color_texture.texture = 0;
+  if (cut_out) m.alpha_mode = engine::AlphaMode::Mask;
   scene.materials.push_back(m);
   Mesh quad = triangle_mesh({{-1, -1, -depth},
                              {1, -1, -depth * 1.6f},
@@ -452,6 +455,31 @@ TEST(Raster, GatherAndPerPixelTexturePathsAgree) {
         ++compared;
       }
     EXPECT_GT(compared, 500);
+  }
+}
+
+// The same for alpha cut-outs: the raster's vector-wide alpha test (gathers) against the
+// per-pixel callback. Only pixels whose alpha lies within rounding of the cutoff may differ.
+TEST(Raster, GatherAndPerPixelAlphaTestsAgree) {
+  for (const float depth : {1.2f, 3.0f}) {
+    Scene a = textured_scene(engine::Wrap::Repeat, 0.25f, 0.75f, depth, true);
+    Scene b = textured_scene(engine::Wrap::MirroredRepeat, 0.25f, 0.75f, depth, true);
+    Renderer ra(a, 1), rb(b, 1);
+    Frame fa, fb;
+    ra.render(unit_camera(), settings(96, 96), fa);
+    rb.render(unit_camera(), settings(96, 96), fb);
+    int kept = 0, cut = 0, differ = 0;
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x) {
+        const std::ptrdiff_t i = y * fa.stride() + x;
+        const bool ka = std::isfinite(fa.depth()[i]), kb = std::isfinite(fb.depth()[i]);
+        differ += ka != kb;
+        kept += ka;
+        cut += !ka;
+      }
+    EXPECT_LE(differ, 3) << "depth " << depth;
+    EXPECT_GT(kept, 200);  // the pattern really cuts: both outcomes occur often
+    EXPECT_GT(cut, 200);
   }
 }
 

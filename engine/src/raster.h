@@ -98,6 +98,8 @@ struct RasterTileJob {
   std::size_t count;
   AlphaTest alpha_test;
   const void* alpha_context;
+  const MaterialData* materials;  // the frame's table, the default material last
+  int material_count;
 };
 
 void raster_tile(const RasterTileJob& job, TileBuffers& tile);

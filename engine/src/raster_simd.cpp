@@ -32,6 +32,89 @@ HWY_INLINE std::int32_t TileEdge(std::int64_t value) {
   return static_cast<std::int32_t>(std::clamp(value, -kLimit, kLimit));
 }
 
+// log2 as texture.h's fast_log2: the exponent plus a quadratic on the mantissa.
+HWY_INLINE VF FastLog2(VF v) {
+  const DF df;
+  const DI di;
+  const VI bits = hn::BitCast(di, v);
+  const VF exponent = hn::ConvertTo(
+      df, hn::Sub(hn::And(hn::ShiftRight<23>(bits), hn::Set(di, 255)), hn::Set(di, 127)));
+  const VF m =
+      hn::BitCast(df, hn::Or(hn::And(bits, hn::Set(di, 0x007FFFFF)), hn::Set(di, 0x3F800000)));
+  const VF poly = hn::MulAdd(hn::MulAdd(hn::Set(df, -0.34267148f), m, hn::Set(df, 2.02801444f)), m,
+                             hn::Set(df, -1.68534296f));
+  return hn::Add(exponent, poly);
+}
+
+struct Rgba {
+  VF r, g, b, a;
+};
+
+// One level's bilinear lookup, per lane its own level; repeat wrap on power-of-two sizes,
+// so masking keeps every index inside its level whatever the coordinates.
+HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u, VF v,
+                               bool alpha_only) {
+  const DF df;
+  const DI di;
+  const VI w = hn::GatherIndex(di, tv.level_width, level);
+  const VI h = hn::GatherIndex(di, tv.level_height, level);
+  const VI offset = hn::GatherIndex(di, tv.level_offset, level);
+  const VF fx = hn::Sub(hn::Mul(u, hn::ConvertTo(df, w)), hn::Set(df, 0.5f));
+  const VF fy = hn::Sub(hn::Mul(v, hn::ConvertTo(df, h)), hn::Set(df, 0.5f));
+  const VF flx = hn::Floor(fx), fly = hn::Floor(fy);
+  const VF tx = hn::Sub(fx, flx), ty = hn::Sub(fy, fly);
+  const VI ix = hn::ConvertTo(di, flx), iy = hn::ConvertTo(di, fly);
+  const VI one = hn::Set(di, 1);
+  const VI mx = hn::Sub(w, one), my = hn::Sub(h, one);
+  const VI x0 = hn::And(ix, mx), x1 = hn::And(hn::Add(ix, one), mx);
+  const VI row0 = hn::Add(offset, hn::Mul(hn::And(iy, my), w));
+  const VI row1 = hn::Add(offset, hn::Mul(hn::And(hn::Add(iy, one), my), w));
+  const VI i00 = hn::ShiftLeft<2>(hn::Add(row0, x0)), i01 = hn::ShiftLeft<2>(hn::Add(row0, x1));
+  const VI i10 = hn::ShiftLeft<2>(hn::Add(row1, x0)), i11 = hn::ShiftLeft<2>(hn::Add(row1, x1));
+  const auto channel = [&](int c) {
+    const VI cc = hn::Set(di, c);
+    const VF a00 = hn::GatherIndex(df, tv.texels, hn::Add(i00, cc));
+    const VF a01 = hn::GatherIndex(df, tv.texels, hn::Add(i01, cc));
+    const VF a10 = hn::GatherIndex(df, tv.texels, hn::Add(i10, cc));
+    const VF a11 = hn::GatherIndex(df, tv.texels, hn::Add(i11, cc));
+    const VF top = hn::MulAdd(tx, hn::Sub(a01, a00), a00);
+    const VF bottom = hn::MulAdd(tx, hn::Sub(a11, a10), a10);
+    return hn::MulAdd(ty, hn::Sub(bottom, top), top);
+  };
+  if (alpha_only) return {hn::Zero(df), hn::Zero(df), hn::Zero(df), channel(3)};
+  return {channel(0), channel(1), channel(2), channel(3)};
+}
+
+// Trilinear, as MipTexture::sample for a gather-ready texture.
+HWY_INLINE Rgba SampleGather(const MipTexture& texture, VF u, VF v, VF dudx, VF dvdx, VF dudy,
+                             VF dvdy, bool alpha_only = false) {
+  const DF df;
+  const DI di;
+  const MipTexture::GatherView tv = texture.gather_view();
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const auto sane =
+      hn::And(hn::Lt(hn::Abs(u), hn::Set(df, 1.0e6f)), hn::Lt(hn::Abs(v), hn::Set(df, 1.0e6f)));
+  u = hn::IfThenElseZero(sane, u);
+  v = hn::IfThenElseZero(sane, v);
+  const VF w0 = hn::Set(df, static_cast<float>(texture.width()));
+  const VF h0 = hn::Set(df, static_cast<float>(texture.height()));
+  const VF ax = hn::Mul(dudx, w0), bx = hn::Mul(dvdx, h0);
+  const VF ay = hn::Mul(dudy, w0), by = hn::Mul(dvdy, h0);
+  VF footprint = hn::Max(hn::Sqrt(hn::MulAdd(ax, ax, hn::Mul(bx, bx))),
+                         hn::Sqrt(hn::MulAdd(ay, ay, hn::Mul(by, by))));
+  footprint = hn::IfThenElse(hn::IsFinite(footprint), footprint, one);
+  const VF lod = hn::IfThenElse(hn::Gt(footprint, one), FastLog2(footprint), zero);
+  const VF l = hn::Max(zero, hn::Min(lod, hn::Set(df, static_cast<float>(tv.levels - 1))));
+  const VF l0f = hn::Floor(l);
+  const VF t = hn::Sub(l, l0f);
+  const VI l0 = hn::ConvertTo(di, l0f);
+  const VI l1 = hn::Min(hn::Add(l0, hn::Set(di, 1)), hn::Set(di, tv.levels - 1));
+  const Rgba a = BilinearGather(tv, l0, u, v, alpha_only);
+  const Rgba b = BilinearGather(tv, l1, u, v, alpha_only);
+  return {hn::MulAdd(t, hn::Sub(b.r, a.r), a.r), hn::MulAdd(t, hn::Sub(b.g, a.g), a.g),
+          hn::MulAdd(t, hn::Sub(b.b, a.b), a.b), hn::MulAdd(t, hn::Sub(b.a, a.a), a.a)};
+}
+
 void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
   const DF df;
   const DI di;
@@ -62,6 +145,19 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
       step_y[e] = t.b[e];
     }
     const VF qa = hn::Set(df, t.q_plane.x);
+    // Cut-outs whose texture the gather path reads are tested here, vector-wide; others
+    // through the per-pixel callback.
+    const MipTexture* alpha_texture = nullptr;
+    float alpha_base = 1.0f, alpha_cutoff = 0.5f;
+    if (t.alpha_mask) {
+      const int last = job.material_count - 1;
+      const MaterialData& mat =
+          job.materials[t.material >= 0 && t.material < last ? t.material : last];
+      alpha_base = mat.base_color.a;
+      alpha_cutoff = mat.alpha_cutoff;
+      if (mat.base_texture != nullptr && mat.base_texture->gather_ready())
+        alpha_texture = mat.base_texture;
+    }
 
     for (int row = y0; row <= y1; ++row) {
       VI e0 = row_edge[0], e1 = row_edge[1], e2 = row_edge[2];
@@ -79,7 +175,30 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
           const VF q = hn::MulAdd(qa, hn::Add(hn::Set(df, static_cast<float>(x)), iota_f), q_row);
           const VF zbuf = hn::Load(df, depth_row + local);
           auto pass = hn::And(hn::RebindMask(df, inside), hn::Gt(q, zbuf));
-          if (t.alpha_mask && !hn::AllFalse(df, pass)) {
+          if (t.alpha_mask && !hn::AllFalse(df, pass) && alpha_texture != nullptr) {
+            // The cut-out test on all lanes at once: uv and its derivatives from the planes.
+            const VF xf = hn::Add(hn::Set(df, static_cast<float>(x)), iota_f);
+            const VF inv_q = hn::Div(hn::Set(df, 1.0f), q);
+            const VF rowf = hn::Set(df, static_cast<float>(row));
+            const VF u = hn::Mul(
+                hn::MulAdd(hn::Set(df, t.u_plane.x), xf,
+                           hn::MulAdd(hn::Set(df, t.u_plane.y), rowf, hn::Set(df, t.u_plane.z))),
+                inv_q);
+            const VF v = hn::Mul(
+                hn::MulAdd(hn::Set(df, t.v_plane.x), xf,
+                           hn::MulAdd(hn::Set(df, t.v_plane.y), rowf, hn::Set(df, t.v_plane.z))),
+                inv_q);
+            const auto derivative = [&](float attribute_step, float q_step, VF value) {
+              return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)),
+                             inv_q);
+            };
+            const Rgba texel = SampleGather(
+                *alpha_texture, u, v, derivative(t.u_plane.x, t.q_plane.x, u),
+                derivative(t.v_plane.x, t.q_plane.x, v), derivative(t.u_plane.y, t.q_plane.y, u),
+                derivative(t.v_plane.y, t.q_plane.y, v), true);
+            const VF alpha = hn::Mul(hn::Set(df, alpha_base), texel.a);
+            pass = hn::And(pass, hn::Ge(alpha, hn::Set(df, alpha_cutoff)));
+          } else if (t.alpha_mask && !hn::AllFalse(df, pass)) {
             alignas(64) std::int32_t keep[hn::MaxLanes(di)];
             hn::Store(hn::VecFromMask(di, hn::RebindMask(di, pass)), di, keep);
             for (int l = 0; l < lanes; ++l)
@@ -96,87 +215,6 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
       for (int e = 0; e < 3; ++e) row_edge[e] = hn::Add(row_edge[e], hn::Set(di, step_y[e]));
     }
   }
-}
-
-// log2 as texture.h's fast_log2: the exponent plus a quadratic on the mantissa.
-HWY_INLINE VF FastLog2(VF v) {
-  const DF df;
-  const DI di;
-  const VI bits = hn::BitCast(di, v);
-  const VF exponent = hn::ConvertTo(
-      df, hn::Sub(hn::And(hn::ShiftRight<23>(bits), hn::Set(di, 255)), hn::Set(di, 127)));
-  const VF m =
-      hn::BitCast(df, hn::Or(hn::And(bits, hn::Set(di, 0x007FFFFF)), hn::Set(di, 0x3F800000)));
-  const VF poly = hn::MulAdd(hn::MulAdd(hn::Set(df, -0.34267148f), m, hn::Set(df, 2.02801444f)), m,
-                             hn::Set(df, -1.68534296f));
-  return hn::Add(exponent, poly);
-}
-
-struct Rgba {
-  VF r, g, b, a;
-};
-
-// One level's bilinear lookup, per lane its own level; repeat wrap on power-of-two sizes,
-// so masking keeps every index inside its level whatever the coordinates.
-HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u, VF v) {
-  const DF df;
-  const DI di;
-  const VI w = hn::GatherIndex(di, tv.level_width, level);
-  const VI h = hn::GatherIndex(di, tv.level_height, level);
-  const VI offset = hn::GatherIndex(di, tv.level_offset, level);
-  const VF fx = hn::Sub(hn::Mul(u, hn::ConvertTo(df, w)), hn::Set(df, 0.5f));
-  const VF fy = hn::Sub(hn::Mul(v, hn::ConvertTo(df, h)), hn::Set(df, 0.5f));
-  const VF flx = hn::Floor(fx), fly = hn::Floor(fy);
-  const VF tx = hn::Sub(fx, flx), ty = hn::Sub(fy, fly);
-  const VI ix = hn::ConvertTo(di, flx), iy = hn::ConvertTo(di, fly);
-  const VI one = hn::Set(di, 1);
-  const VI mx = hn::Sub(w, one), my = hn::Sub(h, one);
-  const VI x0 = hn::And(ix, mx), x1 = hn::And(hn::Add(ix, one), mx);
-  const VI row0 = hn::Add(offset, hn::Mul(hn::And(iy, my), w));
-  const VI row1 = hn::Add(offset, hn::Mul(hn::And(hn::Add(iy, one), my), w));
-  const VI i00 = hn::ShiftLeft<2>(hn::Add(row0, x0)), i01 = hn::ShiftLeft<2>(hn::Add(row0, x1));
-  const VI i10 = hn::ShiftLeft<2>(hn::Add(row1, x0)), i11 = hn::ShiftLeft<2>(hn::Add(row1, x1));
-  const auto channel = [&](int c) {
-    const VI cc = hn::Set(di, c);
-    const VF a00 = hn::GatherIndex(df, tv.texels, hn::Add(i00, cc));
-    const VF a01 = hn::GatherIndex(df, tv.texels, hn::Add(i01, cc));
-    const VF a10 = hn::GatherIndex(df, tv.texels, hn::Add(i10, cc));
-    const VF a11 = hn::GatherIndex(df, tv.texels, hn::Add(i11, cc));
-    const VF top = hn::MulAdd(tx, hn::Sub(a01, a00), a00);
-    const VF bottom = hn::MulAdd(tx, hn::Sub(a11, a10), a10);
-    return hn::MulAdd(ty, hn::Sub(bottom, top), top);
-  };
-  return {channel(0), channel(1), channel(2), channel(3)};
-}
-
-// Trilinear, as MipTexture::sample for a gather-ready texture.
-HWY_INLINE Rgba SampleGather(const MipTexture& texture, VF u, VF v, VF dudx, VF dvdx, VF dudy,
-                             VF dvdy) {
-  const DF df;
-  const DI di;
-  const MipTexture::GatherView tv = texture.gather_view();
-  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
-  const auto sane =
-      hn::And(hn::Lt(hn::Abs(u), hn::Set(df, 1.0e6f)), hn::Lt(hn::Abs(v), hn::Set(df, 1.0e6f)));
-  u = hn::IfThenElseZero(sane, u);
-  v = hn::IfThenElseZero(sane, v);
-  const VF w0 = hn::Set(df, static_cast<float>(texture.width()));
-  const VF h0 = hn::Set(df, static_cast<float>(texture.height()));
-  const VF ax = hn::Mul(dudx, w0), bx = hn::Mul(dvdx, h0);
-  const VF ay = hn::Mul(dudy, w0), by = hn::Mul(dvdy, h0);
-  VF footprint = hn::Max(hn::Sqrt(hn::MulAdd(ax, ax, hn::Mul(bx, bx))),
-                         hn::Sqrt(hn::MulAdd(ay, ay, hn::Mul(by, by))));
-  footprint = hn::IfThenElse(hn::IsFinite(footprint), footprint, one);
-  const VF lod = hn::IfThenElse(hn::Gt(footprint, one), FastLog2(footprint), zero);
-  const VF l = hn::Max(zero, hn::Min(lod, hn::Set(df, static_cast<float>(tv.levels - 1))));
-  const VF l0f = hn::Floor(l);
-  const VF t = hn::Sub(l, l0f);
-  const VI l0 = hn::ConvertTo(di, l0f);
-  const VI l1 = hn::Min(hn::Add(l0, hn::Set(di, 1)), hn::Set(di, tv.levels - 1));
-  const Rgba a = BilinearGather(tv, l0, u, v);
-  const Rgba b = BilinearGather(tv, l1, u, v);
-  return {hn::MulAdd(t, hn::Sub(b.r, a.r), a.r), hn::MulAdd(t, hn::Sub(b.g, a.g), a.g),
-          hn::MulAdd(t, hn::Sub(b.b, a.b), a.b), hn::MulAdd(t, hn::Sub(b.a, a.a), a.a)};
 }
 
 // Albedo and emissive of one material for every lane; the caller keeps the lanes it wants.

@@ -546,7 +546,17 @@ struct Renderer::Impl {
         list.push_back(&chunks[c].triangles[i]);
         ids.push_back(c << kChunkShift | i);
       }
-    RasterTileJob job{x0, y0, w, h, list.data(), ids.data(), list.size(), &Impl::alpha_test, this};
+    RasterTileJob job{x0,
+                      y0,
+                      w,
+                      h,
+                      list.data(),
+                      ids.data(),
+                      list.size(),
+                      &Impl::alpha_test,
+                      this,
+                      materials.data(),
+                      static_cast<int>(materials.size())};
     raster_tile(job, tile);
 
     // The G-buffer from the visibility buffer: geometry per pixel here, then the material
