@@ -68,6 +68,18 @@ struct alignas(64) TileBuffers {
   float duv_dy[2][kTileSize * kTileSize];
 };
 
+// The G-buffer's geometry from the visibility buffer: depth, normal, material, uv and its
+// derivatives. Vectors whose drawn pixels share one triangle are evaluated at once from its
+// planes; the rest go through resolve_pixel.
+struct ResolveJob {
+  int tile_x0, tile_y0, tile_w, tile_h;
+  const SetupTriangle* const* chunk_triangles;  // visibility id = chunk << 20 | index
+  std::int32_t default_material;
+  bool want_normal;
+  void (*resolve_pixel)(const ResolveJob& job, TileBuffers& tile, int index, int px, int row);
+};
+void resolve_tile(const ResolveJob& job, TileBuffers& tile);
+
 // The material pass over one tile: albedo and emissive from the material and its textures.
 // Runs of pixels sharing a material whose textures allow it are sampled with gathers; the
 // rest go through shade_pixel, one at a time.

@@ -24,6 +24,19 @@ using DU = hn::RebindToUnsigned<DF>;
 using VF = hn::Vec<DF>;
 using VI = hn::Vec<DI>;
 
+// 1/sqrt(x): the hardware estimate and one Newton step (relative error ~1e-7), several
+// times cheaper than a square root and a division.
+HWY_INLINE VF InvSqrt(VF x) {
+  const DF df;
+  const VF r = hn::ApproximateReciprocalSqrt(x);
+  const VF half_x = hn::Mul(x, hn::Set(df, 0.5f));
+  return hn::Mul(r, hn::NegMulAdd(half_x, hn::Mul(r, r), hn::Set(df, 1.5f)));
+}
+
+HWY_INLINE VF Dot3(VF ax, VF ay, VF az, VF bx, VF by, VF bz) {
+  return hn::MulAdd(ax, bx, hn::MulAdd(ay, by, hn::Mul(az, bz)));
+}
+
 // The edge value at a tile-local start point, clamped: beyond +-2^29 the sign cannot change
 // within one tile (the variation there stays below 2^29), so the clamp keeps every test's
 // outcome and lets the steps run in int32.
@@ -217,6 +230,84 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
   }
 }
 
+void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const int lanes = static_cast<int>(hn::Lanes(df));
+  const VF iota_f = hn::Iota(df, 0.0f);
+  const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  for (int ly = 0; ly < job.tile_h; ++ly) {
+    const int row = job.tile_y0 + ly;
+    const VF rowf = hn::Set(df, static_cast<float>(row));
+    for (int lx = 0; lx < job.tile_w; lx += lanes) {
+      const int i = ly * kTileSize + lx;
+      const int valid = std::min(lanes, job.tile_w - lx);
+      std::uint32_t shared = kNoTriangle;
+      bool uniform = true;
+      for (int l = 0; l < valid; ++l) {
+        const std::uint32_t id = tile.triangle[i + l];
+        if (id == kNoTriangle) continue;
+        if (shared == kNoTriangle) shared = id;
+        uniform = uniform && id == shared;
+      }
+      if (!uniform) {
+        for (int l = 0; l < valid; ++l)
+          job.resolve_pixel(job, tile, i + l, job.tile_x0 + lx + l, row);
+        continue;
+      }
+      const auto sky =
+          hn::RebindMask(df, hn::Eq(hn::Load(du, tile.triangle + i), hn::Set(du, kNoTriangle)));
+      if (shared == kNoTriangle) {  // only sky
+        hn::Store(inf, df, tile.depth + i);
+        hn::Store(hn::Set(di, -1), di, tile.material + i);
+        for (int c = 0; c < 3; ++c) hn::Store(zero, df, tile.normal[c] + i);
+        continue;
+      }
+      const SetupTriangle& t = job.chunk_triangles[shared >> 20][shared & ((1u << 20) - 1)];
+      const VF xf = hn::Add(hn::Set(df, static_cast<float>(job.tile_x0 + lx)), iota_f);
+      const auto eval = [&](const glm::vec3& p) {
+        return hn::MulAdd(hn::Set(df, p.x), xf,
+                          hn::MulAdd(hn::Set(df, p.y), rowf, hn::Set(df, p.z)));
+      };
+      const VF q = eval(t.q_plane);
+      const VF inv_q = hn::Div(one, q);
+      hn::Store(hn::IfThenElse(sky, inf, inv_q), df, tile.depth + i);
+      if (job.want_normal) {
+        const VF nx = eval(t.nx_plane), ny = eval(t.ny_plane), nz = eval(t.nz_plane);
+        const VF len2 = Dot3(nx, ny, nz, nx, ny, nz);
+        const auto degenerate = hn::Not(hn::Gt(len2, zero));
+        const VF inv_len = InvSqrt(hn::IfThenElse(degenerate, one, len2));
+        hn::Store(hn::IfThenZeroElse(hn::Or(sky, degenerate), hn::Mul(nx, inv_len)), df,
+                  tile.normal[0] + i);
+        hn::Store(hn::IfThenZeroElse(sky, hn::IfThenElse(degenerate, one, hn::Mul(ny, inv_len))),
+                  df, tile.normal[1] + i);
+        hn::Store(hn::IfThenZeroElse(hn::Or(sky, degenerate), hn::Mul(nz, inv_len)), df,
+                  tile.normal[2] + i);
+      } else {
+        for (int c = 0; c < 3; ++c) hn::Store(zero, df, tile.normal[c] + i);
+      }
+      const std::int32_t material =
+          t.material >= 0 && t.material < job.default_material ? t.material : job.default_material;
+      hn::Store(hn::IfThenElse(hn::RebindMask(di, sky), hn::Set(di, -1), hn::Set(di, material)), di,
+                tile.material + i);
+      const VF u = hn::Mul(eval(t.u_plane), inv_q), v = hn::Mul(eval(t.v_plane), inv_q);
+      hn::Store(u, df, tile.uv[0] + i);
+      hn::Store(v, df, tile.uv[1] + i);
+      // d(F/q) = (dF - (F/q) dq) / q
+      const auto derivative = [&](float attribute_step, float q_step, VF value) {
+        return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)),
+                       inv_q);
+      };
+      hn::Store(derivative(t.u_plane.x, t.q_plane.x, u), df, tile.duv_dx[0] + i);
+      hn::Store(derivative(t.v_plane.x, t.q_plane.x, v), df, tile.duv_dx[1] + i);
+      hn::Store(derivative(t.u_plane.y, t.q_plane.y, u), df, tile.duv_dy[0] + i);
+      hn::Store(derivative(t.v_plane.y, t.q_plane.y, v), df, tile.duv_dy[1] + i);
+    }
+  }
+}
+
 // Albedo and emissive of one material for every lane; the caller keeps the lanes it wants.
 HWY_INLINE void ShadeMaterial(const MaterialData& mat, const TileBuffers& tile, int i,
                               VF (&albedo)[3], VF (&emissive)[3]) {
@@ -298,15 +389,6 @@ void ShadeTile(const ShadeJob& job, TileBuffers& tile) {
     }
 }
 
-// 1/sqrt(x): the hardware estimate and one Newton step (relative error ~1e-7), several
-// times cheaper than a square root and a division.
-HWY_INLINE VF InvSqrt(VF x) {
-  const DF df;
-  const VF r = hn::ApproximateReciprocalSqrt(x);
-  const VF half_x = hn::Mul(x, hn::Set(df, 0.5f));
-  return hn::Mul(r, hn::NegMulAdd(half_x, hn::Mul(r, r), hn::Set(df, 1.5f)));
-}
-
 // A light's per-frame constants, computed once per tile rather than per vector.
 struct LightConstants {
   LightType type;
@@ -315,10 +397,6 @@ struct LightConstants {
   float strength, inv_range2, cos_outer, spot_scale;
   bool ranged;
 };
-
-HWY_INLINE VF Dot3(VF ax, VF ay, VF az, VF bx, VF by, VF bz) {
-  return hn::MulAdd(ax, bx, hn::MulAdd(ay, by, hn::Mul(az, bz)));
-}
 
 void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, int tile_y0,
                int tile_w, int tile_h, Frame& frame) {
@@ -514,6 +592,11 @@ namespace engine::detail {
 HWY_EXPORT(RasterTile);
 HWY_EXPORT(LightTile);
 HWY_EXPORT(ShadeTile);
+HWY_EXPORT(ResolveTile);
+
+void resolve_tile(const ResolveJob& job, TileBuffers& tile) {
+  HWY_DYNAMIC_DISPATCH(ResolveTile)(job, tile);
+}
 
 void shade_tile(const ShadeJob& job, TileBuffers& tile) {
   HWY_DYNAMIC_DISPATCH(ShadeTile)(job, tile);

@@ -136,7 +136,8 @@ struct Renderer::Impl {
   std::vector<std::unique_ptr<TileBuffers>> tile_buffers;  // one per worker
   std::vector<std::vector<const SetupTriangle*>> tile_lists;
   std::vector<std::vector<std::uint32_t>> tile_ids;
-  std::vector<std::vector<Light>> tile_light_lists;  // per worker
+  std::vector<std::vector<Light>> tile_light_lists;   // per worker
+  std::vector<const SetupTriangle*> chunk_triangles;  // per frame: each chunk's first triangle
   int tiles_x = 0, tiles_y = 0;
   FrameGeometry geometry{};
 
@@ -450,6 +451,29 @@ struct Renderer::Impl {
     return std::isfinite(f) ? f : 1.0f;
   }
 
+  // One pixel's geometry for the G-buffer, where the resolve pass does not vectorise.
+  static void resolve_pixel(const ResolveJob& job, TileBuffers& tile, int i, int px, int row) {
+    const std::uint32_t id = tile.triangle[i];
+    if (id == kNoTriangle) {
+      tile.depth[i] = std::numeric_limits<float>::infinity();
+      tile.material[i] = -1;
+      for (int c = 0; c < 3; ++c) tile.normal[c][i] = 0.0f;
+      return;
+    }
+    const SetupTriangle& t = job.chunk_triangles[id >> kChunkShift][id & ((1u << kChunkShift) - 1)];
+    const Surface s = surface_at(t, px, row, job.want_normal);
+    tile.depth[i] = s.depth;
+    for (int c = 0; c < 3; ++c) tile.normal[c][i] = s.normal[c];
+    tile.material[i] =
+        t.material >= 0 && t.material < job.default_material ? t.material : job.default_material;
+    tile.uv[0][i] = s.uv.x;
+    tile.uv[1][i] = s.uv.y;
+    tile.duv_dx[0][i] = s.duv_dx.x;
+    tile.duv_dx[1][i] = s.duv_dx.y;
+    tile.duv_dy[0][i] = s.duv_dy.x;
+    tile.duv_dy[1][i] = s.duv_dy.y;
+  }
+
   // One pixel's albedo and emissive, for the material pass's pixels that are not gathered.
   static void shade_pixel(const MaterialData& mat, TileBuffers& tile, int i) {
     Surface s;
@@ -565,29 +589,9 @@ struct Renderer::Impl {
     const bool want_normal = shading == Shading::Lit || shading == Shading::Normal;
     const bool want_material = shading == Shading::Lit || shading == Shading::Unlit;
     const std::int32_t default_material = static_cast<std::int32_t>(materials.size() - 1);
-    for (int ly = 0; ly < h; ++ly)
-      for (int lx = 0; lx < w; ++lx) {
-        const int i = ly * kTileSize + lx;
-        const std::uint32_t id = tile.triangle[i];
-        if (id == kNoTriangle) {
-          tile.depth[i] = std::numeric_limits<float>::infinity();
-          tile.material[i] = -1;
-          for (int c = 0; c < 3; ++c) tile.normal[c][i] = 0.0f;
-          continue;
-        }
-        const SetupTriangle& t = triangle_of(id);
-        const Surface s = surface_at(t, x0 + lx, y0 + ly, want_normal);
-        tile.depth[i] = s.depth;
-        for (int c = 0; c < 3; ++c) tile.normal[c][i] = s.normal[c];
-        tile.material[i] =
-            t.material >= 0 && t.material < default_material ? t.material : default_material;
-        tile.uv[0][i] = s.uv.x;
-        tile.uv[1][i] = s.uv.y;
-        tile.duv_dx[0][i] = s.duv_dx.x;
-        tile.duv_dx[1][i] = s.duv_dx.y;
-        tile.duv_dy[0][i] = s.duv_dy.x;
-        tile.duv_dy[1][i] = s.duv_dy.y;
-      }
+    const ResolveJob resolve{
+        x0, y0, w, h, chunk_triangles.data(), default_material, want_normal, &Impl::resolve_pixel};
+    resolve_tile(resolve, tile);
     if (want_material) {
       shade_tile(ShadeJob{materials.data(), w, h, &Impl::shade_pixel}, tile);
     } else {
@@ -651,7 +655,11 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
   });
   im.pool.run(static_cast<int>(im.chunks.size()),
               [&](int i, int) { im.setup_chunk(im.chunks[static_cast<std::size_t>(i)]); });
-  for (const Chunk& c : im.chunks) stats_.triangles_setup += c.setup_count;
+  im.chunk_triangles.clear();
+  for (const Chunk& c : im.chunks) {
+    stats_.triangles_setup += c.setup_count;
+    im.chunk_triangles.push_back(c.triangles.data());
+  }
   stats_.setup_ms = ms_since(t0);
 
   const auto t1 = Clock::now();
