@@ -230,6 +230,10 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
   }
 }
 
+// Up to this many triangles in one vector are evaluated vector-wide, each under its mask;
+// more (tiny triangles) go pixel by pixel.
+constexpr int kMaxTrianglesPerVector = 4;
+
 void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
   const DF df;
   const DI di;
@@ -244,66 +248,78 @@ void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
     for (int lx = 0; lx < job.tile_w; lx += lanes) {
       const int i = ly * kTileSize + lx;
       const int valid = std::min(lanes, job.tile_w - lx);
-      std::uint32_t shared = kNoTriangle;
-      bool uniform = true;
-      for (int l = 0; l < valid; ++l) {
+      std::uint32_t ids[kMaxTrianglesPerVector];
+      int distinct = 0;
+      for (int l = 0; l < valid && distinct <= kMaxTrianglesPerVector; ++l) {
         const std::uint32_t id = tile.triangle[i + l];
-        if (id == kNoTriangle) continue;
-        if (shared == kNoTriangle) shared = id;
-        uniform = uniform && id == shared;
+        if (id == kNoTriangle || std::find(ids, ids + std::min(distinct, kMaxTrianglesPerVector),
+                                           id) != ids + std::min(distinct, kMaxTrianglesPerVector))
+          continue;
+        if (distinct < kMaxTrianglesPerVector) ids[distinct] = id;
+        ++distinct;
       }
-      if (!uniform) {
+      if (distinct > kMaxTrianglesPerVector) {
         for (int l = 0; l < valid; ++l)
           job.resolve_pixel(job, tile, i + l, job.tile_x0 + lx + l, row);
         continue;
       }
-      const auto sky =
-          hn::RebindMask(df, hn::Eq(hn::Load(du, tile.triangle + i), hn::Set(du, kNoTriangle)));
-      if (shared == kNoTriangle) {  // only sky
-        hn::Store(inf, df, tile.depth + i);
-        hn::Store(hn::Set(di, -1), di, tile.material + i);
-        for (int c = 0; c < 3; ++c) hn::Store(zero, df, tile.normal[c] + i);
-        continue;
-      }
-      const SetupTriangle& t = job.chunk_triangles[shared >> 20][shared & ((1u << 20) - 1)];
+      const auto lane_ids = hn::Load(du, tile.triangle + i);
+      VF depth = inf, nx_out = zero, ny_out = zero, nz_out = zero;
+      VF u_out = zero, v_out = zero, dudx_out = zero, dvdx_out = zero, dudy_out = zero,
+         dvdy_out = zero;
+      VI material_out = hn::Set(di, -1);
       const VF xf = hn::Add(hn::Set(df, static_cast<float>(job.tile_x0 + lx)), iota_f);
-      const auto eval = [&](const glm::vec3& p) {
-        return hn::MulAdd(hn::Set(df, p.x), xf,
-                          hn::MulAdd(hn::Set(df, p.y), rowf, hn::Set(df, p.z)));
-      };
-      const VF q = eval(t.q_plane);
-      const VF inv_q = hn::Div(one, q);
-      hn::Store(hn::IfThenElse(sky, inf, inv_q), df, tile.depth + i);
-      if (job.want_normal) {
-        const VF nx = eval(t.nx_plane), ny = eval(t.ny_plane), nz = eval(t.nz_plane);
-        const VF len2 = Dot3(nx, ny, nz, nx, ny, nz);
-        const auto degenerate = hn::Not(hn::Gt(len2, zero));
-        const VF inv_len = InvSqrt(hn::IfThenElse(degenerate, one, len2));
-        hn::Store(hn::IfThenZeroElse(hn::Or(sky, degenerate), hn::Mul(nx, inv_len)), df,
-                  tile.normal[0] + i);
-        hn::Store(hn::IfThenZeroElse(sky, hn::IfThenElse(degenerate, one, hn::Mul(ny, inv_len))),
-                  df, tile.normal[1] + i);
-        hn::Store(hn::IfThenZeroElse(hn::Or(sky, degenerate), hn::Mul(nz, inv_len)), df,
-                  tile.normal[2] + i);
-      } else {
-        for (int c = 0; c < 3; ++c) hn::Store(zero, df, tile.normal[c] + i);
+      for (int k = 0; k < distinct; ++k) {
+        const SetupTriangle& t = job.chunk_triangles[ids[k] >> 20][ids[k] & ((1u << 20) - 1)];
+        const auto mine = hn::RebindMask(df, hn::Eq(lane_ids, hn::Set(du, ids[k])));
+        const auto eval = [&](const glm::vec3& p) {
+          return hn::MulAdd(hn::Set(df, p.x), xf,
+                            hn::MulAdd(hn::Set(df, p.y), rowf, hn::Set(df, p.z)));
+        };
+        const VF q = eval(t.q_plane);
+        const VF inv_q = hn::Div(one, q);
+        depth = hn::IfThenElse(mine, inv_q, depth);
+        if (job.want_normal) {
+          const VF nx = eval(t.nx_plane), ny = eval(t.ny_plane), nz = eval(t.nz_plane);
+          const VF len2 = Dot3(nx, ny, nz, nx, ny, nz);
+          const auto degenerate = hn::Not(hn::Gt(len2, zero));
+          const VF inv_len = InvSqrt(hn::IfThenElse(degenerate, one, len2));
+          nx_out =
+              hn::IfThenElse(mine, hn::IfThenZeroElse(degenerate, hn::Mul(nx, inv_len)), nx_out);
+          ny_out =
+              hn::IfThenElse(mine, hn::IfThenElse(degenerate, one, hn::Mul(ny, inv_len)), ny_out);
+          nz_out =
+              hn::IfThenElse(mine, hn::IfThenZeroElse(degenerate, hn::Mul(nz, inv_len)), nz_out);
+        }
+        const std::int32_t material = t.material >= 0 && t.material < job.default_material
+                                          ? t.material
+                                          : job.default_material;
+        material_out =
+            hn::IfThenElse(hn::RebindMask(di, mine), hn::Set(di, material), material_out);
+        const VF u = hn::Mul(eval(t.u_plane), inv_q), v = hn::Mul(eval(t.v_plane), inv_q);
+        // d(F/q) = (dF - (F/q) dq) / q
+        const auto derivative = [&](float attribute_step, float q_step, VF value) {
+          return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)),
+                         inv_q);
+        };
+        u_out = hn::IfThenElse(mine, u, u_out);
+        v_out = hn::IfThenElse(mine, v, v_out);
+        dudx_out = hn::IfThenElse(mine, derivative(t.u_plane.x, t.q_plane.x, u), dudx_out);
+        dvdx_out = hn::IfThenElse(mine, derivative(t.v_plane.x, t.q_plane.x, v), dvdx_out);
+        dudy_out = hn::IfThenElse(mine, derivative(t.u_plane.y, t.q_plane.y, u), dudy_out);
+        dvdy_out = hn::IfThenElse(mine, derivative(t.v_plane.y, t.q_plane.y, v), dvdy_out);
       }
-      const std::int32_t material =
-          t.material >= 0 && t.material < job.default_material ? t.material : job.default_material;
-      hn::Store(hn::IfThenElse(hn::RebindMask(di, sky), hn::Set(di, -1), hn::Set(di, material)), di,
-                tile.material + i);
-      const VF u = hn::Mul(eval(t.u_plane), inv_q), v = hn::Mul(eval(t.v_plane), inv_q);
-      hn::Store(u, df, tile.uv[0] + i);
-      hn::Store(v, df, tile.uv[1] + i);
-      // d(F/q) = (dF - (F/q) dq) / q
-      const auto derivative = [&](float attribute_step, float q_step, VF value) {
-        return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)),
-                       inv_q);
-      };
-      hn::Store(derivative(t.u_plane.x, t.q_plane.x, u), df, tile.duv_dx[0] + i);
-      hn::Store(derivative(t.v_plane.x, t.q_plane.x, v), df, tile.duv_dx[1] + i);
-      hn::Store(derivative(t.u_plane.y, t.q_plane.y, u), df, tile.duv_dy[0] + i);
-      hn::Store(derivative(t.v_plane.y, t.q_plane.y, v), df, tile.duv_dy[1] + i);
+      hn::Store(depth, df, tile.depth + i);
+      hn::Store(nx_out, df, tile.normal[0] + i);
+      hn::Store(ny_out, df, tile.normal[1] + i);
+      hn::Store(nz_out, df, tile.normal[2] + i);
+      hn::Store(material_out, di, tile.material + i);
+      hn::Store(u_out, df, tile.uv[0] + i);
+      hn::Store(v_out, df, tile.uv[1] + i);
+      hn::Store(dudx_out, df, tile.duv_dx[0] + i);
+      hn::Store(dvdx_out, df, tile.duv_dx[1] + i);
+      hn::Store(dudy_out, df, tile.duv_dy[0] + i);
+      hn::Store(dvdy_out, df, tile.duv_dy[1] + i);
     }
   }
 }
