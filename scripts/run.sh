@@ -6,6 +6,9 @@
 #   out/example_color.exr, out/example_depth.exr   the frame: linear HDR colour, depth in metres
 #   out/example_sharp.png                          the frame, tone-mapped (exposure 0, clamp, sRGB)
 #   out/example_<method>.exr / .png                depth of field: circular, gaussian, poisson
+#   out/<scene>.exr, out/<scene>_sharp.png         the project scenes (teapots, bokeh, atrium,
+#   out/<scene>_circular.png                       fence) rendered by `dof render` at 1280x720,
+#                                                  then circular depth of field on each
 #
 # Extra arguments go to every `dof apply`, after the defaults here, so they override them:
 #   scripts/run.sh --f-number 2.8 --focus 1.5
@@ -24,7 +27,7 @@ if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build/run.configure.lo
   cat "$build/run.configure.log"
   exit 1
 fi
-cmake --build "$build" -j"$jobs" --target dof
+cmake --build "$build" -j"$jobs" --target dof scenes
 dof=$build/cli/dof
 
 color=$out/example_color.exr depth=$out/example_depth.exr
@@ -51,9 +54,25 @@ for m in circular gaussian poisson; do
   "$dof" convert --in "$out/example_$m.exr" --out "$out/example_$m.png"
 done
 
+# The project scenes through the software renderer, then the circular blur. Each scene's
+# lens focuses on its subject: scene=focal-length:f-number:focus (m).
+declare -A scene_lens=(
+  [teapots]="35:1.4:4" [bokeh]="80:1.8:2.35" [atrium]="24:1.4:3" [fence]="35:1.4:5"
+)
+for scene in teapots bokeh atrium fence; do
+  IFS=: read -r f n focus <<<"${scene_lens[$scene]}"
+  echo "== dof render: $scene (1280x720), then circular depth of field at ${f} mm f/$n, focus $focus m"
+  "$dof" render "$build/assets/$scene.glb" --out "$out/$scene.exr" --width 1280 --height 720 \
+    --focal-length "$f"
+  "$dof" convert --in "$out/$scene.exr" --out "$out/${scene}_sharp.png"
+  "$dof" apply --color "$out/$scene.exr" --depth "$out/$scene.exr" --out "$out/${scene}_circular.png" \
+    --focal-length "$f" --f-number "$n" --focus "$focus" --method circular --components 2 "$@"
+done
+
 echo
 echo "Results in $(cd "$out" && pwd)/:"
 for f in example_color.exr example_depth.exr example_sharp.png \
-         example_circular.{exr,png} example_gaussian.{exr,png} example_poisson.{exr,png}; do
+         example_circular.{exr,png} example_gaussian.{exr,png} example_poisson.{exr,png} \
+         {teapots,bokeh,atrium,fence}.exr {teapots,bokeh,atrium,fence}_{sharp,circular}.png; do
   echo "  $f"
 done
