@@ -128,6 +128,29 @@ HWY_INLINE Rgba SampleGather(const MipTexture& texture, VF u, VF v, VF dudx, VF 
           hn::MulAdd(t, hn::Sub(b.b, a.b), a.b), hn::MulAdd(t, hn::Sub(b.a, a.a), a.a)};
 }
 
+// A triangle's perspective-correct uv and its per-pixel derivatives at lanes (xf, rowf):
+// uv = F / q from the attribute planes, d(F/q) = (dF - (F/q) dq) / q.
+struct UvSample {
+  VF u, v, dudx, dvdx, dudy, dvdy;
+};
+HWY_INLINE UvSample UvAt(const SetupTriangle& t, VF xf, VF rowf, VF inv_q) {
+  const DF df;
+  const auto eval = [&](const glm::vec3& p) {
+    return hn::MulAdd(hn::Set(df, p.x), xf, hn::MulAdd(hn::Set(df, p.y), rowf, hn::Set(df, p.z)));
+  };
+  const auto derivative = [&](float attribute_step, float q_step, VF value) {
+    return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)), inv_q);
+  };
+  UvSample s;
+  s.u = hn::Mul(eval(t.u_plane), inv_q);
+  s.v = hn::Mul(eval(t.v_plane), inv_q);
+  s.dudx = derivative(t.u_plane.x, t.q_plane.x, s.u);
+  s.dvdx = derivative(t.v_plane.x, t.q_plane.x, s.v);
+  s.dudy = derivative(t.u_plane.y, t.q_plane.y, s.u);
+  s.dvdy = derivative(t.v_plane.y, t.q_plane.y, s.v);
+  return s;
+}
+
 void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
   const DF df;
   const DI di;
@@ -192,23 +215,9 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
             // The cut-out test on all lanes at once: uv and its derivatives from the planes.
             const VF xf = hn::Add(hn::Set(df, static_cast<float>(x)), iota_f);
             const VF inv_q = hn::Div(hn::Set(df, 1.0f), q);
-            const VF rowf = hn::Set(df, static_cast<float>(row));
-            const VF u = hn::Mul(
-                hn::MulAdd(hn::Set(df, t.u_plane.x), xf,
-                           hn::MulAdd(hn::Set(df, t.u_plane.y), rowf, hn::Set(df, t.u_plane.z))),
-                inv_q);
-            const VF v = hn::Mul(
-                hn::MulAdd(hn::Set(df, t.v_plane.x), xf,
-                           hn::MulAdd(hn::Set(df, t.v_plane.y), rowf, hn::Set(df, t.v_plane.z))),
-                inv_q);
-            const auto derivative = [&](float attribute_step, float q_step, VF value) {
-              return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)),
-                             inv_q);
-            };
-            const Rgba texel = SampleGather(
-                *alpha_texture, u, v, derivative(t.u_plane.x, t.q_plane.x, u),
-                derivative(t.v_plane.x, t.q_plane.x, v), derivative(t.u_plane.y, t.q_plane.y, u),
-                derivative(t.v_plane.y, t.q_plane.y, v), true);
+            const UvSample uv = UvAt(t, xf, hn::Set(df, static_cast<float>(row)), inv_q);
+            const Rgba texel =
+                SampleGather(*alpha_texture, uv.u, uv.v, uv.dudx, uv.dvdx, uv.dudy, uv.dvdy, true);
             const VF alpha = hn::Mul(hn::Set(df, alpha_base), texel.a);
             pass = hn::And(pass, hn::Ge(alpha, hn::Set(df, alpha_cutoff)));
           } else if (t.alpha_mask && !hn::AllFalse(df, pass)) {
@@ -296,18 +305,13 @@ void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
                                           : job.default_material;
         material_out =
             hn::IfThenElse(hn::RebindMask(di, mine), hn::Set(di, material), material_out);
-        const VF u = hn::Mul(eval(t.u_plane), inv_q), v = hn::Mul(eval(t.v_plane), inv_q);
-        // d(F/q) = (dF - (F/q) dq) / q
-        const auto derivative = [&](float attribute_step, float q_step, VF value) {
-          return hn::Mul(hn::NegMulAdd(value, hn::Set(df, q_step), hn::Set(df, attribute_step)),
-                         inv_q);
-        };
-        u_out = hn::IfThenElse(mine, u, u_out);
-        v_out = hn::IfThenElse(mine, v, v_out);
-        dudx_out = hn::IfThenElse(mine, derivative(t.u_plane.x, t.q_plane.x, u), dudx_out);
-        dvdx_out = hn::IfThenElse(mine, derivative(t.v_plane.x, t.q_plane.x, v), dvdx_out);
-        dudy_out = hn::IfThenElse(mine, derivative(t.u_plane.y, t.q_plane.y, u), dudy_out);
-        dvdy_out = hn::IfThenElse(mine, derivative(t.v_plane.y, t.q_plane.y, v), dvdy_out);
+        const UvSample uv = UvAt(t, xf, rowf, inv_q);
+        u_out = hn::IfThenElse(mine, uv.u, u_out);
+        v_out = hn::IfThenElse(mine, uv.v, v_out);
+        dudx_out = hn::IfThenElse(mine, uv.dudx, dudx_out);
+        dvdx_out = hn::IfThenElse(mine, uv.dvdx, dvdx_out);
+        dudy_out = hn::IfThenElse(mine, uv.dudy, dudy_out);
+        dvdy_out = hn::IfThenElse(mine, uv.dvdy, dvdy_out);
       }
       hn::Store(depth, df, tile.depth + i);
       hn::Store(nx_out, df, tile.normal[0] + i);
