@@ -14,6 +14,7 @@
 #include "engine/renderer.h"
 #include "engine/scene.h"
 #include "image_io.h"
+#include "postfx/dof.h"
 
 namespace dofcli {
 namespace {
@@ -40,12 +41,15 @@ glm::vec3 parse_vec3(const Args& args, const std::string& name) {
   return {v[0], v[1], v[2]};
 }
 
+// "coc" is drawn here, not by the engine (which knows nothing of depth of field): the depth
+// pass, then postfx's CoC pass with the lens flags, then a colour map.
 engine::Shading parse_shading(const std::string& s) {
+  if (s == "coc") return engine::Shading::Depth;
   if (s == "lit") return engine::Shading::Lit;
   if (s == "unlit") return engine::Shading::Unlit;
   if (s == "depth") return engine::Shading::Depth;
   if (s == "normal") return engine::Shading::Normal;
-  throw UsageError("--shading must be lit, unlit, depth or normal, not '" + s + "'");
+  throw UsageError("--shading must be lit, unlit, depth, normal or coc, not '" + s + "'");
 }
 
 // Pixel planes of the renderer's frame, seen as postfx images without a copy.
@@ -77,7 +81,8 @@ int run_render(std::span<const std::string> argv_in) {
       {"height", "PX", "720", "image height, pixels (1..8192)", image},
       {"shading", "MODE", "lit",
        "lit (Lambert + Blinn-Phong, ambient, sky) | unlit (base colour + emissive) | depth | "
-       "normal",
+       "normal | coc (thin-lens CoC from the lens flags: green in focus, red behind, blue in "
+       "front, full colour at --max-coc)",
        image},
       {"exposure", "EV", "0", "scales every light (and the sky) by 2^EV", image},
       {"camera-position", "X,Y,Z", "",
@@ -88,6 +93,9 @@ int run_render(std::span<const std::string> argv_in) {
        cam},
       {"focal-length", "MM", "", "or a physical lens: focal length, mm (with --sensor-width)", cam},
       {"sensor-width", "MM", "36", "sensor width, mm (the height follows the image's aspect)", cam},
+      {"f-number", "N", "2", "aperture for --shading coc", cam},
+      {"focus", "M", "5", "focus distance for --shading coc, metres", cam},
+      {"max-coc", "PX", "32", "CoC diameter of full colour in --shading coc, pixels", cam},
       {"znear", "M", "", "near clipping distance, metres; default: the scene camera's, else 0.05",
        cam},
       {"threads", "N", "0", "render threads, 0 = one per hardware thread", run},
@@ -193,6 +201,20 @@ int run_render(std::span<const std::string> argv_in) {
   settings.height = height;
   settings.shading = shading;
   settings.environment.exposure = std::exp2(args.number("exposure"));
+  const bool coc_view = args.text("shading") == "coc";
+  postfx::DofSettings coc_settings;
+  if (coc_view) {
+    coc_settings.coc.lens.focal_length_mm =
+        args.has("focal-length") ? args.number("focal-length")
+                                 : args.number("sensor-width") / aspect / 2.0f /
+                                       std::tan(0.5f * camera.yfov);  // the lens of this fov
+    coc_settings.coc.lens.sensor_width_mm = args.number("sensor-width");
+    coc_settings.coc.lens.f_number = args.number("f-number");
+    coc_settings.coc.lens.focus_m = args.number("focus");
+    coc_settings.coc.max_coc_px = args.number("max-coc");
+    const std::string why = postfx::validate(coc_settings);
+    if (!why.empty()) throw UsageError(why);
+  }
   engine::Renderer renderer(scene, threads);
   engine::Frame frame;
   std::vector<engine::RenderStats> runs;
@@ -209,8 +231,26 @@ int run_render(std::span<const std::string> argv_in) {
             [&](std::size_t a, std::size_t b) { return totals[a] < totals[b]; });
   const engine::RenderStats& s = runs[order[order.size() / 2]];
 
-  const postfx::ConstRgbView rgb(std::array<postfx::ConstImageView, 3>{
+  postfx::ConstRgbView rgb(std::array<postfx::ConstImageView, 3>{
       view_of(frame, 0), view_of(frame, 1), view_of(frame, 2)});
+  postfx::RgbImage coc_image;
+  if (coc_view) {
+    postfx::DepthOfField dof(coc_settings);
+    dof.prepare(width, height);
+    dof.pass_coc(view_of(frame, 3));
+    coc_image = postfx::RgbImage(width, height);
+    const float full = coc_settings.coc.max_coc_px;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const float c = dof.coc().at(x, y);  // signed diameter, near < 0 < far
+        const float t = std::min(1.0f, std::abs(c) / full);
+        const bool sharp = std::abs(c) <= 1.0f;  // where the composite keeps the sharp pixel
+        coc_image.c[0].at(x, y) = sharp ? 0.0f : (c > 0 ? t : 0.0f);
+        coc_image.c[1].at(x, y) = sharp ? 1.0f : 0.0f;
+        coc_image.c[2].at(x, y) = sharp ? 0.0f : (c < 0 ? t : 0.0f);
+      }
+    rgb = coc_image.view();
+  }
   if (kind == OutputKind::Ldr8 || separate_depth) {
     write_rgb(out, rgb, kind);
     if (separate_depth) {

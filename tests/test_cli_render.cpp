@@ -60,6 +60,28 @@ TEST(CliRender, CameraFromFlagsAndSeparateDepth) {
   EXPECT_EQ(clitest::read_image(out).width, 64);
 }
 
+// The CoC debug view: looking straight down at the floor 10 m below, a lens focused at
+// 10 m shows it in focus (green), one focused at 2 m shows it behind the focus (red).
+TEST(CliRender, CocView) {
+  clitest::TempDir dir;
+  for (const char* focus : {"10", "2"}) {
+    const std::string out = dir / (std::string("coc") + focus + ".exr");
+    const clitest::RunResult r = clitest::run_dof(
+        {"render",          kTeapots, "--out",          out,   "--width",           "480",
+         "--height",        "320",    "--shading",      "coc", "--camera-position", "0,10,0.01",
+         "--camera-target", "0,0,0",  "--focal-length", "50",  "--f-number",        "2",
+         "--focus",         focus});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const clitest::Image img = clitest::read_image(out);
+    ASSERT_EQ(img.width, 480);
+    ASSERT_EQ(img.height, 320);
+    const bool in_focus = std::string(focus) == "10";
+    EXPECT_EQ(img.at(240, 160, 1), in_focus ? 1.0f : 0.0f) << focus;
+    EXPECT_EQ(img.at(240, 160, 0) > 0.0f, !in_focus) << focus;
+    EXPECT_EQ(img.at(240, 160, 2), 0.0f) << focus;
+  }
+}
+
 TEST(CliRender, MissingScene) {
   clitest::TempDir dir;
   expect_failure({"render", dir / "none.glb", "--out", dir / "o.exr"}, 1, {"none.glb"},
