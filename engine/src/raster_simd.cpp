@@ -543,6 +543,8 @@ void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, i
                 falloff = hn::Mul(falloff, hn::Mul(a, a));
               }
               irradiance = falloff;
+              // Out of range (or outside the cone) for the whole vector: nothing to add.
+              if (hn::AllTrue(df, hn::Eq(falloff, zero))) continue;
             }
             const VF n_dot_l = hn::Max(zero, Dot3(nx, ny, nz, lx, lyv, lz));
             const VF e = hn::Mul(irradiance, n_dot_l);
