@@ -69,6 +69,7 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
                                bool alpha_only) {
   const DF df;
   const DI di;
+  const DU du;
   const VI w = hn::GatherIndex(di, tv.level_width, level);
   const VI h = hn::GatherIndex(di, tv.level_height, level);
   const VI offset = hn::GatherIndex(di, tv.level_offset, level);
@@ -82,20 +83,39 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
   const VI x0 = hn::And(ix, mx), x1 = hn::And(hn::Add(ix, one), mx);
   const VI row0 = hn::Add(offset, hn::Mul(hn::And(iy, my), w));
   const VI row1 = hn::Add(offset, hn::Mul(hn::And(hn::Add(iy, one), my), w));
-  const VI i00 = hn::ShiftLeft<2>(hn::Add(row0, x0)), i01 = hn::ShiftLeft<2>(hn::Add(row0, x1));
-  const VI i10 = hn::ShiftLeft<2>(hn::Add(row1, x0)), i11 = hn::ShiftLeft<2>(hn::Add(row1, x1));
-  const auto channel = [&](int c) {
-    const VI cc = hn::Set(di, c);
-    const VF a00 = hn::GatherIndex(df, tv.texels, hn::Add(i00, cc));
-    const VF a01 = hn::GatherIndex(df, tv.texels, hn::Add(i01, cc));
-    const VF a10 = hn::GatherIndex(df, tv.texels, hn::Add(i10, cc));
-    const VF a11 = hn::GatherIndex(df, tv.texels, hn::Add(i11, cc));
+  // Two words a texel: R | G << 16 at 2i, B | A << 16 at 2i + 1 (16-bit unorm).
+  const VI i00 = hn::ShiftLeft<1>(hn::Add(row0, x0)), i01 = hn::ShiftLeft<1>(hn::Add(row0, x1));
+  const VI i10 = hn::ShiftLeft<1>(hn::Add(row1, x0)), i11 = hn::ShiftLeft<1>(hn::Add(row1, x1));
+  const VF scale = hn::Set(df, 1.0f / 65535.0f);
+  const VI low_mask = hn::Set(di, 0xFFFF);
+  const auto low = [&](VI word) {
+    return hn::Mul(hn::ConvertTo(df, hn::And(word, low_mask)), scale);
+  };
+  const auto high = [&](VI word) {
+    return hn::Mul(hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<16>(hn::BitCast(du, word)))),
+                   scale);
+  };
+  const auto lerp2 = [&](VF a00, VF a01, VF a10, VF a11) {
     const VF top = hn::MulAdd(tx, hn::Sub(a01, a00), a00);
     const VF bottom = hn::MulAdd(tx, hn::Sub(a11, a10), a10);
     return hn::MulAdd(ty, hn::Sub(bottom, top), top);
   };
-  if (alpha_only) return {hn::Zero(df), hn::Zero(df), hn::Zero(df), channel(3)};
-  return {channel(0), channel(1), channel(2), channel(3)};
+  const auto words = [&](int which, VI(&w)[4]) {
+    const VI k = hn::Set(di, which);
+    w[0] = hn::GatherIndex(di, tv.words, hn::Add(i00, k));
+    w[1] = hn::GatherIndex(di, tv.words, hn::Add(i01, k));
+    w[2] = hn::GatherIndex(di, tv.words, hn::Add(i10, k));
+    w[3] = hn::GatherIndex(di, tv.words, hn::Add(i11, k));
+  };
+  VI ba[4];
+  words(1, ba);
+  const VF alpha = lerp2(high(ba[0]), high(ba[1]), high(ba[2]), high(ba[3]));
+  if (alpha_only) return {hn::Zero(df), hn::Zero(df), hn::Zero(df), alpha};
+  VI rg[4];
+  words(0, rg);
+  return {lerp2(low(rg[0]), low(rg[1]), low(rg[2]), low(rg[3])),
+          lerp2(high(rg[0]), high(rg[1]), high(rg[2]), high(rg[3])),
+          lerp2(low(ba[0]), low(ba[1]), low(ba[2]), low(ba[3])), alpha};
 }
 
 // Trilinear, as MipTexture::sample for a gather-ready texture.

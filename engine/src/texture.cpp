@@ -28,20 +28,26 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
     level_height_.push_back(h);
     total += static_cast<std::size_t>(w) * h;
   }
-  texels_.resize(total);
+  // Filter in float, then store 16-bit unorm.
+  std::vector<glm::vec4> texels(total);
+  struct FloatLevel {
+    int width, height;
+    const glm::vec4* texels;
+  };
+  std::vector<FloatLevel> float_levels;
   for (std::size_t l = 0; l < sizes.size(); ++l)
-    levels_.push_back({sizes[l].first, sizes[l].second, texels_.data() + level_offset_[l]});
+    float_levels.push_back({sizes[l].first, sizes[l].second, texels.data() + level_offset_[l]});
 
-  glm::vec4* base = texels_.data();
+  glm::vec4* base = texels.data();
   for (std::size_t i = 0; i < static_cast<std::size_t>(image.width) * image.height; ++i) {
     const std::uint8_t* p = &image.rgba[i * 4];
     base[i] = {decode[p[0]], decode[p[1]], decode[p[2]], p[3] / 255.0f};
   }
   // Box filter; an odd edge folds its last texel into the last output texel's footprint.
-  for (std::size_t l = 1; l < levels_.size(); ++l) {
-    const Level& src = levels_[l - 1];
-    const Level& dst = levels_[l];
-    glm::vec4* out = texels_.data() + level_offset_[l];
+  for (std::size_t l = 1; l < float_levels.size(); ++l) {
+    const FloatLevel& src = float_levels[l - 1];
+    const FloatLevel& dst = float_levels[l];
+    glm::vec4* out = texels.data() + level_offset_[l];
     for (int y = 0; y < dst.height; ++y) {
       const int y0 = std::min(2 * y, src.height - 1);
       const int y1 = std::min(2 * y + 1, src.height - 1);
@@ -56,6 +62,17 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
       }
     }
   }
+  words_.resize(2 * total);
+  const auto unorm = [](float v) {
+    return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));
+  };
+  for (std::size_t i = 0; i < total; ++i) {
+    words_[2 * i] = unorm(texels[i].r) | unorm(texels[i].g) << 16;
+    words_[2 * i + 1] = unorm(texels[i].b) | unorm(texels[i].a) << 16;
+  }
+  for (std::size_t l = 0; l < sizes.size(); ++l)
+    levels_.push_back({sizes[l].first, sizes[l].second,
+                       words_.data() + 2 * static_cast<std::size_t>(level_offset_[l])});
   const auto power_of_two = [](int n) { return (n & (n - 1)) == 0; };
   gather_ready_ = sampler_.wrap_s == Wrap::Repeat && sampler_.wrap_t == Wrap::Repeat &&
                   sampler_.mag_linear && sampler_.min_linear && power_of_two(image.width) &&

@@ -1,4 +1,6 @@
-// Textures as the renderer samples them: decoded to linear RGBA float with a full mip chain,
+// Textures as the renderer samples them: decoded to linear RGBA with a full mip chain, kept
+// as 16-bit unorm per channel (8 bytes a texel: half the gathers and cache of float RGBA,
+// precision 1.5e-5, a twentieth of the smallest 8-bit sRGB step),
 // sampled with the glTF sampler's wrap and filter modes (trilinear where it asks for mipmaps).
 #pragma once
 
@@ -32,11 +34,12 @@ class MipTexture {
   glm::vec4 texel(int level, int x, int y) const;
 
   // What the SIMD G-buffer pass needs to sample with gathers: every level's texels in one
-  // array (RGBA float, level after level), and per level its first texel and size. Only
+  // array (level after level; two 32-bit words a texel, R | G << 16 and B | A << 16, 16-bit
+  // unorm), and per level its first texel and size. Only
   // textures the gather path handles exactly (repeat wrap, power-of-two sizes, linear
   // filters) offer it; others are sampled one pixel at a time.
   struct GatherView {
-    const float* texels = nullptr;
+    const std::int32_t* words = nullptr;         // 2 per texel
     const std::int32_t* level_offset = nullptr;  // in texels
     const std::int32_t* level_width = nullptr;
     const std::int32_t* level_height = nullptr;
@@ -44,19 +47,19 @@ class MipTexture {
   };
   bool gather_ready() const { return gather_ready_; }
   GatherView gather_view() const {
-    return {reinterpret_cast<const float*>(texels_.data()), level_offset_.data(),
+    return {reinterpret_cast<const std::int32_t*>(words_.data()), level_offset_.data(),
             level_width_.data(), level_height_.data(), static_cast<int>(levels_.size())};
   }
 
  private:
   struct Level {
     int width = 0, height = 0;
-    const glm::vec4* texels = nullptr;  // into texels_
+    const std::uint32_t* words = nullptr;  // into words_, 2 per texel
   };
   [[gnu::always_inline]] glm::vec4 bilinear(const Level& level, glm::vec2 uv) const;
   [[gnu::always_inline]] glm::vec4 nearest(const Level& level, glm::vec2 uv) const;
   std::vector<Level> levels_;
-  std::vector<glm::vec4> texels_;
+  std::vector<std::uint32_t> words_;
   std::vector<std::int32_t> level_offset_, level_width_, level_height_;
   bool gather_ready_ = false;
   Sampler sampler_;
@@ -104,13 +107,19 @@ inline float fast_log2(float v) {
   return exponent + (-0.34267148f * m + 2.02801444f) * m - 1.68534296f;
 }
 
+inline constexpr float kUnorm16 = 1.0f / 65535.0f;
+inline glm::vec4 unpack(const std::uint32_t* w) {
+  return {static_cast<float>(w[0] & 0xFFFFu) * kUnorm16, static_cast<float>(w[0] >> 16) * kUnorm16,
+          static_cast<float>(w[1] & 0xFFFFu) * kUnorm16, static_cast<float>(w[1] >> 16) * kUnorm16};
+}
+
 }  // namespace texture_detail
 
 inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
   const Level& l = levels_[static_cast<std::size_t>(level)];
   x = texture_detail::wrap_coordinate(x, l.width, sampler_.wrap_s);
   y = texture_detail::wrap_coordinate(y, l.height, sampler_.wrap_t);
-  return l.texels[static_cast<std::ptrdiff_t>(y) * l.width + x];
+  return texture_detail::unpack(l.words + 2 * (static_cast<std::ptrdiff_t>(y) * l.width + x));
 }
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::nearest(const Level& l, glm::vec2 uv) const {
@@ -118,7 +127,7 @@ inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
                                                 l.width, sampler_.wrap_s);
   const int y = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.y * l.height)),
                                                 l.height, sampler_.wrap_t);
-  return l.texels[static_cast<std::ptrdiff_t>(y) * l.width + x];
+  return texture_detail::unpack(l.words + 2 * (static_cast<std::ptrdiff_t>(y) * l.width + x));
 }
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::bilinear(const Level& l, glm::vec2 uv) const {
@@ -142,10 +151,14 @@ inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
     y0 = texture_detail::wrap_coordinate(y0i, l.height, sampler_.wrap_t);
     y1 = texture_detail::wrap_coordinate(y0i + 1, l.height, sampler_.wrap_t);
   }
-  const glm::vec4* r0 = l.texels + static_cast<std::ptrdiff_t>(y0) * l.width;
-  const glm::vec4* r1 = l.texels + static_cast<std::ptrdiff_t>(y1) * l.width;
-  const glm::vec4 top = r0[x0] + tx * (r0[x1] - r0[x0]);
-  const glm::vec4 bottom = r1[x0] + tx * (r1[x1] - r1[x0]);
+  const std::uint32_t* r0 = l.words + 2 * static_cast<std::ptrdiff_t>(y0) * l.width;
+  const std::uint32_t* r1 = l.words + 2 * static_cast<std::ptrdiff_t>(y1) * l.width;
+  const glm::vec4 a00 = texture_detail::unpack(r0 + 2 * x0),
+                  a01 = texture_detail::unpack(r0 + 2 * x1);
+  const glm::vec4 a10 = texture_detail::unpack(r1 + 2 * x0),
+                  a11 = texture_detail::unpack(r1 + 2 * x1);
+  const glm::vec4 top = a00 + tx * (a01 - a00);
+  const glm::vec4 bottom = a10 + tx * (a11 - a10);
   return top + ty * (bottom - top);
 }
 
