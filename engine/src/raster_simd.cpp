@@ -143,6 +143,8 @@ HWY_INLINE Rgba SampleGather(const MipTexture& texture, VF u, VF v, VF dudx, VF 
   const VI l0 = hn::ConvertTo(di, l0f);
   const VI l1 = hn::Min(hn::Add(l0, hn::Set(di, 1)), hn::Set(di, tv.levels - 1));
   const Rgba a = BilinearGather(tv, l0, u, v, alpha_only);
+  // Magnified (or beyond the last level) everywhere: the second level would add nothing.
+  if (hn::AllTrue(df, hn::Eq(t, zero))) return a;
   const Rgba b = BilinearGather(tv, l1, u, v, alpha_only);
   return {hn::MulAdd(t, hn::Sub(b.r, a.r), a.r), hn::MulAdd(t, hn::Sub(b.g, a.g), a.g),
           hn::MulAdd(t, hn::Sub(b.b, a.b), a.b), hn::MulAdd(t, hn::Sub(b.a, a.a), a.a)};
@@ -567,6 +569,7 @@ void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, i
               if (hn::AllTrue(df, hn::Eq(falloff, zero))) continue;
             }
             const VF n_dot_l = hn::Max(zero, Dot3(nx, ny, nz, lx, lyv, lz));
+            if (hn::AllTrue(df, hn::Eq(n_dot_l, zero))) continue;  // behind every surface here
             const VF e = hn::Mul(irradiance, n_dot_l);
             // Blinn-Phong half vector; the 64th power by six squarings.
             const VF hx = hn::Add(lx, vx), hy = hn::Add(lyv, vy2), hz = hn::Add(lz, vz);
