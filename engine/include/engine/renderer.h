@@ -72,6 +72,7 @@ struct RenderStats {
 class Renderer {
  public:
   // threads <= 0: one per hardware thread. Decodes textures and builds their mipmaps once.
+  // The scene is read, not copied: it must outlive the renderer and not change under it.
   Renderer(const Scene& scene, int threads);
   ~Renderer();
   Renderer(const Renderer&) = delete;
