@@ -8,5 +8,6 @@ add_executable(dof
   convert.cpp
   example.cpp
   render.cpp
+  scene_view.cpp
 )
 target_link_libraries(dof PRIVATE postfx engine example_scene OpenImageIO::OpenImageIO)

@@ -15,31 +15,10 @@
 #include "engine/scene.h"
 #include "image_io.h"
 #include "postfx/dof.h"
+#include "scene_view.h"
 
 namespace dofcli {
 namespace {
-
-constexpr float kPi = 3.14159265358979f;
-
-glm::vec3 parse_vec3(const Args& args, const std::string& name) {
-  const std::string text = args.text(name);
-  std::vector<float> v;
-  std::stringstream ss(text);
-  std::string part;
-  while (std::getline(ss, part, ',')) {
-    try {
-      std::size_t used = 0;
-      const float f = std::stof(part, &used);
-      if (used != part.size() || !std::isfinite(f)) throw std::invalid_argument(part);
-      v.push_back(f);
-    } catch (const std::exception&) {
-      throw UsageError("--" + name + " wants X,Y,Z in metres, not '" + text + "'");
-    }
-  }
-  if (v.size() != 3)
-    throw UsageError("--" + name + " wants three numbers X,Y,Z, not '" + text + "'");
-  return {v[0], v[1], v[2]};
-}
 
 // "coc" is drawn here, not by the engine (which knows nothing of depth of field): the depth
 // pass, then postfx's CoC pass with the lens flags, then a colour map.
@@ -62,45 +41,37 @@ postfx::ConstImageView view_of(const engine::Frame& f, int plane) {
 int run_render(std::span<const std::string> argv_in) {
   // The scene comes first (dof render SCENE --out ...), or as --scene FILE anywhere.
   std::vector<std::string> argv(argv_in.begin(), argv_in.end());
-  std::string scene_path;
-  if (!argv.empty() && !argv.front().empty() && argv.front()[0] != '-') {
-    scene_path = argv.front();
-    argv.erase(argv.begin());
-  }
-  const std::string in = "Input", output = "Output", image = "Image", cam = "Camera", run = "Run";
-  Args args({
-      {"scene", "FILE", "", "the glTF 2.0 scene (.gltf or .glb), if not given first", in},
-      {"out", "FILE", "",
-       "colour output: .exr keeps linear HDR (with depth as channel Z unless --depth-out is "
-       "given); .png/.jpg is tone-mapped sRGB (required)",
-       output},
-      {"depth-out", "FILE", "", "depth to a separate .exr (one channel Z, metres, +inf = sky)",
-       output},
-      {"half", "", "off", "write the colour as 16-bit half (depth stays 32-bit float)", output},
-      {"width", "PX", "1280", "image width, pixels (1..8192)", image},
-      {"height", "PX", "720", "image height, pixels (1..8192)", image},
-      {"shading", "MODE", "lit",
-       "lit (Lambert + Blinn-Phong, ambient, sky) | unlit (base colour + emissive) | depth | "
-       "normal | coc (thin-lens CoC from the lens flags: green in focus, red behind, blue in "
-       "front, full colour at --max-coc)",
-       image},
-      {"exposure", "EV", "0", "scales every light (and the sky) by 2^EV", image},
-      {"camera-position", "X,Y,Z", "",
-       "camera position, metres (with --camera-target); default: the scene's camera", cam},
-      {"camera-target", "X,Y,Z", "", "point the camera looks at, metres", cam},
-      {"camera-up", "X,Y,Z", "0,1,0", "up direction", cam},
-      {"fov-y", "DEG", "", "vertical field of view, degrees; default: the scene camera's, else 50",
-       cam},
-      {"focal-length", "MM", "", "or a physical lens: focal length, mm (with --sensor-width)", cam},
-      {"sensor-width", "MM", "36", "sensor width, mm (the height follows the image's aspect)", cam},
-      {"f-number", "N", "2", "aperture for --shading coc", cam},
-      {"focus", "M", "5", "focus distance for --shading coc, metres", cam},
-      {"max-coc", "PX", "32", "CoC diameter of full colour in --shading coc, pixels", cam},
-      {"znear", "M", "", "near clipping distance, metres; default: the scene camera's, else 0.05",
-       cam},
-      {"threads", "N", "0", "render threads, 0 = one per hardware thread", run},
-      {"frames", "N", "1", "render N times (the first warms caches) and report the median", run},
-  });
+  const std::string leading_scene = take_leading_scene(argv);
+  const std::string output = "Output", image = "Image", lens = "Camera and lens", run = "Run";
+  std::vector<Flag> flags = scene_input_flags();
+  for (Flag f : std::vector<Flag>{
+           {"out", "FILE", "",
+            "colour output: .exr keeps linear HDR (with depth as channel Z unless --depth-out "
+            "is given); .png/.jpg is tone-mapped sRGB (required)",
+            output},
+           {"depth-out", "FILE", "", "depth to a separate .exr (one channel Z, metres, +inf = sky)",
+            output},
+           {"half", "", "off", "write the colour as 16-bit half (depth stays 32-bit float)",
+            output},
+       })
+    flags.push_back(f);
+  for (const Flag& f : image_flags()) flags.push_back(f);
+  flags.push_back({"shading", "MODE", "lit",
+                   "lit (Lambert + Blinn-Phong, ambient, sky) | unlit (base colour + emissive) | "
+                   "depth | normal | coc (thin-lens CoC from the lens flags: green in focus, red "
+                   "behind, blue in front, full colour at --max-coc)",
+                   image});
+  for (const Flag& f : camera_flags()) flags.push_back(f);
+  for (Flag f : std::vector<Flag>{
+           {"f-number", "N", "2", "aperture for --shading coc", lens},
+           {"focus", "M", "5", "focus distance for --shading coc, metres", lens},
+           {"max-coc", "PX", "32", "CoC diameter of full colour in --shading coc, pixels", lens},
+           {"threads", "N", "0", "render threads, 0 = one per hardware thread", run},
+           {"frames", "N", "1", "render N times (the first warms caches) and report the median",
+            run},
+       })
+    flags.push_back(f);
+  Args args(flags);
   args.parse(argv);
   if (args.help_requested()) {
     std::fputs(args.help("dof render SCENE.gltf|SCENE.glb --out FILE.exr [flags]",
@@ -113,12 +84,8 @@ int run_render(std::span<const std::string> argv_in) {
                stdout);
     return 0;
   }
-  if (args.has("scene")) {
-    if (!scene_path.empty())
-      throw UsageError("two scenes given ('" + scene_path + "' and --scene)");
-    scene_path = args.text("scene");
-  }
-  if (scene_path.empty()) throw UsageError("no scene given (dof render SCENE.glb --out FILE.exr)");
+  const std::string scene_path =
+      scene_path_of(args, leading_scene, "dof render SCENE.glb --out FILE.exr");
   const std::string out = args.required("out");
   const bool half = args.has("half");
   const OutputKind kind = output_kind(out, half);
@@ -126,75 +93,21 @@ int run_render(std::span<const std::string> argv_in) {
   const std::string depth_out = args.text("depth-out");
   if (separate_depth && output_kind(depth_out, false) != OutputKind::ExrFloat)
     throw UsageError("--depth-out must be an .exr file");
-  const int width = args.integer("width"), height = args.integer("height");
-  if (width < 1 || width > 8192 || height < 1 || height > 8192)
-    throw UsageError("--width and --height must be 1..8192");
   const int threads = args.integer("threads");
   if (threads < 0 || threads > 256) throw UsageError("--threads must be 0..256");
   const int frames = args.integer("frames");
   if (frames < 1 || frames > 1000) throw UsageError("--frames must be 1..1000");
   const engine::Shading shading = parse_shading(args.text("shading"));
-  if (args.has("fov-y") && args.has("focal-length"))
-    throw UsageError("give --fov-y or --focal-length, not both");
-  if (args.has("camera-position") != args.has("camera-target"))
-    throw UsageError("--camera-position and --camera-target go together");
   check_output_path(out, "out", {scene_path});
   if (separate_depth) {
     check_output_path(depth_out, "depth-out", {scene_path, out});
   }
-  if (!std::filesystem::exists(scene_path))
-    throw RuntimeError("cannot read scene '" + scene_path + "': no such file");
-
-  const auto load_start = std::chrono::steady_clock::now();
-  engine::Scene scene;
-  try {
-    scene = engine::load_gltf(scene_path);
-  } catch (const engine::SceneError& e) {
-    throw RuntimeError(e.what());
-  }
-  const double load_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - load_start)
-          .count();
-  for (const std::string& w : scene.warnings)
-    std::fprintf(stderr, "dof render: warning: %s\n", w.c_str());
-
-  engine::Camera camera;
-  if (args.has("camera-position")) {
-    const glm::vec3 pos = parse_vec3(args, "camera-position");
-    const glm::vec3 target = parse_vec3(args, "camera-target");
-    const glm::vec3 up = parse_vec3(args, "camera-up");
-    if (glm::length(target - pos) < 1e-6f)
-      throw UsageError("--camera-target equals --camera-position");
-    if (glm::length(glm::cross(target - pos, up)) <
-        1e-6f * glm::length(target - pos) * glm::length(up))
-      throw UsageError("--camera-up is parallel to the view direction (or zero)");
-    camera = engine::look_at(pos, target, up, 50.0f * kPi / 180.0f);
-    if (scene.camera) {
-      camera.znear = scene.camera->znear;
-      camera.zfar = scene.camera->zfar;
-    }
-  } else if (scene.camera) {
-    camera = *scene.camera;
-  } else {
-    throw UsageError("the scene has no camera: give --camera-position and --camera-target");
-  }
+  SceneView view = load_scene_view(args, scene_path, "dof render");
+  const engine::Scene& scene = view.scene;
+  const engine::Camera& camera = view.camera;
+  const int width = view.width, height = view.height;
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
-  if (args.has("fov-y")) {
-    const float deg = args.number("fov-y");
-    if (!(deg > 0.0f && deg < 179.0f))
-      throw UsageError("--fov-y must be between 0 and 179 degrees");
-    camera.yfov = deg * kPi / 180.0f;
-  } else if (args.has("focal-length")) {
-    const float f = args.number("focal-length"), sensor = args.number("sensor-width");
-    if (!(f > 0.0f)) throw UsageError("--focal-length must be > 0 mm");
-    if (!(sensor > 0.0f)) throw UsageError("--sensor-width must be > 0 mm");
-    camera.yfov = 2.0f * std::atan(sensor / aspect / (2.0f * f));
-  }
-  if (args.has("znear")) {
-    const float zn = args.number("znear");
-    if (!(zn > 0.0f)) throw UsageError("--znear must be > 0 m");
-    camera.znear = zn;
-  }
+  const double load_ms = view.load_ms;
 
   engine::RenderSettings settings;
   settings.width = width;

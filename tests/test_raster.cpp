@@ -520,3 +520,67 @@ TEST(Raster, SimdTargetsAgreeWithScalar) {
 }
 
 }  // namespace
+
+namespace {
+
+// The centroid (x, y) of the covered pixels.
+glm::dvec2 coverage_centroid(const Frame& f) {
+  glm::dvec2 sum(0.0);
+  double n = 0;
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x)
+      if (std::isfinite(f.depth()[y * f.stride() + x])) {
+        sum += glm::dvec2(x + 0.5, y + 0.5);
+        n += 1;
+      }
+  return n > 0 ? sum / n : glm::dvec2(-1.0);
+}
+
+// The thin-lens ground truth's camera: with the eye moved across the aperture and the
+// frustum sheared, a square on the focus plane stays put, one twice as far moves by the
+// parallax the lens offset predicts, and jitter moves the whole image by its pixels.
+TEST(Raster, LensShiftKeepsTheFocusPlaneAndJitterMovesTheImage) {
+  constexpr int kSize = 128;
+  const float focus = 2.0f;
+  const auto square_at = [](float distance) {
+    const float h = 0.1f * distance;  // the same size on screen at any distance
+    Scene scene;
+    scene.meshes.push_back(triangle_mesh({{-h, -h, -distance},
+                                          {h, -h, -distance},
+                                          {h, h, -distance},
+                                          {-h, -h, -distance},
+                                          {h, h, -distance},
+                                          {-h, h, -distance}}));
+    return scene;
+  };
+  const auto centroid = [&](const Scene& scene, glm::vec2 lens, glm::vec2 jitter) {
+    Renderer r(scene, 1);
+    Frame f;
+    RenderSettings s = settings(kSize, kSize);
+    s.lens_offset = lens;
+    s.focus_distance = focus;
+    s.jitter = jitter;
+    r.render(unit_camera(), s, f);
+    return coverage_centroid(f);
+  };
+  const Scene on_plane = square_at(focus), far = square_at(2.0f * focus);
+  const glm::vec2 lens(0.5f, -0.25f);  // moves the far square by whole pixels: (8, 4)
+  const glm::dvec2 still = centroid(on_plane, {0, 0}, {0, 0});
+  EXPECT_NEAR(still.x, kSize / 2.0, 1e-9);
+  const glm::dvec2 shifted = centroid(on_plane, lens, {0, 0});
+  EXPECT_NEAR(shifted.x, still.x, 0.05);
+  EXPECT_NEAR(shifted.y, still.y, 0.05);
+  // A point at distance d seen from an eye moved by o, with the plane F fixed, moves on
+  // screen by o (1/F - 1/d) in units of the half-frame at distance 1 (90 degree fov).
+  const glm::dvec2 far_still = centroid(far, {0, 0}, {0, 0});
+  const glm::dvec2 far_shifted = centroid(far, lens, {0, 0});
+  const double half = kSize / 2.0;
+  const double k = (1.0 / focus - 1.0 / (2.0 * focus)) * half;
+  EXPECT_NEAR(far_shifted.x - far_still.x, lens.x * k, 0.5);
+  EXPECT_NEAR(far_shifted.y - far_still.y, -lens.y * k, 0.5);  // rows run downwards
+  const glm::dvec2 jittered = centroid(on_plane, {0, 0}, {3.0f, -2.0f});
+  EXPECT_NEAR(jittered.x - still.x, 3.0, 0.05);
+  EXPECT_NEAR(jittered.y - still.y, -2.0, 0.05);
+}
+
+}  // namespace

@@ -634,11 +634,20 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
   const float tan_half = std::tan(0.5f * camera.yfov);
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   FrameGeometry& g = im.geometry;
-  g.row_x = right / (tan_half * aspect);
-  g.row_y = up / tan_half;
+  // X = sx (x - ox) + (sx ox / F + jx) w in view coordinates (x right, w forward): the eye
+  // moved by ox, the plane w = F unmoved on screen, the image moved by jx (NDC); Y alike.
+  const float sx = 1.0f / (tan_half * aspect), sy = 1.0f / tan_half;
+  const glm::vec2 lens = settings.lens_offset;
+  const float inv_focus = settings.focus_distance > 0.0f ? 1.0f / settings.focus_distance : 0.0f;
+  const float jitter_x = 2.0f * settings.jitter.x / static_cast<float>(width);
+  const float jitter_y = -2.0f * settings.jitter.y / static_cast<float>(height);
+  const float shear_x = sx * lens.x * inv_focus + jitter_x;
+  const float shear_y = sy * lens.y * inv_focus + jitter_y;
+  g.row_x = right * sx + forward * shear_x;
+  g.row_y = up * sy + forward * shear_y;
   g.row_w = forward;
-  g.off_x = -glm::dot(g.row_x, camera.position);
-  g.off_y = -glm::dot(g.row_y, camera.position);
+  g.off_x = -glm::dot(g.row_x, camera.position) - sx * lens.x;
+  g.off_y = -glm::dot(g.row_y, camera.position) - sy * lens.y;
   g.off_w = -glm::dot(g.row_w, camera.position);
   g.znear = camera.znear > 0.0f ? camera.znear : 0.01f;
   g.zfar = camera.zfar > g.znear ? camera.zfar : std::numeric_limits<float>::infinity();
@@ -664,8 +673,10 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
 
   const auto t1 = Clock::now();
   LightPassInput light_in;
-  light_in.camera_position = camera.position;
-  light_in.forward = forward;
+  // The eye, and view rays through pixel centres with unit forward component (so that
+  // position = eye + depth * ray), undoing the shear and jitter above.
+  light_in.camera_position = camera.position + lens.x * right + lens.y * up;
+  light_in.forward = forward - right * (shear_x / sx) - up * (shear_y / sy);
   light_in.right = right * (tan_half * aspect);
   light_in.up = up * tan_half;
   light_in.width = width;

@@ -31,6 +31,14 @@ struct RenderSettings {
   int height = 720;
   Shading shading = Shading::Lit;
   Environment environment;
+  // For the thin-lens ground truth, which averages renders over the aperture: the eye moved
+  // by lens_offset (metres, along the camera's right and up) with the frustum sheared so the
+  // plane at focus_distance (metres; 0: no shear) projects exactly as from the centre, and
+  // the image moved by jitter (pixels, +x right, +y down). Depth stays the distance along
+  // the view axis from the camera's plane.
+  glm::vec2 lens_offset{0.0f};
+  float focus_distance = 0.0f;
+  glm::vec2 jitter{0.0f};
 };
 
 // Planar float32 frame; rows padded to 16 floats. depth is metres along the view axis,

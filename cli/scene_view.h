@@ -1,0 +1,35 @@
+// What dof render and dof truth share: the scene (first argument or --scene), the image
+// size, and the camera (the scene's, or one from flags, with a field of view or a lens).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "engine/scene.h"
+
+namespace dofcli {
+
+// Flags by help group, for a command to assemble around its own.
+std::vector<Flag> scene_input_flags();  // --scene
+std::vector<Flag> image_flags();        // --width --height --exposure
+std::vector<Flag> camera_flags();       // --camera-* --fov-y --focal-length --sensor-width --znear
+
+// Removes and returns a leading argument that is not a flag (the scene), else "".
+std::string take_leading_scene(std::vector<std::string>& argv);
+
+struct SceneView {
+  std::string path;
+  engine::Scene scene;
+  engine::Camera camera;
+  int width = 0, height = 0;
+  double load_ms = 0;
+};
+
+// The scene path from the leading argument or --scene (UsageError when none or both).
+std::string scene_path_of(const Args& args, const std::string& leading, const char* usage);
+// Checks the size and camera flags (UsageError), loads the scene (RuntimeError naming the
+// problem; one warning line each on stderr, prefixed by who) and builds the camera.
+SceneView load_scene_view(const Args& args, const std::string& path, const char* who);
+
+}  // namespace dofcli
