@@ -9,5 +9,6 @@ add_executable(dof
   example.cpp
   render.cpp
   scene_view.cpp
+  truth.cpp
 )
 target_link_libraries(dof PRIVATE postfx engine example_scene OpenImageIO::OpenImageIO)

@@ -21,5 +21,6 @@ int run_kernel(std::span<const std::string> args);
 int run_example(std::span<const std::string> args);
 int run_convert(std::span<const std::string> args);
 int run_render(std::span<const std::string> args);
+int run_truth(std::span<const std::string> args);
 
 }  // namespace dofcli

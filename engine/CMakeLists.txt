@@ -7,6 +7,7 @@ add_library(engine STATIC
   src/raster_simd.cpp
   src/texture.cpp
   src/tile_pool.cpp
+  src/thin_lens.cpp
 )
 target_include_directories(engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF hwy::hwy Threads::Threads)

@@ -82,6 +82,44 @@ TEST(CliRender, CocView) {
   }
 }
 
+// dof truth: a small ground truth, then the same again from the cache, byte for byte.
+TEST(CliTruth, RendersThenServesTheCache) {
+  clitest::TempDir dir;
+  const std::vector<std::string> args = {
+      "truth", kTeapots,  "--width", "64",         "--height", "36",          "--samples",
+      "16",    "--focus", "4",       "--f-number", "1.4",      "--cache-dir", dir / "cache"};
+  std::vector<std::string> first = args, second = args;
+  first.insert(first.end(), {"--out", dir / "a.exr"});
+  second.insert(second.end(), {"--out", dir / "b.exr"});
+  const clitest::RunResult r1 = clitest::run_dof(first);
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  EXPECT_EQ(r1.out.find("cache"), std::string::npos) << r1.out;
+  const clitest::RunResult r2 = clitest::run_dof(second);
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  EXPECT_NE(r2.out.find("from the cache"), std::string::npos) << r2.out;
+  EXPECT_EQ(clitest::read_text(dir / "a.exr"), clitest::read_text(dir / "b.exr"));
+  const clitest::Image img = clitest::read_image(dir / "a.exr");
+  ASSERT_EQ(img.names, (std::vector<std::string>{"R", "G", "B", "Z"}));
+  // A different lens is a different result, not the cached one.
+  std::vector<std::string> third = args;
+  third[third.size() - 3] = "2.8";
+  third.insert(third.end(), {"--out", dir / "c.exr"});
+  const clitest::RunResult r3 = clitest::run_dof(third);
+  ASSERT_EQ(r3.status, 0) << r3.err;
+  EXPECT_EQ(r3.out.find("from the cache"), std::string::npos) << r3.out;
+}
+
+TEST(CliTruth, BadLens) {
+  clitest::TempDir dir;
+  expect_failure(
+      {"truth", kTeapots, "--out", dir / "o.exr", "--focal-length", "50", "--focus", "0.04"}, 2,
+      {"--focus"}, dir / "o.exr");
+  expect_failure({"truth", kTeapots, "--out", dir / "o.exr", "--f-number", "0"}, 2, {"--f-number"},
+                 dir / "o.exr");
+  expect_failure({"truth", kTeapots, "--out", dir / "o.exr", "--samples", "0"}, 2, {"--samples"},
+                 dir / "o.exr");
+}
+
 TEST(CliRender, MissingScene) {
   clitest::TempDir dir;
   expect_failure({"render", dir / "none.glb", "--out", dir / "o.exr"}, 1, {"none.glb"},

@@ -1,0 +1,35 @@
+// The thin-lens ground truth: the accumulation-buffer method. The scene is rendered from K
+// points stratified over the aperture disc, each with the frustum sheared so the focus plane
+// stays fixed and a sub-pixel jitter, and the renders are averaged in linear HDR.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "engine/renderer.h"
+
+namespace engine {
+
+struct ThinLensSettings {
+  float focal_length_mm = 50.0f;
+  float f_number = 2.0f;
+  float focus_m = 5.0f;  // must be beyond the focal length
+  int samples = 256;     // rounded up to a square number (a stratified grid)
+};
+
+// The lens offsets (metres, camera right/up) and pixel jitters of the samples, in order.
+// The aperture radius is scaled by focus / (focus - f) so that a point's disc has exactly
+// the thin-lens CoC diameter A f |S2 - S1| / (S2 (S1 - f)) at a pinhole camera's framing
+// (the one dof render and dof apply use).
+struct LensSample {
+  glm::vec2 offset, jitter;
+};
+std::vector<LensSample> thin_lens_samples(const ThinLensSettings& lens);
+
+// Renders and averages; frame receives the mean colour and the pinhole depth (the centre of
+// the lens, no jitter). progress(done, total) is called after each sample, if given.
+void render_thin_lens(Renderer& renderer, const Camera& camera, const RenderSettings& settings,
+                      const ThinLensSettings& lens, Frame& frame,
+                      const std::function<void(int, int)>& progress = {});
+
+}  // namespace engine
