@@ -48,6 +48,7 @@ add_subdirectory(postfx)
 add_subdirectory(engine)
 add_subdirectory(assets)
 add_subdirectory(cli)
+add_subdirectory(bench/eval)
 
 if(BOKEH_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -17,3 +17,8 @@ gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES
 add_executable(engine_tests test_gltf.cpp test_raster.cpp test_thin_lens.cpp)
 target_link_libraries(engine_tests PRIVATE engine hwy::hwy GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The evaluation metrics, on known cases and against the ground truth.
+add_executable(eval_tests test_eval.cpp)
+target_link_libraries(eval_tests PRIVATE eval_metrics engine postfx GTest::gtest_main)
+gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
