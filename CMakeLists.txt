@@ -47,8 +47,8 @@ target_link_libraries(OpenImageIO::OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OI
 add_subdirectory(postfx)
 add_subdirectory(engine)
 add_subdirectory(assets)
-add_subdirectory(cli)
 add_subdirectory(bench/eval)
+add_subdirectory(cli)
 
 if(BOKEH_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -10,5 +10,7 @@ add_executable(dof
   render.cpp
   scene_view.cpp
   truth.cpp
+  eval.cpp
 )
-target_link_libraries(dof PRIVATE postfx engine example_scene OpenImageIO::OpenImageIO)
+target_link_libraries(dof PRIVATE postfx engine eval_metrics example_scene OpenImageIO::OpenImageIO)
+target_compile_definitions(dof PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")

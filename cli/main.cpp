@@ -14,11 +14,13 @@ namespace {
 
 using dofcli::Subcommand;
 
-constexpr std::array<Subcommand, 6> kSubcommands = {{
+constexpr std::array<Subcommand, 7> kSubcommands = {{
     {"render", "render a glTF scene on the CPU: linear colour + depth (metres) EXR for apply",
      dofcli::run_render},
     {"truth", "the thin-lens ground truth of a glTF scene (accumulated over the aperture)",
      dofcli::run_truth},
+    {"eval", "time and score every method and preset against the ground truth; CSV, JSON, SVG",
+     dofcli::run_eval},
     {"apply", "depth of field on a colour image + depth map, writes EXR or tone-mapped PNG/JPEG",
      dofcli::run_apply},
     {"kernel", "print the circular kernel's weights and measured quality as CSV",

@@ -2,6 +2,7 @@
 // and its bad-input cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -118,6 +119,23 @@ TEST(CliTruth, BadLens) {
                  dir / "o.exr");
   expect_failure({"truth", kTeapots, "--out", dir / "o.exr", "--samples", "0"}, 2, {"--samples"},
                  dir / "o.exr");
+}
+
+// dof eval on one small scene: every preset scored, CSV, JSON and SVG written.
+TEST(CliEval, ScoresEveryPresetAndWritesTheChart) {
+  clitest::TempDir dir;
+  const clitest::RunResult r = clitest::run_dof(
+      {"eval", "--scenes", "teapots", "--scene-dir", std::string(BOKEH_SCENE_DIR), "--width", "64",
+       "--height", "36", "--samples", "4", "--runs", "1", "--out-dir", dir / "eval"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("best under 10 ms"), std::string::npos) << r.out;
+  const std::string csv = clitest::read_text(dir / "eval/eval.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 15) << csv;  // header + 15 presets
+  EXPECT_NE(csv.find("teapots,circular2,"), std::string::npos);
+  EXPECT_NE(clitest::read_text(dir / "eval/eval.svg").find("<polyline"), std::string::npos);
+  const clitest::RunResult bad = clitest::run_dof({"eval", "--scenes", "nowhere"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("nowhere"), std::string::npos);
 }
 
 TEST(CliRender, MissingScene) {
