@@ -20,6 +20,7 @@
 #include "image_io.h"
 #include "metrics.h"
 #include "postfx/dof.h"
+#include "scene_view.h"
 
 #ifndef BOKEH_SCENE_DIR
 #define BOKEH_SCENE_DIR "build/assets"
@@ -74,14 +75,6 @@ std::vector<Preset> presets() {
     out.push_back(p);
   }
   return out;
-}
-
-postfx::ConstImageView plane_of(const engine::Frame& f, int p) {
-  return {f.plane(p), f.width(), f.height(), f.stride()};
-}
-postfx::ConstRgbView rgb_of(const engine::Frame& f) {
-  return postfx::ConstRgbView(
-      std::array<postfx::ConstImageView, 3>{plane_of(f, 0), plane_of(f, 1), plane_of(f, 2)});
 }
 
 struct Row {
@@ -232,18 +225,18 @@ int run_eval(std::span<const std::string> argv) {
       std::vector<double> times;
       for (int r = 0; r < runs + 1; ++r) {  // the first run warms the buffers
         postfx::PassTimes t;
-        dof.apply(rgb_of(sharp), plane_of(sharp, 3), out.view(), &t);
+        dof.apply(frame_color(sharp), frame_plane(sharp, 3), out.view(), &t);
         if (r > 0) times.push_back(t.total_ms());
       }
       std::sort(times.begin(), times.end());
-      const eval::Mask halo = eval::halo_band(plane_of(sharp, 3), dof.coc(), 8);
+      const eval::Mask halo = eval::halo_band(frame_plane(sharp, 3), dof.coc(), 8);
       Row row{scene_name,
               preset.name,
               times[times.size() / 2],
-              eval::psnr_linear(out.view(), rgb_of(truth), everything),
-              eval::psnr_srgb(out.view(), rgb_of(truth), everything),
-              eval::ssim(out.view(), rgb_of(truth), everything),
-              halo.count() > 0 ? eval::psnr_srgb(out.view(), rgb_of(truth), halo) : NAN};
+              eval::psnr_linear(out.view(), frame_color(truth), everything),
+              eval::psnr_srgb(out.view(), frame_color(truth), everything),
+              eval::ssim(out.view(), frame_color(truth), everything),
+              halo.count() > 0 ? eval::psnr_srgb(out.view(), frame_color(truth), halo) : NAN};
       std::fprintf(stderr, "dof eval: %s %-22s %7.2f ms  PSNR %6.2f dB (sRGB %6.2f)  SSIM %.4f\n",
                    scene_name.c_str(), preset.name.c_str(), row.ms, row.psnr_linear, row.psnr_srgb,
                    row.ssim);

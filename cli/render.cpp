@@ -31,11 +31,6 @@ engine::Shading parse_shading(const std::string& s) {
   throw UsageError("--shading must be lit, unlit, depth, normal or coc, not '" + s + "'");
 }
 
-// Pixel planes of the renderer's frame, seen as postfx images without a copy.
-postfx::ConstImageView view_of(const engine::Frame& f, int plane) {
-  return {f.plane(plane), f.width(), f.height(), f.stride()};
-}
-
 }  // namespace
 
 int run_render(std::span<const std::string> argv_in) {
@@ -144,13 +139,12 @@ int run_render(std::span<const std::string> argv_in) {
             [&](std::size_t a, std::size_t b) { return totals[a] < totals[b]; });
   const engine::RenderStats& s = runs[order[order.size() / 2]];
 
-  postfx::ConstRgbView rgb(std::array<postfx::ConstImageView, 3>{
-      view_of(frame, 0), view_of(frame, 1), view_of(frame, 2)});
+  postfx::ConstRgbView rgb = frame_color(frame);
   postfx::RgbImage coc_image;
   if (coc_view) {
     postfx::DepthOfField dof(coc_settings);
     dof.prepare(width, height);
-    dof.pass_coc(view_of(frame, 3));
+    dof.pass_coc(frame_plane(frame, 3));
     coc_image = postfx::RgbImage(width, height);
     const float full = coc_settings.coc.max_coc_px;
     for (int y = 0; y < height; ++y)
@@ -168,7 +162,7 @@ int run_render(std::span<const std::string> argv_in) {
     write_rgb(out, rgb, kind);
     if (separate_depth) {
       try {
-        write_plane_exr(depth_out, view_of(frame, 3), "Z");
+        write_plane_exr(depth_out, frame_plane(frame, 3), "Z");
       } catch (...) {
         std::error_code ec;
         std::filesystem::remove(out, ec);  // both or neither
@@ -176,7 +170,7 @@ int run_render(std::span<const std::string> argv_in) {
       }
     }
   } else {
-    write_rgbz_exr(out, rgb, view_of(frame, 3), half);
+    write_rgbz_exr(out, rgb, frame_plane(frame, 3), half);
   }
   std::printf("scene %s: %zu triangles, %zu meshes, %zu lights (loaded in %.1f ms)\n",
               scene_path.c_str(), s.triangles_in, scene.meshes.size(), scene.lights.size(),

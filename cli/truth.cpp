@@ -49,8 +49,19 @@ fs::path default_cache_dir() {
   return fs::temp_directory_path() / "bokeh-truth";
 }
 
-postfx::ConstImageView view_of(const engine::Frame& f, int plane) {
-  return {f.plane(plane), f.width(), f.height(), f.stride()};
+// Copies through a temporary name next to `to`, so a reader never sees half a file.
+void copy_atomically(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string here.
+  std::string name(1, '.');
+  name.append(to.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  const fs::path tmp = to.parent_path() / name;
+  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(tmp, to, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw RuntimeError("cannot write '" + to.string() + "': " + ec.message());
+  }
 }
 
 }  // namespace
@@ -148,15 +159,10 @@ int run_truth(std::span<const std::string> argv_in) {
   const fs::path cached = cache_dir / name;
   std::error_code ec;
   if (use_cache && fs::exists(cached, ec)) {
-    if (kind == OutputKind::Ldr8) {
+    if (kind == OutputKind::Ldr8)
       write_rgb(out, read_color(cached.string(), Encoding::Linear).view(), kind);
-    } else {
-      const fs::path tmp =
-          fs::path(out).parent_path() / (".truth-copy-" + std::to_string(::getpid()));
-      fs::copy_file(cached, tmp, fs::copy_options::overwrite_existing, ec);
-      if (!ec) fs::rename(tmp, out, ec);
-      if (ec) throw RuntimeError("cannot write '" + out + "': " + ec.message());
-    }
+    else
+      copy_atomically(cached, out);
     std::printf("wrote %s from the cache (%s)\n", out.c_str(), cached.string().c_str());
     return 0;
   }
@@ -165,7 +171,7 @@ int run_truth(std::span<const std::string> argv_in) {
   engine::Frame frame;
   const bool tty = ::isatty(2) != 0;
   const auto start = std::chrono::steady_clock::now();
-  int last_decile = -1;
+  int last_decile = -1, rendered = 0;
   engine::render_thin_lens(renderer, view.camera, settings, lens, frame, [&](int done, int total) {
     const int decile = done * 10 / total;
     if (tty) {
@@ -175,29 +181,30 @@ int run_truth(std::span<const std::string> argv_in) {
       std::fprintf(stderr, "dof truth: %d%% (%d/%d samples)\n", decile * 10, done, total);
     }
     last_decile = decile;
+    rendered = total;
   });
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const postfx::ConstRgbView rgb(std::array<postfx::ConstImageView, 3>{
-      view_of(frame, 0), view_of(frame, 1), view_of(frame, 2)});
+  const postfx::ConstRgbView rgb = frame_color(frame);
   if (kind == OutputKind::Ldr8)
     write_rgb(out, rgb, kind);
   else
-    write_rgbz_exr(out, rgb, view_of(frame, 3), false);
+    write_rgbz_exr(out, rgb, frame_plane(frame, 3), false);
   if (use_cache) {
-    fs::create_directories(cache_dir, ec);
-    if (!ec) {
-      try {
-        write_rgbz_exr(cached.string(), rgb, view_of(frame, 3), false);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "dof truth: warning: not cached: %s\n", e.what());
-      }
+    // The cache holds the EXR; an EXR output is encoded once and copied there.
+    try {
+      fs::create_directories(cache_dir);
+      if (kind == OutputKind::Ldr8)
+        write_rgbz_exr(cached.string(), rgb, frame_plane(frame, 3), false);
+      else
+        copy_atomically(out, cached);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "dof truth: warning: not cached: %s\n", e.what());
     }
   }
-  std::printf("%d lens samples (%.1f mm f/%s, focus %s m) in %.1f s; wrote %s\n",
-              static_cast<int>(engine::thin_lens_samples(lens).size()), lens.focal_length_mm,
-              format_number(lens.f_number).c_str(), format_number(lens.focus_m).c_str(), seconds,
-              out.c_str());
+  std::printf("%d lens samples (%.1f mm f/%s, focus %s m) in %.1f s; wrote %s\n", rendered,
+              lens.focal_length_mm, format_number(lens.f_number).c_str(),
+              format_number(lens.focus_m).c_str(), seconds, out.c_str());
   return 0;
 }
 

@@ -35,8 +35,7 @@ struct SetupTriangle {
   glm::vec3 q_plane;
   glm::vec3 u_plane, v_plane;              // TEXCOORD_0 (zero when the mesh has none)
   glm::vec3 nx_plane, ny_plane, nz_plane;  // normal (flipped for back faces)
-  std::uint32_t mesh, source_triangle;
-  std::int32_t material;  // -1: default
+  std::int32_t material;  // index into the frame's MaterialData table (default resolved)
   bool back_face;         // seen from behind (double-sided material): flip the normal
   bool alpha_mask;        // coverage depends on the base colour's alpha
 };
@@ -74,7 +73,6 @@ struct alignas(64) TileBuffers {
 struct ResolveJob {
   int tile_x0, tile_y0, tile_w, tile_h;
   const SetupTriangle* const* chunk_triangles;  // visibility id = chunk << 20 | index
-  std::int32_t default_material;
   bool want_normal;
   void (*resolve_pixel)(const ResolveJob& job, TileBuffers& tile, int index, int px, int row);
 };
@@ -110,8 +108,7 @@ struct RasterTileJob {
   std::size_t count;
   AlphaTest alpha_test;
   const void* alpha_context;
-  const MaterialData* materials;  // the frame's table, the default material last
-  int material_count;
+  const MaterialData* materials;  // the frame's table, indexed by SetupTriangle::material
 };
 
 void raster_tile(const RasterTileJob& job, TileBuffers& tile);

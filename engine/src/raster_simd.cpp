@@ -208,9 +208,7 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
     const MipTexture* alpha_texture = nullptr;
     float alpha_base = 1.0f, alpha_cutoff = 0.5f;
     if (t.alpha_mask) {
-      const int last = job.material_count - 1;
-      const MaterialData& mat =
-          job.materials[t.material >= 0 && t.material < last ? t.material : last];
+      const MaterialData& mat = job.materials[t.material];
       alpha_base = mat.base_color.a;
       alpha_cutoff = mat.alpha_cutoff;
       if (mat.base_texture != nullptr && mat.base_texture->gather_ready())
@@ -322,11 +320,8 @@ void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
           nz_out =
               hn::IfThenElse(mine, hn::IfThenZeroElse(degenerate, hn::Mul(nz, inv_len)), nz_out);
         }
-        const std::int32_t material = t.material >= 0 && t.material < job.default_material
-                                          ? t.material
-                                          : job.default_material;
         material_out =
-            hn::IfThenElse(hn::RebindMask(di, mine), hn::Set(di, material), material_out);
+            hn::IfThenElse(hn::RebindMask(di, mine), hn::Set(di, t.material), material_out);
         const UvSample uv = UvAt(t, xf, rowf, inv_q);
         u_out = hn::IfThenElse(mine, uv.u, u_out);
         v_out = hn::IfThenElse(mine, uv.v, v_out);

@@ -5,8 +5,6 @@
 #include "engine/renderer.h"
 
 #include <algorithm>
-#include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -72,7 +70,6 @@ struct Chunk {
   std::uint32_t mesh = 0, first_triangle = 0, triangle_count = 0;
   std::vector<SetupTriangle> triangles;
   std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into triangles
-  std::size_t setup_count = 0;
 };
 
 // Planes f(px, row) = a px + b row + c through three (column, row, value) points. The
@@ -191,10 +188,10 @@ struct Renderer::Impl {
     tile_light_lists.resize(static_cast<std::size_t>(pool.size()));
   }
 
-  const MaterialData& material(std::int32_t index) const {
-    return index >= 0 && static_cast<std::size_t>(index) < materials.size() - 1
-               ? materials[static_cast<std::size_t>(index)]
-               : materials.back();
+  // A mesh's material index into `materials`: out of range or -1 is the default, last.
+  std::int32_t material_slot(std::int32_t index) const {
+    const auto last = static_cast<std::int32_t>(materials.size() - 1);
+    return index >= 0 && index < last ? index : last;
   }
 
   void transform_vertices(const VertexTask& task) {
@@ -212,7 +209,7 @@ struct Renderer::Impl {
   bool setup_triangle(const ClipVertex (&v)[3], const Chunk& chunk, std::uint32_t source,
                       std::int32_t material_index, SetupTriangle& t) const {
     const FrameGeometry& g = geometry;
-    const MaterialData& mat = material(material_index);
+    const MaterialData& mat = materials[static_cast<std::size_t>(material_index)];
     const float half_w = 0.5f * static_cast<float>(g.width);
     const float half_h = 0.5f * static_cast<float>(g.height);
     constexpr float kLimit = kGuardBandPixels * kSubpixel;
@@ -301,8 +298,6 @@ struct Renderer::Impl {
       t.u_plane = attribute_plane([&](std::uint32_t k) { return mesh.uvs[k].x; });
       t.v_plane = attribute_plane([&](std::uint32_t k) { return mesh.uvs[k].y; });
     }
-    t.mesh = chunk.mesh;
-    t.source_triangle = source;
     t.material = material_index;
     t.alpha_mask = mat.alpha_mask;
     return true;
@@ -318,6 +313,7 @@ struct Renderer::Impl {
     for (auto& b : chunk.bins) b.clear();
 
     const bool far_finite = std::isfinite(g.zfar);
+    const std::int32_t material_index = material_slot(mesh.material);
     for (std::uint32_t k = 0; k < chunk.triangle_count; ++k) {
       const std::uint32_t tri = chunk.first_triangle + k;
       ClipVertex v[3];
@@ -340,7 +336,6 @@ struct Renderer::Impl {
           (far_finite && all_out([&](const ClipVertex& p) { return p.w > g.zfar; })))
         continue;
 
-      const std::int32_t material_index = mesh.material;
       const auto needs = [&](auto dist) {
         return dist(v[0]) < 0 || dist(v[1]) < 0 || dist(v[2]) < 0;
       };
@@ -396,7 +391,6 @@ struct Renderer::Impl {
           chunk.bins[static_cast<std::size_t>(ty) * tiles_x + tx].push_back(idx);
         }
     }
-    chunk.setup_count = chunk.triangles.size();
   }
 
   // True when some edge is negative at every pixel centre of the tile (its corners suffice).
@@ -411,10 +405,6 @@ struct Renderer::Impl {
       if (t.a[e] * bx + t.b[e] * by + t.c[e] < 0) return true;
     }
     return false;
-  }
-
-  const SetupTriangle& triangle_of(std::uint32_t id) const {
-    return chunks[id >> kChunkShift].triangles[id & ((1u << kChunkShift) - 1)];
   }
 
   // The surface at a pixel: perspective-correct normal and uv from the attribute planes,
@@ -464,8 +454,7 @@ struct Renderer::Impl {
     const Surface s = surface_at(t, px, row, job.want_normal);
     tile.depth[i] = s.depth;
     for (int c = 0; c < 3; ++c) tile.normal[c][i] = s.normal[c];
-    tile.material[i] =
-        t.material >= 0 && t.material < job.default_material ? t.material : job.default_material;
+    tile.material[i] = t.material;
     tile.uv[0][i] = s.uv.x;
     tile.uv[1][i] = s.uv.y;
     tile.duv_dx[0][i] = s.duv_dx.x;
@@ -495,7 +484,7 @@ struct Renderer::Impl {
 
   static bool alpha_test(const void* context, const SetupTriangle& t, int px, int row) {
     const Impl& self = *static_cast<const Impl*>(context);
-    const MaterialData& mat = self.material(t.material);
+    const MaterialData& mat = self.materials[static_cast<std::size_t>(t.material)];
     float alpha = mat.base_color.a;
     if (mat.base_texture != nullptr) {
       const Surface s = surface_at(t, px, row, false);
@@ -570,17 +559,11 @@ struct Renderer::Impl {
         list.push_back(&chunks[c].triangles[i]);
         ids.push_back(c << kChunkShift | i);
       }
-    RasterTileJob job{x0,
-                      y0,
-                      w,
-                      h,
-                      list.data(),
-                      ids.data(),
-                      list.size(),
-                      &Impl::alpha_test,
-                      this,
-                      materials.data(),
-                      static_cast<int>(materials.size())};
+    RasterTileJob job{x0,          y0,
+                      w,           h,
+                      list.data(), ids.data(),
+                      list.size(), &Impl::alpha_test,
+                      this,        materials.data()};
     raster_tile(job, tile);
 
     // The G-buffer from the visibility buffer: geometry per pixel here, then the material
@@ -588,9 +571,8 @@ struct Renderer::Impl {
     const Shading shading = light_in.shading;
     const bool want_normal = shading == Shading::Lit || shading == Shading::Normal;
     const bool want_material = shading == Shading::Lit || shading == Shading::Unlit;
-    const std::int32_t default_material = static_cast<std::int32_t>(materials.size() - 1);
     const ResolveJob resolve{
-        x0, y0, w, h, chunk_triangles.data(), default_material, want_normal, &Impl::resolve_pixel};
+        x0, y0, w, h, chunk_triangles.data(), want_normal, &Impl::resolve_pixel};
     resolve_tile(resolve, tile);
     if (want_material) {
       shade_tile(ShadeJob{materials.data(), w, h, &Impl::shade_pixel}, tile);
@@ -666,7 +648,7 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
               [&](int i, int) { im.setup_chunk(im.chunks[static_cast<std::size_t>(i)]); });
   im.chunk_triangles.clear();
   for (const Chunk& c : im.chunks) {
-    stats_.triangles_setup += c.setup_count;
+    stats_.triangles_setup += c.triangles.size();
     im.chunk_triangles.push_back(c.triangles.data());
   }
   stats_.setup_ms = ms_since(t0);

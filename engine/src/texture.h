@@ -30,8 +30,6 @@ class MipTexture {
   // uv in texture space (0..1 spans the image once), footprint: the larger of |d(uv)/dx| and
   // |d(uv)/dy| scaled to level-0 texels, i.e. texels per pixel.
   [[gnu::always_inline]] glm::vec4 sample(glm::vec2 uv, float texels_per_pixel) const;
-  // The texel of one level at integer coordinates, wrapped.
-  glm::vec4 texel(int level, int x, int y) const;
 
   // What the SIMD G-buffer pass needs to sample with gathers: every level's texels in one
   // array (level after level; two 32-bit words a texel, R | G << 16 and B | A << 16, 16-bit
@@ -114,13 +112,6 @@ inline glm::vec4 unpack(const std::uint32_t* w) {
 }
 
 }  // namespace texture_detail
-
-inline glm::vec4 MipTexture::texel(int level, int x, int y) const {
-  const Level& l = levels_[static_cast<std::size_t>(level)];
-  x = texture_detail::wrap_coordinate(x, l.width, sampler_.wrap_s);
-  y = texture_detail::wrap_coordinate(y, l.height, sampler_.wrap_t);
-  return texture_detail::unpack(l.words + 2 * (static_cast<std::ptrdiff_t>(y) * l.width + x));
-}
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::nearest(const Level& l, glm::vec2 uv) const {
   const int x = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.x * l.width)),
