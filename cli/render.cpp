@@ -101,7 +101,6 @@ int run_render(std::span<const std::string> argv_in) {
   const engine::Scene& scene = view.scene;
   const engine::Camera& camera = view.camera;
   const int width = view.width, height = view.height;
-  const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const double load_ms = view.load_ms;
 
   engine::RenderSettings settings;
@@ -112,10 +111,7 @@ int run_render(std::span<const std::string> argv_in) {
   const bool coc_view = args.text("shading") == "coc";
   postfx::DofSettings coc_settings;
   if (coc_view) {
-    coc_settings.coc.lens.focal_length_mm =
-        args.has("focal-length") ? args.number("focal-length")
-                                 : args.number("sensor-width") / aspect / 2.0f /
-                                       std::tan(0.5f * camera.yfov);  // the lens of this fov
+    coc_settings.coc.lens.focal_length_mm = lens_focal_length_mm(args, view);
     coc_settings.coc.lens.sensor_width_mm = args.number("sensor-width");
     coc_settings.coc.lens.f_number = args.number("f-number");
     coc_settings.coc.lens.focus_m = args.number("focus");

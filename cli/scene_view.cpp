@@ -149,4 +149,10 @@ SceneView load_scene_view(const Args& args, const std::string& scene_path, const
   return view;
 }
 
+float lens_focal_length_mm(const Args& args, const SceneView& view) {
+  if (args.has("focal-length")) return args.number("focal-length");
+  const float aspect = static_cast<float>(view.width) / static_cast<float>(view.height);
+  return args.number("sensor-width") / aspect / 2.0f / std::tan(0.5f * view.camera.yfov);
+}
+
 }  // namespace dofcli

@@ -44,4 +44,8 @@ std::string scene_path_of(const Args& args, const std::string& leading, const ch
 // problem; one warning line each on stderr, prefixed by who) and builds the camera.
 SceneView load_scene_view(const Args& args, const std::string& path, const char* who);
 
+// The focal length that the CoC and the ground truth use: --focal-length when given,
+// else the lens whose field of view on --sensor-width matches the camera's.
+float lens_focal_length_mm(const Args& args, const SceneView& view);
+
 }  // namespace dofcli

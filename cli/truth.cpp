@@ -121,12 +121,8 @@ int run_truth(std::span<const std::string> argv_in) {
   if (!(f_number > 0.0f)) throw UsageError("--f-number must be > 0");
   check_output_path(out, "out", {scene_path});
   SceneView view = load_scene_view(args, scene_path, "dof truth");
-  const float aspect = static_cast<float>(view.width) / static_cast<float>(view.height);
   engine::ThinLensSettings lens;
-  lens.focal_length_mm = args.has("focal-length")
-                             ? args.number("focal-length")
-                             : args.number("sensor-width") / aspect / 2.0f /
-                                   std::tan(0.5f * view.camera.yfov);  // the lens of this fov
+  lens.focal_length_mm = lens_focal_length_mm(args, view);
   lens.f_number = f_number;
   lens.focus_m = focus;
   lens.samples = samples;
