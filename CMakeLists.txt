@@ -14,6 +14,7 @@ option(BOKEH_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer"
 option(BOKEH_TSAN "Build with ThreadSanitizer" OFF)
 option(BOKEH_BUILD_TESTS "Build the tests" ON)
 option(BOKEH_BUILD_BENCH "Build the benchmarks" ON)
+option(BOKEH_GL "Build the optional GL path (GLSL passes on EGL or a GLFW window)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(BOKEH_WERROR)
@@ -49,6 +50,10 @@ add_subdirectory(engine)
 add_subdirectory(assets)
 add_subdirectory(bench/eval)
 add_subdirectory(cli)
+# GL path begin (issue 5)
+# GL path end
+# game sample begin (issue 6)
+# game sample end
 
 if(BOKEH_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
