@@ -3,6 +3,9 @@
 // include it, so a change to the math here reaches both. Keep to the common subset:
 // value parameters only, float literals with an f suffix, no GLSL-only built-ins.
 
+// The most components a circular kernel has (the published sets go to 6).
+const int kMaxCircularComponents = 6;
+
 // Signed thin-lens circle of confusion, in full-resolution pixels (near < 0 < far).
 // scalePx is the CoC of a point at infinity: A f / (S1 - f) / sensorWidth * imageWidth.
 // c = scalePx * (1 - S1 / S2) is the thin-lens diameter A f |S2 - S1| / (S2 (S1 - f)), signed.

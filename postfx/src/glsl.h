@@ -1,4 +1,7 @@
 // GLSL-compatibility prelude: lets the shared shader sources compile as C++ on GLM.
+// common.glsl and sampling.glsl are namespace-level functions here; each pass's file
+// (shaders/<pass>.glsl) is included inside a struct in passes.h whose members play the
+// GL path's uniforms and texel fetches.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,6 +11,8 @@ using glm::abs;
 using glm::clamp;
 using glm::cos;
 using glm::exp;
+using glm::floor;
+using glm::ivec2;
 using glm::max;
 using glm::min;
 using glm::mix;
@@ -22,6 +27,7 @@ namespace {
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
 #include "../shaders/common.glsl"
+#include "../shaders/sampling.glsl"
 #pragma GCC diagnostic pop
 }  // namespace
 }  // namespace postfx::glsl

@@ -13,7 +13,7 @@
 
 namespace postfx {
 
-inline constexpr int kMaxComponents = 6;
+inline constexpr int kMaxComponents = glsl::kMaxCircularComponents;
 inline constexpr int kMaxTaps = 129;
 
 struct CocParams {
@@ -83,132 +83,159 @@ const PassKernels* simd_passes(std::int64_t hwy_target);
 // Highway target bits this CPU supports (hwy::SupportedTargets()).
 std::int64_t simd_supported_targets();
 
-// ---- Per-pixel reference math, also used by the SIMD kernels for row tails. ----
-namespace ref {
+// ---- The shared shader sources as C++: each pass's file in shaders/ is included in a
+// struct whose members stand for the GL path's uniforms, texel fetches and image stores. ----
+namespace glsl {
+namespace {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
 
-// Linear interpolation at `centre + offset` along a run of n samples `step` floats apart.
-// The integer taps are clamped to the run (clamp to edge); the fraction comes from the
-// offset alone, so it does not lose precision far from the origin. Every path samples so.
-inline float sample_linear(const float* base, std::ptrdiff_t step, int n, int centre,
-                           float offset) {
-  const float k = std::floor(offset);
-  const int i = centre + static_cast<int>(k);
-  const int i0 = std::clamp(i, 0, n - 1), i1 = std::clamp(i + 1, 0, n - 1);
-  const float a = base[i0 * step], b = base[i1 * step];
-  return a + (offset - k) * (b - a);
+inline vec3 rgb_at(const ConstRgbView& v, ivec2 p) {
+  return vec3(v.c[0].at(p.x, p.y), v.c[1].at(p.x, p.y), v.c[2].at(p.x, p.y));
+}
+inline vec4 rgb_coc_at(const ConstRgbView& v, ConstImageView coc, ivec2 p) {
+  return vec4(rgb_at(v, p), coc.at(p.x, p.y));
+}
+inline void store_rgb(const RgbView& v, ivec2 p, vec3 value) {
+  for (int ch = 0; ch < 3; ++ch) v.c[ch].at(p.x, p.y) = value[ch];
 }
 
+struct CocShader {
+  int u_cocModel;
+  float u_scalePx, u_focusM, u_focalRangeM, u_maxCocPx;
+#include "../shaders/coc.glsl"
+};
+
+struct DownsampleShader {
+  ConstRgbView color;
+  ConstImageView coc;
+  ivec2 fullSize() const { return ivec2(coc.width, coc.height); }
+  vec4 fullColorCoc(ivec2 p) const { return rgb_coc_at(color, coc, p); }
+#include "../shaders/downsample.glsl"
+};
+
+struct PoissonShader {
+  const PoissonParams& params;
+  ConstRgbView in;
+  ConstImageView coc;
+  int u_poissonCount, u_poissonDepthAware;
+  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
+  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  vec2 poissonPoint(int i) const { return vec2(params.px[i], params.py[i]); }
+  float poissonLength(int i) const { return params.length[i]; }
+#include "../shaders/poisson.glsl"
+};
+
+struct GaussianShader {
+  const GaussParams& params;
+  ConstRgbView in;
+  ConstImageView coc;
+  int u_gaussTaps;
+  ivec2 gaussSourceSize() const { return ivec2(in.c[0].width, in.c[0].height); }
+  vec3 gaussSource(ivec2 p) const { return rgb_at(in, p); }
+  float gaussCentreCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+  float gaussTapOffset(int i) const { return params.offsets[i]; }
+  float gaussTapWeight(int i) const { return params.weights[i]; }
+#include "../shaders/gaussian.glsl"
+};
+
+struct CircularXShader {
+  const CircularParams& params;
+  ConstRgbView in;
+  ConstImageView coc;
+  const ImageView* out;
+  int u_circComponents, u_circTaps;
+  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
+  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  float circTapOffset(int i) const { return params.offsets[i]; }
+  vec2 circXWeight(int c, int i) const { return vec2(params.x_re[c][i], params.x_im[c][i]); }
+  void storeCircularX(ivec2 p, int c, vec3 re, vec3 im) const {
+    for (int ch = 0; ch < 3; ++ch) {
+      out[circ_plane(c, ch, 0)].at(p.x, p.y) = re[ch];
+      out[circ_plane(c, ch, 1)].at(p.x, p.y) = im[ch];
+    }
+  }
+#include "../shaders/circular_x.glsl"
+};
+
+struct CircularYShader {
+  const CircularParams& params;
+  const ImageView* in;
+  ConstImageView coc;
+  int u_circComponents, u_circTaps;
+  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
+  float circCentreCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+  vec3 circXTexel(int c, int part, ivec2 p) const {
+    return vec3(in[circ_plane(c, 0, part)].at(p.x, p.y), in[circ_plane(c, 1, part)].at(p.x, p.y),
+                in[circ_plane(c, 2, part)].at(p.x, p.y));
+  }
+  float circTapOffset(int i) const { return params.offsets[i]; }
+  vec2 circYWeight(int c, int i) const { return vec2(params.y_re[c][i], params.y_im[c][i]); }
+#include "../shaders/circular_y.glsl"
+};
+
+struct CompositeShader {
+  ConstRgbView color;
+  ConstImageView coc;
+  ConstRgbView blurred;
+  vec3 sharpColor(ivec2 p) const { return rgb_at(color, p); }
+  float fullCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+  ivec2 blurredSize() const { return ivec2(blurred.width(), blurred.height()); }
+  vec3 blurredTexel(ivec2 p) const { return rgb_at(blurred, p); }
+#include "../shaders/composite.glsl"
+};
+
+#pragma GCC diagnostic pop
+}  // namespace
+}  // namespace glsl
+
+// ---- Per-pixel reference math (the shaders above), also used by the SIMD kernels for row
+// tails. ----
+namespace ref {
+
 inline float coc(const CocParams& p, float depth) {
-  return p.model == CocModelKind::ThinLens
-             ? glsl::cocThinLensPx(depth, p.scale_px, p.focus_m, p.max_coc_px)
-             : glsl::cocFocalRangePx(depth, p.focus_m, p.focal_range_m, p.max_coc_px);
+  glsl::CocShader s{p.model == CocModelKind::ThinLens ? 0 : 1, p.scale_px, p.focus_m,
+                    p.focal_range_m, p.max_coc_px};
+  return s.cocPixel(depth);
 }
 
 inline void downsample(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
                        ImageView half_coc, int x, int y) {
-  const int x0 = 2 * x, x1 = std::min(2 * x + 1, coc.width - 1);
-  const int y0 = 2 * y, y1 = std::min(2 * y + 1, coc.height - 1);
-  auto box = [&](ConstImageView v) {
-    return ((v.at(x0, y0) + v.at(x1, y0)) + (v.at(x0, y1) + v.at(x1, y1))) * 0.25f;
-  };
-  for (int ch = 0; ch < 3; ++ch) half.c[ch].at(x, y) = box(color.c[ch]);
-  half_coc.at(x, y) = box(coc);
-}
-
-// Bilinear sample at (x + ox, y + oy), clamped to the image like sample_linear.
-inline float sample_bilinear(ConstImageView v, int x, int y, float ox, float oy) {
-  const float kx = std::floor(ox), ky = std::floor(oy);
-  const int ix = x + static_cast<int>(kx), iy = y + static_cast<int>(ky);
-  const int x0 = std::clamp(ix, 0, v.width - 1), x1 = std::clamp(ix + 1, 0, v.width - 1);
-  const int y0 = std::clamp(iy, 0, v.height - 1), y1 = std::clamp(iy + 1, 0, v.height - 1);
-  const float fx = ox - kx, fy = oy - ky;
-  const float a0 = v.at(x0, y0), b0 = v.at(x1, y0), a1 = v.at(x0, y1), b1 = v.at(x1, y1);
-  const float top = a0 + fx * (b0 - a0), bottom = a1 + fx * (b1 - a1);
-  return top + fy * (bottom - top);
+  glsl::DownsampleShader s{color, coc};
+  const glm::vec4 v = s.downsamplePixel(glm::ivec2(x, y));
+  glsl::store_rgb(half, {x, y}, glm::vec3(v));
+  half_coc.at(x, y) = v.w;
 }
 
 inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
                     const RgbView& out, int x, int y) {
-  const float centre = coc.at(x, y);
-  const float r = glsl::cocRadiusQuarterRes(centre);
-  float sum[3] = {0, 0, 0}, wsum = 0;
-  for (int i = 0; i < p.count; ++i) {
-    const float ox = p.px[i] * r, oy = p.py[i] * r;
-    const float s_coc = sample_bilinear(coc, x, y, ox, oy);
-    const float w =
-        p.depth_aware ? glsl::poissonSampleWeight(s_coc, centre, p.length[i] * r) : 1.0f;
-    for (int ch = 0; ch < 3; ++ch) sum[ch] += w * sample_bilinear(in.c[ch], x, y, ox, oy);
-    wsum += w;
-  }
-  for (int ch = 0; ch < 3; ++ch) out.c[ch].at(x, y) = sum[ch] / wsum;
+  glsl::PoissonShader s{p, in, coc, p.count, p.depth_aware ? 1 : 0};
+  glsl::store_rgb(out, {x, y}, s.poissonPixel(glm::ivec2(x, y)));
 }
 
-// One Gaussian tap pass along x (dx = 1) or y (dx = 0).
+// One Gaussian tap pass along x or y.
 inline void gauss(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
                   const RgbView& out, int x, int y, bool along_x) {
-  const float r = glsl::cocRadiusQuarterRes(coc.at(x, y));
-  for (int ch = 0; ch < 3; ++ch) {
-    const ConstImageView v = in.c[ch];
-    float acc = 0;
-    for (int i = 0; i < p.taps; ++i) {
-      const float o = p.offsets[i] * r;
-      const float s = along_x ? sample_linear(v.row(y), 1, v.width, x, o)
-                              : sample_linear(v.data + x, v.stride, v.height, y, o);
-      acc += p.weights[i] * s;
-    }
-    out.c[ch].at(x, y) = acc;
-  }
+  glsl::GaussianShader s{p, in, coc, p.taps};
+  glsl::store_rgb(out, {x, y}, s.gaussianPixel(glm::ivec2(x, y), along_x ? 1 : 0));
 }
 
 inline void circ_x(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
                    const ImageView* out, int x, int y) {
-  const float r = glsl::cocRadiusQuarterRes(coc.at(x, y));
-  for (int ch = 0; ch < 3; ++ch) {
-    float re[kMaxComponents] = {}, im[kMaxComponents] = {};
-    for (int i = 0; i < p.taps; ++i) {
-      const float s = sample_linear(in.c[ch].row(y), 1, in.c[ch].width, x, p.offsets[i] * r);
-      for (int c = 0; c < p.components; ++c) {
-        re[c] += p.x_re[c][i] * s;
-        im[c] += p.x_im[c][i] * s;
-      }
-    }
-    for (int c = 0; c < p.components; ++c) {
-      out[circ_plane(c, ch, 0)].at(x, y) = re[c];
-      out[circ_plane(c, ch, 1)].at(x, y) = im[c];
-    }
-  }
+  glsl::CircularXShader s{p, in, coc, out, p.components, p.taps};
+  s.circularXPixel(glm::ivec2(x, y));
 }
 
 inline void circ_y(const CircularParams& p, const ImageView* in, ConstImageView coc,
                    const RgbView& out, int x, int y) {
-  const float r = glsl::cocRadiusQuarterRes(coc.at(x, y));
-  for (int ch = 0; ch < 3; ++ch) {
-    float acc = 0;
-    for (int i = 0; i < p.taps; ++i) {
-      const float o = p.offsets[i] * r;
-      for (int c = 0; c < p.components; ++c) {
-        const ImageView gr = in[circ_plane(c, ch, 0)], gi = in[circ_plane(c, ch, 1)];
-        acc += p.y_re[c][i] * sample_linear(gr.data + x, gr.stride, gr.height, y, o);
-        acc += p.y_im[c][i] * sample_linear(gi.data + x, gi.stride, gi.height, y, o);
-      }
-    }
-    // The kernel's negative lobes can ring below zero next to bright HDR highlights.
-    out.c[ch].at(x, y) = std::max(acc, 0.0f);
-  }
+  glsl::CircularYShader s{p, in, coc, p.components, p.taps};
+  glsl::store_rgb(out, {x, y}, s.circularYPixel(glm::ivec2(x, y)));
 }
 
 inline void composite(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
                       const RgbView& out, int x, int y) {
-  // The full-res pixel centre sits a quarter of a quarter-res pixel before (even) or after
-  // (odd) the centre of quarter-res pixel x / 2.
-  const float ox = (x & 1) ? 0.25f : -0.25f, oy = (y & 1) ? 0.25f : -0.25f;
-  const int hx = x / 2, hy = y / 2;
-  const glm::vec3 sharp(color.c[0].at(x, y), color.c[1].at(x, y), color.c[2].at(x, y));
-  const glm::vec3 blur(sample_bilinear(blurred.c[0], hx, hy, ox, oy),
-                       sample_bilinear(blurred.c[1], hx, hy, ox, oy),
-                       sample_bilinear(blurred.c[2], hx, hy, ox, oy));
-  const glm::vec3 o = glsl::dofComposite(sharp, blur, coc.at(x, y));
-  for (int ch = 0; ch < 3; ++ch) out.c[ch].at(x, y) = o[ch];
+  glsl::CompositeShader s{color, coc, blurred};
+  glsl::store_rgb(out, {x, y}, s.compositePixel(glm::ivec2(x, y)));
 }
 
 }  // namespace ref
