@@ -53,6 +53,7 @@ add_subdirectory(cli)
 # GL path begin (issue 5)
 # GL path end
 # game sample begin (issue 6)
+add_subdirectory(game)
 # game sample end
 
 if(BOKEH_BUILD_TESTS)

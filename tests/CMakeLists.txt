@@ -22,3 +22,11 @@ gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_executable(eval_tests test_eval.cpp)
 target_link_libraries(eval_tests PRIVATE eval_metrics engine postfx GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The game sample (issue 6): everything but the window, on simulated time.
+add_executable(game_tests test_game.cpp)
+target_link_libraries(game_tests PRIVATE game_core GTest::gtest_main)
+target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
+                                             "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
+add_dependencies(game_tests scenes)
+gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -216,6 +216,16 @@ void DepthOfField::prepare(int width, int height) {
                    c.max_coc_px};
 }
 
+void DepthOfField::set_coc(const CocSettings& coc) {
+  DofSettings next = settings_;
+  next.coc = coc;
+  if (std::string err = validate(next); !err.empty()) throw std::invalid_argument(err);
+  settings_.coc = coc;
+  if (width_ > 0)
+    kernels_->coc = {coc.model, thin_lens_scale_px(coc.lens, width_), coc.lens.focus_m,
+                     coc.focal_range_m, coc.max_coc_px};
+}
+
 std::size_t DepthOfField::working_bytes() const {
   std::size_t b = coc_.bytes() + half_coc_.bytes() + half_color_.bytes() + blurred_.bytes() +
                   gauss_tmp_.bytes();

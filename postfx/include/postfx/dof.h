@@ -77,6 +77,9 @@ class DepthOfField {
   DepthOfField& operator=(const DepthOfField&) = delete;
 
   const DofSettings& settings() const { return settings_; }
+  // Changes the lens (focus, aperture, focal length, clamp) without rebuilding buffers or
+  // kernels: a game pulls focus every frame. Throws std::invalid_argument like the constructor.
+  void set_coc(const CocSettings& coc);
   Target target() const { return target_; }  // resolved, never Best
 
   // out must not alias color. depth is in metres along the view axis (+inf for sky).

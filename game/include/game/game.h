@@ -1,0 +1,147 @@
+// The game without a window: simulation (fixed steps: input -> actions -> player, aim down
+// sights, focus), and the CPU frame path (software renderer, then SIMD depth of field, then
+// tone mapping to 8-bit for display). The dofgame executable adds the window and UI; the
+// headless runner drives the same Game from a script.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/renderer.h"
+#include "engine/scene.h"
+#include "game/clock.h"
+#include "game/collision.h"
+#include "game/focus.h"
+#include "game/input.h"
+#include "game/player.h"
+#include "game/script.h"
+#include "postfx/dof.h"
+
+namespace game {
+
+enum class Quality { Low, Medium, High };
+enum class DebugView { Final, Coc, Depth, Sharp };
+enum class FramePathKind { Cpu, Gl };
+
+const char* to_string(Quality q);
+const char* to_string(DebugView v);
+const char* to_string(FramePathKind p);
+
+struct DofChoice {
+  postfx::Method method = postfx::Method::Circular;
+  int components = 2;  // circular, 1..6
+  Quality quality = Quality::Medium;
+  postfx::Target target = postfx::Target::Best;
+  int threads = 0;
+  bool operator==(const DofChoice&) const = default;
+};
+// The post-FX settings of a choice: quality picks Poisson 16/32/64 points, Gaussian 7/13/25
+// taps, circular radius 5/8/12.
+postfx::DofSettings dof_settings(const DofChoice& choice, const postfx::CocSettings& coc);
+
+struct GameSettings {
+  int width = 1280, height = 720;
+  int threads = 0;  // renderer and post-FX; 0: one per hardware thread
+  AimTuning aim;
+  float pull_time_s = 0.35f;
+  float manual_focus_m = 5.0f;
+  float sensor_width_mm = 36.0f;
+  float max_coc_px = 24.0f;
+  float exposure_ev = 0.0f;
+  double sim_hz = 120;
+  DofChoice dof;
+  DebugView view = DebugView::Final;
+  FramePathKind path = FramePathKind::Cpu;
+  Bindings bindings;
+};
+
+// Applies a script's "set NAME VALUE" lines (ScriptError on an unknown name or bad value).
+void apply_script_settings(const Script& script, GameSettings& settings);
+
+// Things the player asked for this frame that are not simulation (UI, screenshot, ...).
+struct Requests {
+  int screenshots = 0;
+  bool toggle_ui = false, toggle_path = false, next_method = false, next_view = false, quit = false;
+};
+
+class Game {
+ public:
+  // Spawns at the scene's camera (standing on whatever is under it), else at the origin.
+  Game(const engine::Scene& scene, const GameSettings& settings);
+
+  // Advances the clock by elapsed seconds and runs the whole steps due. When script is
+  // given, its path and events drive the input (the devices' input is still read).
+  void advance(double elapsed_s, InputState& input, ScriptPlayer* script = nullptr);
+  // One fixed step with these actions (tests call this directly).
+  void step(const Actions& actions);
+  // What the probe read under the crosshair in the last rendered frame.
+  void set_crosshair_depth(float depth_m) { crosshair_m_ = depth_m; }
+
+  engine::Camera camera() const;
+  postfx::CocSettings coc() const;
+  float focal_length_mm() const;
+  Requests take_requests();
+
+  GameSettings& settings() { return settings_; }
+  const GameSettings& settings() const { return settings_; }
+  Player& player() { return player_; }
+  const Player& player() const { return player_; }
+  AimDownSights& ads() { return ads_; }
+  const AimDownSights& ads() const { return ads_; }
+  const CollisionWorld& world() const { return world_; }
+  const FixedStepClock& clock() const { return clock_; }
+  double sim_time_s() const { return clock_.sim_time_s(); }
+  float crosshair_depth_m() const { return crosshair_m_; }
+
+ private:
+  GameSettings settings_;
+  CollisionWorld world_;
+  Player player_;
+  AimDownSights ads_;
+  FixedStepClock clock_;
+  float crosshair_m_;
+  Requests requests_;
+};
+
+struct FrameTimes {
+  double render_ms = 0, setup_ms = 0, raster_ms = 0, light_ms = 0;
+  postfx::PassTimes dof;
+  double display_ms = 0;  // tone map (or debug view) to 8-bit
+  double total_ms = 0;    // the whole frame path, wall clock
+};
+
+// Software renderer + SIMD post-FX + tone map. Buffers are kept between frames; the post-FX
+// is rebuilt only when the method or quality changes.
+class CpuFramePath {
+ public:
+  CpuFramePath(const engine::Scene& scene, int threads);
+  void render(const engine::Camera& camera, const GameSettings& settings,
+              const postfx::CocSettings& coc);
+  const engine::Frame& frame() const { return frame_; }  // the sharp frame + depth
+  const postfx::RgbImage& blurred() const { return out_; }
+  // Display pixels: RGBA8, sRGB, row 0 at the top.
+  const std::vector<std::uint8_t>& rgba() const { return rgba_; }
+  const FrameTimes& times() const { return times_; }
+  std::size_t dof_working_bytes() const { return dof_ ? dof_->working_bytes() : 0; }
+  float probe(const ProbeSettings& probe) const;
+
+ private:
+  engine::Renderer renderer_;
+  engine::Frame frame_;
+  std::unique_ptr<postfx::DepthOfField> dof_;
+  DofChoice dof_choice_;
+  postfx::RgbImage out_;
+  std::vector<std::uint8_t> rgba_;
+  FrameTimes times_;
+  int threads_;
+};
+
+// Writes an RGBA8 image as PNG (or any 8-bit format OpenImageIO knows by the extension);
+// throws std::runtime_error with OpenImageIO's message.
+void write_rgba8(const std::string& path, const std::uint8_t* rgba, int width, int height);
+// Linear RGB + depth (channel Z) as float EXR.
+void write_exr(const std::string& path, const postfx::RgbImage& color, const engine::Frame& depth);
+
+}  // namespace game

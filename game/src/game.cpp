@@ -1,0 +1,314 @@
+#include "game/game.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include <OpenImageIO/imageio.h>
+
+namespace game {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Linear [0, 1] -> 8-bit sRGB through a table: a pow per channel would cost more than the
+// whole composite pass. 4096 steps keep the darkest codes within one level.
+constexpr int kLutSize = 4096;
+const std::array<std::uint8_t, kLutSize + 1>& srgb_lut() {
+  static const auto lut = [] {
+    std::array<std::uint8_t, kLutSize + 1> t{};
+    for (int i = 0; i <= kLutSize; ++i) {
+      const double v = static_cast<double>(i) / kLutSize;
+      const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+      t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(s * 255.0));
+    }
+    return t;
+  }();
+  return lut;
+}
+
+inline std::uint8_t to_srgb8(float v, float scale) {
+  const float x = std::clamp(v * scale, 0.0f, 1.0f) * kLutSize;
+  return srgb_lut()[static_cast<std::size_t>(x + 0.5f)];
+}
+
+}  // namespace
+
+const char* to_string(Quality q) {
+  switch (q) {
+    case Quality::Low: return "low";
+    case Quality::Medium: return "medium";
+    case Quality::High: return "high";
+  }
+  return "?";
+}
+
+const char* to_string(DebugView v) {
+  switch (v) {
+    case DebugView::Final: return "final";
+    case DebugView::Coc: return "coc";
+    case DebugView::Depth: return "depth";
+    case DebugView::Sharp: return "sharp";
+  }
+  return "?";
+}
+
+const char* to_string(FramePathKind p) {
+  return p == FramePathKind::Cpu ? "cpu" : "gl";
+}
+
+postfx::DofSettings dof_settings(const DofChoice& c, const postfx::CocSettings& coc) {
+  postfx::DofSettings s;
+  s.coc = coc;
+  s.method = c.method;
+  s.target = c.target;
+  s.threads = c.threads;
+  const int q = static_cast<int>(c.quality);
+  s.poisson_points = std::array{16, 32, 64}[static_cast<std::size_t>(q)];
+  s.gaussian_taps = std::array{7, 13, 25}[static_cast<std::size_t>(q)];
+  s.circular_radius = std::array{5, 8, 12}[static_cast<std::size_t>(q)];
+  s.circular_components = std::clamp(c.components, 1, 6);
+  return s;
+}
+
+void apply_script_settings(const Script& script, GameSettings& s) {
+  for (const auto& [name, value] : script.settings) {
+    auto positive = [&](float& field) {
+      if (!(value > 0)) throw ScriptError(script.name + ": set " + name + " must be > 0");
+      field = value;
+    };
+    if (name == "pull_time")
+      positive(s.pull_time_s);
+    else if (name == "zoom")
+      positive(s.aim.zoom);
+    else if (name == "hip_f_number")
+      positive(s.aim.hip_f_number);
+    else if (name == "aim_f_number")
+      positive(s.aim.aim_f_number);
+    else if (name == "transition")
+      positive(s.aim.transition_s);
+    else if (name == "manual_focus")
+      positive(s.manual_focus_m);
+    else if (name == "fov") {
+      if (!(value > 1 && value < 170))
+        throw ScriptError(script.name + ": set fov must be 1..170 degrees");
+      s.aim.hip_fov_y_deg = value;
+    } else {
+      throw ScriptError(script.name + ": unknown setting '" + name +
+                        "' (pull_time, zoom, hip_f_number, aim_f_number, transition, "
+                        "manual_focus, fov)");
+    }
+  }
+}
+
+Game::Game(const engine::Scene& scene, const GameSettings& settings)
+    : settings_(settings),
+      world_(scene),
+      ads_(settings.aim, settings.pull_time_s, settings.manual_focus_m),
+      clock_(1.0 / settings.sim_hz),
+      crosshair_m_(settings.manual_focus_m) {
+  // The probe's square covers about 2 % of the image height, whatever the resolution.
+  ads_.probe().radius_px = std::clamp(settings.height / 100, 2, 16);
+  if (scene.camera) {
+    player_ = Player(scene.camera->position, scene.camera->forward);
+  } else {
+    player_ = Player(glm::vec3(0, 1.65f, 0), glm::vec3(0, 0, -1));
+  }
+}
+
+void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
+  if (script) {  // the path's pose now, so a frame drawn before any step sees it too
+    ScriptPose pose;
+    if (script_pose_at(script->script(), clock_.sim_time_s(), pose))
+      player_.set_pose(pose.eye, pose.yaw_deg, pose.pitch_deg);
+  }
+  const int steps = clock_.advance(elapsed_s);
+  for (int i = 0; i < steps; ++i) {
+    const double t0 = clock_.sim_time_s() - (steps - i) * clock_.step_s();
+    if (script) {
+      requests_.screenshots += script->feed(t0, t0 + clock_.step_s(), input);
+    }
+    step(map_input(input, settings_.bindings));
+    input.consume();
+    if (script) {
+      // The path owns the camera while it lasts; events (aim, scroll, keys) still apply.
+      ScriptPose pose;
+      if (script_pose_at(script->script(), t0 + clock_.step_s(), pose))
+        player_.set_pose(pose.eye, pose.yaw_deg, pose.pitch_deg);
+    }
+  }
+}
+
+void Game::step(const Actions& a) {
+  const float dt = static_cast<float>(clock_.step_s());
+  player_.step(a, dt, world_, ads_.look_scale());
+  ads_.tuning() = settings_.aim;
+  ads_.pull().set_pull_time(settings_.pull_time_s);
+  ads_.step(a.aim, crosshair_m_, a.focus_notches, dt);
+  if (a.screenshot) ++requests_.screenshots;
+  requests_.toggle_ui |= a.toggle_ui;
+  requests_.toggle_path |= a.toggle_path;
+  requests_.next_method |= a.next_method;
+  requests_.next_view |= a.next_view;
+  requests_.quit |= a.quit;
+}
+
+Requests Game::take_requests() {
+  Requests r = requests_;
+  requests_ = {};
+  return r;
+}
+
+engine::Camera Game::camera() const {
+  engine::Camera c;
+  c.position = player_.eye();
+  c.forward = player_.forward();
+  c.up = player_.up();
+  c.yfov = ads_.fov_y_rad();
+  c.aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
+  c.znear = 0.05f;
+  return c;
+}
+
+float Game::focal_length_mm() const {
+  return game::focal_length_mm(ads_.fov_y_rad(), settings_.sensor_width_mm,
+                               static_cast<float>(settings_.width) / settings_.height);
+}
+
+postfx::CocSettings Game::coc() const {
+  postfx::CocSettings c;
+  c.model = postfx::CocModelKind::ThinLens;
+  c.lens.focal_length_mm = focal_length_mm();
+  c.lens.f_number = ads_.f_number();
+  c.lens.sensor_width_mm = settings_.sensor_width_mm;
+  // The thin lens needs the focus beyond the focal length; a few cm more is always true here.
+  c.lens.focus_m = std::max(ads_.focus_m(), c.lens.focal_length_mm * 1e-3f + 0.05f);
+  c.max_coc_px = settings_.max_coc_px;
+  return c;
+}
+
+CpuFramePath::CpuFramePath(const engine::Scene& scene, int threads)
+    : renderer_(scene, threads), threads_(threads) {}
+
+void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
+                          const postfx::CocSettings& coc) {
+  const auto t0 = Clock::now();
+  engine::RenderSettings rs;
+  rs.width = s.width;
+  rs.height = s.height;
+  rs.environment.exposure = 1.0f;
+  renderer_.render(camera, rs, frame_);
+  const engine::RenderStats& st = renderer_.stats();
+  times_.setup_ms = st.setup_ms;
+  times_.raster_ms = st.raster_ms;
+  times_.light_ms = st.light_ms;
+  times_.render_ms = ms_since(t0);
+
+  DofChoice choice = s.dof;
+  choice.threads = threads_;
+  if (!dof_ || !(choice == dof_choice_)) {
+    dof_ = std::make_unique<postfx::DepthOfField>(dof_settings(choice, coc));
+    dof_choice_ = choice;
+  } else {
+    dof_->set_coc(coc);
+  }
+  const int w = frame_.width(), h = frame_.height();
+  if (out_.width() != w || out_.height() != h) out_ = postfx::RgbImage(w, h);
+  const postfx::ConstImageView depth(frame_.depth(), w, h, frame_.stride());
+  const postfx::ConstRgbView color(std::array<postfx::ConstImageView, 3>{
+      postfx::ConstImageView(frame_.red(), w, h, frame_.stride()),
+      postfx::ConstImageView(frame_.green(), w, h, frame_.stride()),
+      postfx::ConstImageView(frame_.blue(), w, h, frame_.stride())});
+  times_.dof = {};
+  const bool need_dof = s.view == DebugView::Final || s.view == DebugView::Coc;
+  if (need_dof) dof_->apply(color, depth, out_.view(), &times_.dof);
+
+  const auto t_display = Clock::now();
+  rgba_.resize(static_cast<std::size_t>(w) * h * 4);
+  const float scale = std::exp2(s.exposure_ev);
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* px = rgba_.data() + static_cast<std::size_t>(y) * w * 4;
+    switch (s.view) {
+      case DebugView::Final:
+      case DebugView::Sharp: {
+        const bool sharp = s.view == DebugView::Sharp;
+        const float* r = sharp ? frame_.red() + y * frame_.stride() : out_.c[0].row(y);
+        const float* g = sharp ? frame_.green() + y * frame_.stride() : out_.c[1].row(y);
+        const float* b = sharp ? frame_.blue() + y * frame_.stride() : out_.c[2].row(y);
+        for (int x = 0; x < w; ++x, px += 4) {
+          px[0] = to_srgb8(r[x], scale);
+          px[1] = to_srgb8(g[x], scale);
+          px[2] = to_srgb8(b[x], scale);
+          px[3] = 255;
+        }
+        break;
+      }
+      case DebugView::Coc: {  // green in focus, red behind, blue in front (as dof render)
+        const float* c = dof_->coc().row(y);
+        const float full = coc.max_coc_px;
+        for (int x = 0; x < w; ++x, px += 4) {
+          const float t = std::min(1.0f, std::abs(c[x]) / full);
+          const bool in_focus = std::abs(c[x]) <= 1.0f;
+          px[0] = in_focus ? 0 : (c[x] > 0 ? to_srgb8(t, 1) : 0);
+          px[1] = in_focus ? 255 : 0;
+          px[2] = in_focus ? 0 : (c[x] < 0 ? to_srgb8(t, 1) : 0);
+          px[3] = 255;
+        }
+        break;
+      }
+      case DebugView::Depth: {  // 1 / (1 + depth) as grey: near white, sky black
+        const float* d = frame_.depth() + y * frame_.stride();
+        for (int x = 0; x < w; ++x, px += 4) {
+          const std::uint8_t v = to_srgb8(1.0f / (1.0f + d[x]), 1);
+          px[0] = px[1] = px[2] = v;
+          px[3] = 255;
+        }
+        break;
+      }
+    }
+  }
+  times_.display_ms = ms_since(t_display);
+  times_.total_ms = ms_since(t0);
+}
+
+float CpuFramePath::probe(const ProbeSettings& p) const {
+  return probe_focus_depth(frame_.depth(), frame_.width(), frame_.height(),
+                           static_cast<long>(frame_.stride()), frame_.width() / 2,
+                           frame_.height() / 2, p);
+}
+
+void write_rgba8(const std::string& path, const std::uint8_t* rgba, int width, int height) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw std::runtime_error(path + ": " + OIIO::geterror());
+  OIIO::ImageSpec spec(width, height, 4, OIIO::TypeDesc::UINT8);
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba) || !out->close())
+    throw std::runtime_error(path + ": " + out->geterror());
+}
+
+void write_exr(const std::string& path, const postfx::RgbImage& color, const engine::Frame& f) {
+  const int w = color.width(), h = color.height();
+  std::vector<float> px(static_cast<std::size_t>(w) * h * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float* p = &px[(static_cast<std::size_t>(y) * w + x) * 4];
+      for (int c = 0; c < 3; ++c) p[c] = color.c[static_cast<std::size_t>(c)].at(x, y);
+      p[3] = f.depth()[y * f.stride() + x];
+    }
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw std::runtime_error(path + ": " + OIIO::geterror());
+  OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"R", "G", "B", "Z"};
+  spec.alpha_channel = -1;
+  spec.z_channel = 3;
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, px.data()) ||
+      !out->close())
+    throw std::runtime_error(path + ": " + out->geterror());
+}
+
+}  // namespace game

@@ -1,0 +1,101 @@
+#include "game/headless.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace game {
+namespace {
+
+void draw_progress(int done, int total, double ms_per_frame) {
+  constexpr int kWidth = 40;
+  const int filled = total > 0 ? done * kWidth / total : kWidth;
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(kWidth, '.');
+  std::fprintf(stderr, "\r[%s] %d/%d frames, %.1f ms/frame", bar.c_str(), done, total,
+               ms_per_frame);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& script,
+                                      GameSettings settings, const HeadlessOptions& options) {
+  apply_script_settings(script, settings);
+  if (options.format != "png" && options.format != "exr")
+    throw std::invalid_argument("frame format must be png or exr, not '" + options.format + "'");
+  const bool write = !options.out_dir.empty();
+  std::ofstream csv;
+  if (write) {
+    std::filesystem::create_directories(options.out_dir);
+    const std::string csv_path = options.out_dir + "/timing.csv";
+    csv.open(csv_path);
+    if (!csv) throw std::runtime_error(csv_path + ": cannot write");
+    csv << "frame,sim_time_s,eye_x,eye_y,eye_z,yaw_deg,pitch_deg,aiming,aim_blend,crosshair_m,"
+           "target_focus_m,focus_m,focal_length_mm,f_number,render_ms,setup_ms,raster_ms,"
+           "light_ms,coc_ms,downsample_ms,blur_x_ms,blur_y_ms,composite_ms,dof_ms,display_ms,"
+           "frame_ms\n";
+  }
+  Game game(scene, settings);
+  CpuFramePath path(scene, settings.threads);
+  ScriptPlayer player(script);
+  InputState input;
+  const int frames = std::max(1, static_cast<int>(std::lround(script.duration_s * script.fps)));
+  std::vector<FrameRecord> records;
+  records.reserve(static_cast<std::size_t>(frames));
+  double total_ms = 0;
+  for (int i = 0; i < frames; ++i) {
+    game.advance(1.0 / script.fps, input, &player);
+    game.take_requests();  // UI requests mean nothing here; screenshots: every frame is one
+    path.render(game.camera(), game.settings(), game.coc());
+    game.set_crosshair_depth(path.probe(game.ads().probe()));
+
+    FrameRecord r;
+    r.frame = i;
+    r.sim_time_s = game.sim_time_s();
+    r.eye = game.player().eye();
+    r.yaw_deg = game.player().yaw_deg();
+    r.pitch_deg = game.player().pitch_deg();
+    r.aiming = game.ads().aiming();
+    r.aim_blend = game.ads().blend();
+    r.crosshair_m = game.crosshair_depth_m();
+    r.target_focus_m = game.ads().target_focus_m();
+    r.focus_m = game.coc().lens.focus_m;
+    r.focal_length_mm = game.focal_length_mm();
+    r.f_number = game.ads().f_number();
+    r.times = path.times();
+    records.push_back(r);
+    total_ms += r.times.total_ms;
+
+    if (write) {
+      const FrameTimes& t = r.times;
+      char line[1024];
+      std::snprintf(line, sizeof line,
+                    "%d,%.6f,%.4f,%.4f,%.4f,%.3f,%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,"
+                    "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
+                    r.frame, r.sim_time_s, r.eye.x, r.eye.y, r.eye.z, r.yaw_deg, r.pitch_deg,
+                    r.aiming ? 1 : 0, r.aim_blend, r.crosshair_m, r.target_focus_m, r.focus_m,
+                    r.focal_length_mm, r.f_number, t.render_ms, t.setup_ms, t.raster_ms, t.light_ms,
+                    t.dof.coc_ms, t.dof.downsample_ms, t.dof.blur_x_ms, t.dof.blur_y_ms,
+                    t.dof.composite_ms, t.dof.total_ms(), t.display_ms, t.total_ms);
+      csv << line;
+      if (i % std::max(1, options.frame_every) == 0) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/frame_%05d.%s", i, options.format.c_str());
+        const std::string file = options.out_dir + name;
+        if (options.format == "png")
+          write_rgba8(file, path.rgba().data(), path.frame().width(), path.frame().height());
+        else
+          write_exr(file, path.blurred(), path.frame());
+      }
+    }
+    if (options.progress) draw_progress(i + 1, frames, total_ms / (i + 1));
+  }
+  if (write && !csv) throw std::runtime_error(options.out_dir + "/timing.csv: write failed");
+  return records;
+}
+
+}  // namespace game
