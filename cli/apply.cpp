@@ -6,6 +6,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "gl_commands.h"
 #include "image_io.h"
 #include "postfx/dof.h"
 
@@ -71,6 +72,10 @@ std::vector<Flag> apply_flags() {
       {"threads", "N", n(d.threads), "worker threads, 0..256; 0 = one per hardware thread", run},
       {"target", "NAME", postfx::to_string(d.target),
        "implementation: best, scalar, hwy-scalar, sse4, avx2 or avx512", run},
+      {"path", "NAME", "cpu",
+       "cpu (the SIMD or scalar passes, --target) or gl (the same shaders on GL 4.5, headless "
+       "EGL; pass times from GPU timer queries)",
+       run},
   };
 }
 
@@ -162,6 +167,11 @@ int run_apply(std::span<const std::string> argv) {
     throw UsageError("--exposure applies to 8-bit output only; EXR output stays linear");
   check_output_path(out_path, "out", {color_path, depth_src.path});
 
+  const std::string path = args.text("path");
+  if (path != "cpu" && path != "gl")
+    throw UsageError("unknown path '" + path + "' (use cpu or gl)");
+  if (path == "gl" && args.has("target")) throw UsageError("--target applies to --path cpu only");
+
   if (s.target != postfx::Target::Best) {
     const auto avail = postfx::available_targets();
     if (std::find(avail.begin(), avail.end(), s.target) == avail.end()) {
@@ -183,23 +193,30 @@ int run_apply(std::span<const std::string> argv) {
                        std::to_string(depth.width()) + "x" + std::to_string(depth.height()) +
                        "; they must be the same size");
 
-  postfx::DepthOfField dof(s);
   postfx::RgbImage out(color.width(), color.height());
   postfx::PassTimes t;
-  dof.apply(color.view(), depth.view(), out.view(), &t);
+  std::string runs_on;
+  if (path == "gl") {
+    runs_on = "GL path: " + apply_on_gl(s, color.view(), depth.view(), out.view(), &t) +
+              " (GPU timer queries)";
+  } else {
+    postfx::DepthOfField dof(s);
+    dof.apply(color.view(), depth.view(), out.view(), &t);
+    const int threads = s.threads > 0
+                            ? s.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    runs_on = std::string("target ") + postfx::to_string(dof.target()) + ", " +
+              std::to_string(threads) + " thread" + (threads == 1 ? "" : "s");
+  }
   write_rgb(out_path, out.view(), kind, exposure);
 
-  const int threads = s.threads > 0
-                          ? s.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::printf("dof apply: %dx%d, %s, %s, max CoC %s px\n", color.width(), color.height(),
               method_summary(s).c_str(), coc_summary(s.coc).c_str(),
               format_number(s.coc.max_coc_px).c_str());
   std::printf("  colour %s (%s%s%s), depth channel %s\n", color_path.c_str(), info.format.c_str(),
               info.decoded_srgb ? ", decoded from sRGB" : ", linear", info.grey ? ", grey" : "",
               depth_channel.c_str());
-  std::printf("  target %s, %d thread%s\n", postfx::to_string(dof.target()), threads,
-              threads == 1 ? "" : "s");
+  std::printf("  %s\n", runs_on.c_str());
   const std::pair<const char*, double> rows[] = {
       {"coc", t.coc_ms},       {"downsample", t.downsample_ms}, {"blur x", t.blur_x_ms},
       {"blur y", t.blur_y_ms}, {"composite", t.composite_ms},   {"total", t.total_ms()}};

@@ -23,5 +23,6 @@ int run_convert(std::span<const std::string> args);
 int run_render(std::span<const std::string> args);
 int run_truth(std::span<const std::string> args);
 int run_eval(std::span<const std::string> args);
+int run_gl_info(std::span<const std::string> args);
 
 }  // namespace dofcli

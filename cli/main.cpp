@@ -14,7 +14,7 @@ namespace {
 
 using dofcli::Subcommand;
 
-constexpr std::array<Subcommand, 7> kSubcommands = {{
+constexpr std::array<Subcommand, 8> kSubcommands = {{
     {"render", "render a glTF scene on the CPU: linear colour + depth (metres) EXR for apply",
      dofcli::run_render},
     {"truth", "the thin-lens ground truth of a glTF scene (accumulated over the aperture)",
@@ -29,6 +29,8 @@ constexpr std::array<Subcommand, 7> kSubcommands = {{
      dofcli::run_example},
     {"convert", "convert an image: EXR stays linear, PNG/JPEG/TIFF is tone-mapped and sRGB",
      dofcli::run_convert},
+    {"gl-info", "the GL path's context (headless EGL): GL_RENDERER, GL_VERSION, or why none",
+     dofcli::run_gl_info},
 }};
 
 void print_help(std::FILE* to) {

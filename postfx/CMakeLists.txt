@@ -20,6 +20,7 @@ add_library(postfx
   src/thread_pool.cpp
   src/passes_reference.cpp
   src/passes_simd.cpp
+  src/pass_tables.cpp
   src/dof.cpp
 )
 target_include_directories(postfx

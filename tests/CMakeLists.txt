@@ -30,3 +30,12 @@ target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_D
                                              "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
 add_dependencies(game_tests scenes)
 gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# GL path tests (issue 5): the GL path against the CPU paths on headless EGL (llvmpipe in CI).
+if(BOKEH_HAVE_GL)
+  add_executable(gl_tests test_gl_postfx.cpp)
+  target_link_libraries(gl_tests PRIVATE postfx_gl glpath engine postfx GTest::gtest_main)
+  target_compile_definitions(gl_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
+  add_dependencies(gl_tests scenes)
+  gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()

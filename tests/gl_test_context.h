@@ -1,0 +1,50 @@
+// The headless GL context the GL tests share. Where none can be made the tests skip with the
+// reason, except in CI (CI=true), where llvmpipe is installed and a skip would hide a break.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include "glpath/context.h"
+
+namespace gltest {
+
+struct SharedContext {
+  std::unique_ptr<glpath::Context> context;
+  std::string failure;
+};
+
+inline SharedContext& shared_context() {
+  static SharedContext s = [] {
+    SharedContext out;
+    try {
+      out.context = glpath::Context::headless();
+    } catch (const std::exception& e) {
+      out.failure = e.what();
+    }
+    return out;
+  }();
+  return s;
+}
+
+inline bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && std::strcmp(ci, "true") == 0;
+}
+
+}  // namespace gltest
+
+// In a test body: makes the shared context current, or skips (fails in CI) with the reason.
+#define REQUIRE_GL_CONTEXT()                                                      \
+  do {                                                                            \
+    auto& shared = ::gltest::shared_context();                                    \
+    if (!shared.context) {                                                        \
+      if (::gltest::in_ci()) FAIL() << "no GL context in CI: " << shared.failure; \
+      GTEST_SKIP() << "no GL context: " << shared.failure;                        \
+    }                                                                             \
+    shared.context->make_current();                                               \
+  } while (0)
