@@ -10,6 +10,7 @@ add_executable(dof
   render.cpp
   scene_view.cpp
   truth.cpp
+  truth_cache.cpp
   eval.cpp
 )
 target_link_libraries(dof PRIVATE postfx engine eval_metrics example_scene OpenImageIO::OpenImageIO)

@@ -1,20 +1,12 @@
 // dof truth: the thin-lens ground truth of a glTF scene (engine/thin_lens.h), with the
 // camera and lens flags of dof render and dof apply, cached by scene, camera, lens and size.
-#include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
-
-#include <unistd.h>  // isatty
 
 #include "args.h"
 #include "commands.h"
@@ -22,49 +14,11 @@
 #include "engine/thin_lens.h"
 #include "image_io.h"
 #include "scene_view.h"
+#include "truth_cache.h"
 
 namespace dofcli {
-namespace {
 
 namespace fs = std::filesystem;
-
-std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665603ull) {
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-fs::path default_cache_dir() {
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
-    return fs::path(xdg) / "bokeh" / "truth";
-  if (const char* home = std::getenv("HOME"); home && *home)
-    return fs::path(home) / ".cache" / "bokeh" / "truth";
-  return fs::temp_directory_path() / "bokeh-truth";
-}
-
-// Copies through a temporary name next to `to`, so a reader never sees half a file.
-void copy_atomically(const fs::path& from, const fs::path& to) {
-  std::error_code ec;
-  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string here.
-  std::string name(1, '.');
-  name.append(to.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
-  const fs::path tmp = to.parent_path() / name;
-  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
-  if (!ec) fs::rename(tmp, to, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw RuntimeError("cannot write '" + to.string() + "': " + ec.message());
-  }
-}
-
-}  // namespace
 
 int run_truth(std::span<const std::string> argv_in) {
   std::vector<std::string> argv(argv_in.begin(), argv_in.end());
@@ -136,25 +90,13 @@ int run_truth(std::span<const std::string> argv_in) {
   settings.shading = shading_name == "lit" ? engine::Shading::Lit : engine::Shading::Unlit;
   settings.environment.exposure = std::exp2(args.number("exposure"));
 
-  // The cache key: the scene's bytes and every setting that changes a pixel.
-  const engine::Camera& c = view.camera;
-  std::ostringstream key;
-  key.precision(9);
-  key << "truth-v1 " << view.width << "x" << view.height << " " << shading_name << " "
-      << settings.environment.exposure << " " << c.position.x << "," << c.position.y << ","
-      << c.position.z << " " << c.forward.x << "," << c.forward.y << "," << c.forward.z << " "
-      << c.up.x << "," << c.up.y << "," << c.up.z << " " << c.yfov << " " << c.znear << " "
-      << c.zfar << " " << lens.focal_length_mm << " " << lens.f_number << " " << lens.focus_m << " "
-      << lens.samples;
-  char name[32];
-  std::snprintf(name, sizeof name, "%016llx.exr",
-                static_cast<unsigned long long>(fnv1a(key.str(), fnv1a(read_file(scene_path)))));
+  const TruthRequest request{scene_path, view.camera, settings, lens};
   const bool use_cache = !args.has("no-cache");
   const fs::path cache_dir =
-      args.has("cache-dir") ? fs::path(args.text("cache-dir")) : default_cache_dir();
-  const fs::path cached = cache_dir / name;
+      args.has("cache-dir") ? fs::path(args.text("cache-dir")) : default_truth_cache_dir();
+  const fs::path cached = truth_cache_file(cache_dir, request);
   std::error_code ec;
-  if (use_cache && fs::exists(cached, ec)) {
+  if (use_cache && fs::exists(cached, ec)) {  // served without decoding where possible
     if (kind == OutputKind::Ldr8)
       write_rgb(out, read_color(cached.string(), Encoding::Linear).view(), kind);
     else
@@ -164,40 +106,18 @@ int run_truth(std::span<const std::string> argv_in) {
   }
 
   engine::Renderer renderer(view.scene, threads);
-  engine::Frame frame;
-  const bool tty = ::isatty(2) != 0;
   const auto start = std::chrono::steady_clock::now();
-  int last_decile = -1, rendered = 0;
-  engine::render_thin_lens(renderer, view.camera, settings, lens, frame, [&](int done, int total) {
-    const int decile = done * 10 / total;
-    if (tty) {
-      std::fprintf(stderr, "\rdof truth: sample %d/%d", done, total);
-      if (done == total) std::fprintf(stderr, "\n");
-    } else if (decile != last_decile) {
-      std::fprintf(stderr, "dof truth: %d%% (%d/%d samples)\n", decile * 10, done, total);
-    }
-    last_decile = decile;
-    rendered = total;
-  });
+  const engine::Frame frame = cached_truth(renderer, request, cache_dir, use_cache, "dof truth");
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const postfx::ConstRgbView rgb = frame_color(frame);
+  // An EXR output is the cached file itself, copied, so it is encoded once.
   if (kind == OutputKind::Ldr8)
-    write_rgb(out, rgb, kind);
+    write_rgb(out, frame_color(frame), kind);
+  else if (use_cache && fs::exists(cached, ec))
+    copy_atomically(cached, out);
   else
-    write_rgbz_exr(out, rgb, frame_plane(frame, 3), false);
-  if (use_cache) {
-    // The cache holds the EXR; an EXR output is encoded once and copied there.
-    try {
-      fs::create_directories(cache_dir);
-      if (kind == OutputKind::Ldr8)
-        write_rgbz_exr(cached.string(), rgb, frame_plane(frame, 3), false);
-      else
-        copy_atomically(out, cached);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "dof truth: warning: not cached: %s\n", e.what());
-    }
-  }
+    write_rgbz_exr(out, frame_color(frame), frame_plane(frame, 3), false);
+  const int rendered = static_cast<int>(engine::thin_lens_samples(lens).size());
   std::printf("%d lens samples (%.1f mm f/%s, focus %s m) in %.1f s; wrote %s\n", rendered,
               lens.focal_length_mm, format_number(lens.f_number).c_str(),
               format_number(lens.focus_m).c_str(), seconds, out.c_str());

@@ -17,6 +17,7 @@ packages=(
   libtinygltf-dev              # engine: glTF 2.0 scenes (load, and write for the generator)
   libgtest-dev libbenchmark-dev
   glslang-tools                # glslangValidator: the shared shader source must be valid GLSL
+  fonts-dejavu-core            # dof eval: the labels of its PNG charts (OpenImageIO draws text)
   libepoxy-dev libegl-dev libgl-dev   # the GL path: GL loader, EGL (headless) and GL headers
   libgl1-mesa-dri libegl-mesa0        # Mesa llvmpipe: GL with no GPU and no display
   libglfw3-dev libimgui-dev           # the game sample: window and input, in-game UI

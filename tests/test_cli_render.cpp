@@ -121,18 +121,42 @@ TEST(CliTruth, BadLens) {
                  dir / "o.exr");
 }
 
-// dof eval on one small scene: every preset scored, CSV, JSON and SVG written.
+// dof eval on one small scene: every preset scored; CSV, JSON, both charts, the report with
+// its tables and the gallery written.
 TEST(CliEval, ScoresEveryPresetAndWritesTheChart) {
   clitest::TempDir dir;
-  const clitest::RunResult r = clitest::run_dof(
-      {"eval", "--scenes", "teapots", "--scene-dir", std::string(BOKEH_SCENE_DIR), "--width", "64",
-       "--height", "36", "--samples", "4", "--runs", "1", "--out-dir", dir / "eval"});
+  const clitest::RunResult r = clitest::run_dof({"eval",
+                                                 "--scenes",
+                                                 "teapots",
+                                                 "--scene-dir",
+                                                 std::string(BOKEH_SCENE_DIR),
+                                                 "--width",
+                                                 "64",
+                                                 "--height",
+                                                 "36",
+                                                 "--samples",
+                                                 "4",
+                                                 "--runs",
+                                                 "1",
+                                                 "--temporal-frames",
+                                                 "2",
+                                                 "--temporal-samples",
+                                                 "4",
+                                                 "--no-cache",
+                                                 "--out-dir",
+                                                 dir / "eval"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("best under 10 ms"), std::string::npos) << r.out;
   const std::string csv = clitest::read_text(dir / "eval/eval.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 15) << csv;  // header + 15 presets
   EXPECT_NE(csv.find("teapots,circular2,"), std::string::npos);
-  EXPECT_NE(clitest::read_text(dir / "eval/eval.svg").find("<polyline"), std::string::npos);
+  EXPECT_NE(clitest::read_text(dir / "eval/chart_psnr.svg").find("<polyline"), std::string::npos);
+  EXPECT_NE(clitest::read_text(dir / "eval/chart_ssim.svg").find("<polyline"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval/chart_psnr.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "eval/gallery/teapots/circular2_error.png"));
+  const std::string report = clitest::read_text(dir / "eval/report.md");
+  for (const char* table : {"## B.1", "## B.2", "## B.3", "flicker"})
+    EXPECT_NE(report.find(table), std::string::npos) << table;
   const clitest::RunResult bad = clitest::run_dof({"eval", "--scenes", "nowhere"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("nowhere"), std::string::npos);

@@ -4,8 +4,13 @@
 // with the seed's weights, measured against the thin-lens ground truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
@@ -125,6 +130,265 @@ TEST(Metrics, HaloBandScoresTheHaloFix) {
   RecordProperty("halo_band_psnr_gaussian", std::to_string(gaussian));
   EXPECT_GT(poisson, gaussian + 1.0);
   EXPECT_GT(poisson, poisson_plain);
+}
+
+// A camera at the origin looking down -z, framed for a lens of f_mm on a 36 mm sensor.
+engine::Camera pinhole(int w, int h, float f_mm) {
+  engine::Camera camera;
+  camera.forward = {0, 0, -1};
+  camera.up = {0, 1, 0};
+  camera.yfov = 2.0f * std::atan(36.0f * h / w / (2.0f * f_mm));
+  return camera;
+}
+
+engine::Mesh quad_at(glm::vec2 lo, glm::vec2 hi, float z, int material) {
+  engine::Mesh m;
+  m.positions = {{lo.x, lo.y, z}, {hi.x, lo.y, z}, {hi.x, hi.y, z}, {lo.x, hi.y, z}};
+  m.normals.assign(4, glm::vec3(0, 0, 1));
+  m.indices = {0, 1, 2, 0, 2, 3};
+  m.material = material;
+  return m;
+}
+
+engine::Material emissive(glm::vec3 e) {
+  engine::Material m;
+  m.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  m.emissive = e;
+  return m;
+}
+
+postfx::ConstRgbView view_of(const engine::Frame& f) {
+  return postfx::ConstRgbView(std::array<postfx::ConstImageView, 3>{
+      postfx::ConstImageView(f.plane(0), f.width(), f.height(), f.stride()),
+      postfx::ConstImageView(f.plane(1), f.width(), f.height(), f.stride()),
+      postfx::ConstImageView(f.plane(2), f.width(), f.height(), f.stride())});
+}
+postfx::ConstImageView depth_of(const engine::Frame& f) {
+  return postfx::ConstImageView(f.plane(3), f.width(), f.height(), f.stride());
+}
+
+struct Lens {
+  float f_mm, f_number, focus_m;
+};
+
+postfx::RgbImage apply_dof(const engine::Frame& sharp, const Lens& lens, postfx::Method method,
+                           int quality, postfx::Plane* coc = nullptr) {
+  postfx::DofSettings s;
+  s.coc.lens = {lens.f_mm, lens.f_number, lens.focus_m, 36.0f};
+  s.method = method;
+  if (method == postfx::Method::Poisson) s.poisson_points = quality;
+  if (method == postfx::Method::Circular) s.circular_components = quality;
+  s.threads = 1;
+  postfx::DepthOfField dof(s);
+  postfx::RgbImage out(sharp.width(), sharp.height());
+  dof.apply(view_of(sharp), depth_of(sharp), out.view());
+  if (coc) {
+    *coc = postfx::Plane(sharp.width(), sharp.height());
+    for (int y = 0; y < sharp.height(); ++y)
+      for (int x = 0; x < sharp.width(); ++x) coc->at(x, y) = dof.coc().at(x, y);
+  }
+  return out;
+}
+
+// One small, very bright light 20 m away before a dark wall, the lens focused at 2 m: its
+// bokeh should be a disc of the thin-lens diameter (about 24 px here).
+TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
+  constexpr int kW = 256, kH = 160;
+  const Lens lens{100.0f, 1.4f, 2.0f};
+  engine::Scene scene;
+  scene.materials = {emissive(glm::vec3(0.01f)), emissive(glm::vec3(200.0f))};
+  scene.meshes.push_back(quad_at({-40, -40}, {40, 40}, -40.0f, 0));
+  scene.meshes.push_back(quad_at({-0.03f, -0.03f}, {0.03f, 0.03f}, -20.0f, 1));
+  const engine::Camera camera = pinhole(kW, kH, lens.f_mm);
+  engine::RenderSettings settings;
+  settings.width = kW;
+  settings.height = kH;
+  settings.shading = engine::Shading::Unlit;
+  engine::Renderer renderer(scene, 2);
+  engine::Frame sharp, truth;
+  renderer.render(camera, settings, sharp);
+  engine::render_thin_lens(renderer, camera, settings,
+                           {lens.f_mm, lens.f_number, lens.focus_m, 1024}, truth);
+  postfx::Plane coc;
+  const postfx::RgbImage circular3 = apply_dof(sharp, lens, postfx::Method::Circular, 3, &coc);
+  const std::vector<eval::Highlight> lights = eval::find_highlights(view_of(sharp), coc.view());
+  ASSERT_EQ(lights.size(), 1u);
+  const eval::Highlight& light = lights[0];
+  EXPECT_NEAR(light.x, kW / 2.0f, 1.0f);
+  EXPECT_NEAR(light.diameter_px, 24.0f, 3.0f);
+
+  const std::vector<double> truth_profile = eval::radial_profile(view_of(truth), light);
+  const auto shape_of = [&](const postfx::ConstRgbView& img) {
+    return eval::bokeh_shape(img, light, truth_profile);
+  };
+  const eval::BokehShape ideal = shape_of(view_of(truth));
+  const eval::BokehShape circ3 = shape_of(circular3.view());
+  const eval::BokehShape circ1 =
+      shape_of(apply_dof(sharp, lens, postfx::Method::Circular, 1).view());
+  const eval::BokehShape poisson12 =
+      shape_of(apply_dof(sharp, lens, postfx::Method::Poisson, 12).view());
+  const eval::BokehShape poisson64 =
+      shape_of(apply_dof(sharp, lens, postfx::Method::Poisson, 64).view());
+  const eval::BokehShape gauss =
+      shape_of(apply_dof(sharp, lens, postfx::Method::Gaussian, 0).view());
+  for (const auto& [name, s] :
+       std::vector<std::pair<std::string, eval::BokehShape>>{{"truth", ideal},
+                                                             {"circular3", circ3},
+                                                             {"circular1", circ1},
+                                                             {"poisson12", poisson12},
+                                                             {"poisson64", poisson64},
+                                                             {"gaussian", gauss}}) {
+    RecordProperty(name + "_iou", std::to_string(s.iou));
+    RecordProperty(name + "_asymmetry", std::to_string(s.asymmetry));
+    RecordProperty(name + "_ripple", std::to_string(s.ripple));
+    RecordProperty(name + "_edge", std::to_string(s.edge_error));
+    std::printf("%-10s IoU %.3f asymmetry %.3f ripple %.3f edge %.3f\n", name.c_str(), s.iou,
+                s.asymmetry, s.ripple, s.edge_error);
+  }
+  // The ground truth is the disc.
+  EXPECT_GT(ideal.iou, 0.85);
+  EXPECT_LT(ideal.asymmetry, 0.05);
+  // Lopsided Poisson bokeh: few points, energy unevenly spread around the centre.
+  EXPECT_GT(poisson12.asymmetry, 2.0 * std::max(circ3.asymmetry, 0.02));
+  EXPECT_LT(poisson12.iou, circ3.iou - 0.1);
+  // One-component ripple: rings inside the disc that three components remove.
+  EXPECT_GT(circ1.ripple, 1.5 * circ3.ripple);
+  // The Gaussian has no disc at all: a soft blob.
+  EXPECT_GT(gauss.edge_error, 1.3 * circ3.edge_error);
+  EXPECT_LT(gauss.iou, circ3.iou - 0.2);
+}
+
+// A bright foreground square at 1 m, far out of focus, before a sharp striped wall at 4 m.
+// The truth spreads the square over the wall around it; the seed's composite keeps in-focus
+// pixels sharp, so the square keeps a hard edge. The near-edge band must show that, and
+// score a near layer scattered over the background (the usual fix, done here in the test)
+// clearly better.
+TEST(Metrics, NearEdgeBandCatchesHardNearEdges) {
+  constexpr int kW = 192, kH = 128;
+  const Lens lens{100.0f, 2.0f, 4.0f};  // the square's CoC about -20 px
+  engine::Scene scene;
+  scene.materials = {emissive(glm::vec3(0.05f)), emissive(glm::vec3(0.8f)),
+                     emissive(glm::vec3(1.5f, 0.4f, 0.1f))};
+  scene.meshes.push_back(quad_at({-3, -3}, {3, 3}, -4.0f, 0));
+  for (int i = -12; i <= 12; ++i)
+    scene.meshes.push_back(quad_at({0.1f * i, -3.0f}, {0.1f * i + 0.05f, 3.0f}, -3.99f, 1));
+  scene.meshes.push_back(quad_at({-0.05f, -0.05f}, {0.05f, 0.05f}, -1.0f, 2));
+  const engine::Camera camera = pinhole(kW, kH, lens.f_mm);
+  engine::RenderSettings settings;
+  settings.width = kW;
+  settings.height = kH;
+  settings.shading = engine::Shading::Unlit;
+  engine::Renderer renderer(scene, 2);
+  engine::Frame sharp, truth;
+  renderer.render(camera, settings, sharp);
+  engine::render_thin_lens(renderer, camera, settings,
+                           {lens.f_mm, lens.f_number, lens.focus_m, 256}, truth);
+  postfx::Plane coc;
+  const postfx::RgbImage seed = apply_dof(sharp, lens, postfx::Method::Circular, 2, &coc);
+  const eval::Mask band = eval::near_edge_band(depth_of(sharp), coc.view());
+  ASSERT_GT(band.count(), 300u);
+  // Nothing of the band lies on the square itself.
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (band.at(x, y)) {
+        ASSERT_GT(depth_of(sharp).at(x, y), 3.0f);
+      }
+
+  // The near layer scattered as discs of its own CoC (as a gather), laid over the result.
+  postfx::RgbImage fixed(kW, kH);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      glm::vec3 near(0.0f);
+      float cover = 0.0f;
+      if (coc.at(x, y) > -3.0f)
+        for (int qy = std::max(0, y - 16); qy <= std::min(kH - 1, y + 16); ++qy)
+          for (int qx = std::max(0, x - 16); qx <= std::min(kW - 1, x + 16); ++qx) {
+            const float r = -0.5f * coc.at(qx, qy);
+            if (r < 1.5f || float((qx - x) * (qx - x) + (qy - y) * (qy - y)) > r * r) continue;
+            const float weight = 1.0f / (3.14159265f * r * r);
+            cover += weight;
+            for (int c = 0; c < 3; ++c) near[c] += weight * view_of(sharp).c[c].at(qx, qy);
+          }
+      cover = std::min(cover, 1.0f);
+      for (int c = 0; c < 3; ++c)
+        fixed.c[c].at(x, y) = near[c] + (1.0f - cover) * seed.c[c].at(x, y);
+    }
+  const eval::Mask all = eval::everything(kW, kH);
+  const double band_seed = eval::psnr_srgb(seed.view(), view_of(truth), band);
+  const double band_fixed = eval::psnr_srgb(fixed.view(), view_of(truth), band);
+  const double all_seed = eval::psnr_srgb(seed.view(), view_of(truth), all);
+  const double all_fixed = eval::psnr_srgb(fixed.view(), view_of(truth), all);
+  RecordProperty("near_band_psnr_seed", std::to_string(band_seed));
+  RecordProperty("near_band_psnr_near_layer", std::to_string(band_fixed));
+  std::printf("near-edge band: seed %.2f dB, near layer %.2f dB; whole image %.2f / %.2f dB\n",
+              band_seed, band_fixed, all_seed, all_fixed);
+  EXPECT_GT(band_fixed, band_seed + 2.0);
+  // The band isolates the failure: it moves the band's score more than the whole image's.
+  EXPECT_GT(band_fixed - band_seed, all_fixed - all_seed);
+}
+
+// Fine bright stripes slightly out of focus while the camera pans a quarter pixel a frame: the
+// quarter-res pipeline aliases them, so its output flickers more than the truth, and more than
+// a full-resolution disc blur of the same frames. The input frames are anti-aliased (16
+// jittered pinhole renders), or the renderer's own stair-stepping would swamp both.
+TEST(Metrics, FlickerCatchesQuarterResShimmer) {
+  constexpr int kW = 192, kH = 128, kFrames = 6;
+  const Lens lens{100.0f, 2.0f, 3.0f};  // the stripes' CoC about 4.6 px
+  engine::Scene scene;
+  scene.materials = {emissive(glm::vec3(0.02f)), emissive(glm::vec3(2.0f))};
+  scene.meshes.push_back(quad_at({-6, -6}, {6, 6}, -6.01f, 0));
+  for (int i = -26; i <= 26; ++i)  // a period of 2.3 px, near the quarter-res Nyquist limit
+    scene.meshes.push_back(quad_at({0.026f * i, -0.5f}, {0.026f * i + 0.013f, 0.5f}, -6.0f, 1));
+  engine::Renderer renderer(scene, 2);
+  engine::RenderSettings settings;
+  settings.width = kW;
+  settings.height = kH;
+  settings.shading = engine::Shading::Unlit;
+  const float metres_per_px_at_6m = 6.0f * 36.0f / lens.f_mm / kW;
+  std::vector<engine::Frame> truth(kFrames);
+  std::vector<postfx::RgbImage> quarter, full;
+  for (int t = 0; t < kFrames; ++t) {
+    engine::Camera camera = pinhole(kW, kH, lens.f_mm);
+    camera.position.x = 0.25f * t * metres_per_px_at_6m;
+    engine::Frame sharp;
+    engine::render_thin_lens(renderer, camera, settings, {lens.f_mm, 1e6f, lens.focus_m, 256},
+                             sharp);
+    engine::render_thin_lens(renderer, camera, settings,
+                             {lens.f_mm, lens.f_number, lens.focus_m, 1024}, truth[t]);
+    postfx::Plane coc;
+    quarter.push_back(apply_dof(sharp, lens, postfx::Method::Circular, 2, &coc));
+    postfx::RgbImage disc(kW, kH);  // full-res gather of each pixel's own CoC disc
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const float r = std::max(0.5f * std::abs(coc.at(x, y)), 0.5f);
+        glm::vec3 sum(0.0f);
+        float n = 0;
+        const int ir = static_cast<int>(std::ceil(r));
+        for (int dy = -ir; dy <= ir; ++dy)
+          for (int dx = -ir; dx <= ir; ++dx) {
+            if (float(dx * dx + dy * dy) > r * r) continue;
+            const int qx = std::clamp(x + dx, 0, kW - 1), qy = std::clamp(y + dy, 0, kH - 1);
+            for (int c = 0; c < 3; ++c) sum[c] += view_of(sharp).c[c].at(qx, qy);
+            n += 1;
+          }
+        for (int c = 0; c < 3; ++c) disc.c[c].at(x, y) = sum[c] / n;
+      }
+    full.push_back(std::move(disc));
+  }
+  std::vector<postfx::ConstRgbView> t_views, q_views, f_views;
+  for (int t = 0; t < kFrames; ++t) {
+    t_views.push_back(view_of(truth[t]));
+    q_views.push_back(quarter[t].view());
+    f_views.push_back(full[t].view());
+  }
+  const double quarter_flicker = eval::flicker(q_views, t_views);
+  const double full_flicker = eval::flicker(f_views, t_views);
+  RecordProperty("flicker_quarter_res", std::to_string(quarter_flicker));
+  RecordProperty("flicker_full_res_disc", std::to_string(full_flicker));
+  std::printf("flicker (1/255): quarter-res circular %.3f, full-res disc %.3f\n", quarter_flicker,
+              full_flicker);
+  EXPECT_EQ(eval::flicker(t_views, t_views), 0.0);
+  EXPECT_GT(quarter_flicker, 1.5 * full_flicker);
 }
 
 }  // namespace

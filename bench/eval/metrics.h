@@ -1,6 +1,8 @@
 // Image metrics for judging depth of field against the thin-lens ground truth: PSNR on
-// linear HDR and on tone-mapped sRGB, SSIM, each over the whole image or a region mask, and
-// the regions where the seed's methods fail (the halo band behind sharp silhouettes).
+// linear HDR and on tone-mapped sRGB, SSIM, each over the whole image or a region mask; the
+// regions where the seed's methods fail (the halo band behind sharp silhouettes, the near-edge
+// band where blurry foreground crosses a sharp background); the shape of bokeh highlights;
+// and temporal flicker.
 #pragma once
 
 #include <cstdint>
@@ -37,5 +39,47 @@ double ssim(const postfx::ConstRgbView& test, const postfx::ConstRgbView& refere
 // colour bleeds onto the blurred background behind it.
 Mask halo_band(postfx::ConstImageView depth, postfx::ConstImageView coc, int radius,
                float gap = 1.5f);
+
+// The near-edge band: in-focus pixels (|CoC| <= 1) at least `gap` times deeper than a blurry
+// foreground pixel (CoC <= -min_coc) whose blur radius (|CoC| / 2) reaches them. The ground
+// truth spreads the foreground over them; a gather that keeps in-focus pixels sharp leaves a
+// hard near edge there.
+Mask near_edge_band(postfx::ConstImageView depth, postfx::ConstImageView coc, float min_coc = 3.0f,
+                    float gap = 1.5f);
+
+// A bright point light in the sharp frame, where its bokeh disc should be.
+struct Highlight {
+  float x = 0, y = 0;     // centre, pixels (the luminance centroid in the sharp frame)
+  float diameter_px = 0;  // the thin-lens CoC at its depth
+};
+// Isolated highlights: connected pixels of the sharp frame brighter than min_luminance (linear)
+// whose ideal disc (diameter from the CoC, at least min_diameter_px) lies inside the image and
+// overlaps no other highlight's disc, margin included. Sorted by position (y, then x).
+std::vector<Highlight> find_highlights(const postfx::ConstRgbView& sharp,
+                                       postfx::ConstImageView coc, float min_luminance = 4.0f,
+                                       float min_diameter_px = 8.0f);
+
+// Radial mean of a highlight's above-background luminance in `bins` rings from the centre to
+// 1.5 radii, divided by its mean over the inner half radius (so 1 inside an ideal disc, 0 out).
+std::vector<double> radial_profile(const postfx::ConstRgbView& image, const Highlight& h,
+                                   int bins = 24);
+
+// How a highlight's bokeh compares with the ideal disc of its diameter:
+struct BokehShape {
+  double iou = 0;         // area overlap of the pixels above half the plateau, with the disc
+  double asymmetry = 0;   // spread of the energy over 8 sectors about the centre: std / mean
+  double ripple = 0;      // RMS of the radial profile about 1 over radii 0.1..0.8 (rings)
+  double edge_error = 0;  // RMS of the radial profile minus the reference's over 0.6..1.4
+};
+// `reference_profile` is radial_profile() of the ground truth (empty: edge_error against the
+// ideal step at radius 1).
+BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
+                       const std::vector<double>& reference_profile = {});
+
+// Temporal flicker: the RMS over frames and pixels of the frame-to-frame change of the tone-mapped
+// sRGB output minus that of the ground truth, ((m[t+1] - m[t]) - (g[t+1] - g[t])), in units of
+// 1/255. Zero when a method moves exactly as the truth does; quarter-res shimmer raises it.
+double flicker(const std::vector<postfx::ConstRgbView>& method,
+               const std::vector<postfx::ConstRgbView>& truth);
 
 }  // namespace eval

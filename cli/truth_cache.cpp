@@ -1,0 +1,124 @@
+#include "truth_cache.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+
+#include <unistd.h>  // isatty, getpid
+
+#include "args.h"
+#include "image_io.h"
+#include "scene_view.h"
+
+namespace dofcli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t h = 1469598103934665603ull) {
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+fs::path default_truth_cache_dir() {
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+    return fs::path(xdg) / "bokeh" / "truth";
+  if (const char* home = std::getenv("HOME"); home && *home)
+    return fs::path(home) / ".cache" / "bokeh" / "truth";
+  return fs::temp_directory_path() / "bokeh-truth";
+}
+
+void copy_atomically(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string here.
+  std::string name(1, '.');
+  name.append(to.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  const fs::path tmp = to.parent_path() / name;
+  fs::copy_file(from, tmp, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(tmp, to, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw RuntimeError("cannot write '" + to.string() + "': " + ec.message());
+  }
+}
+
+fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
+  // Every setting that changes a pixel, and the scene's bytes.
+  const engine::Camera& c = r.camera;
+  const engine::RenderSettings& s = r.settings;
+  std::ostringstream key;
+  key.precision(9);
+  key << "truth-v1 " << s.width << "x" << s.height << " "
+      << (s.shading == engine::Shading::Lit ? "lit" : "unlit") << " " << s.environment.exposure
+      << " " << c.position.x << "," << c.position.y << "," << c.position.z << " " << c.forward.x
+      << "," << c.forward.y << "," << c.forward.z << " " << c.up.x << "," << c.up.y << "," << c.up.z
+      << " " << c.yfov << " " << c.znear << " " << c.zfar << " " << r.lens.focal_length_mm << " "
+      << r.lens.f_number << " " << r.lens.focus_m << " " << r.lens.samples;
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.exr",
+                static_cast<unsigned long long>(fnv1a(key.str(), fnv1a(read_file(r.scene_path)))));
+  return dir / name;
+}
+
+engine::Frame cached_truth(engine::Renderer& renderer, const TruthRequest& request,
+                           const fs::path& cache_dir, bool use_cache, const std::string& label,
+                           bool* from_cache) {
+  const fs::path cached = truth_cache_file(cache_dir, request);
+  std::error_code ec;
+  engine::Frame frame;
+  if (use_cache && fs::exists(cached, ec)) {
+    const postfx::RgbImage rgb = read_color(cached.string(), Encoding::Linear);
+    const postfx::Plane depth = read_depth({cached.string(), "Z"});
+    if (rgb.width() == request.settings.width && rgb.height() == request.settings.height) {
+      frame = engine::Frame(rgb.width(), rgb.height());
+      for (int y = 0; y < rgb.height(); ++y)
+        for (int x = 0; x < rgb.width(); ++x) {
+          const std::ptrdiff_t i = y * frame.stride() + x;
+          for (int c = 0; c < 3; ++c) frame.plane(c)[i] = rgb.c[c].at(x, y);
+          frame.depth()[i] = depth.at(x, y);
+        }
+      if (from_cache) *from_cache = true;
+      return frame;
+    }
+  }
+  const bool tty = ::isatty(2) != 0;
+  int last_decile = -1;
+  engine::render_thin_lens(
+      renderer, request.camera, request.settings, request.lens, frame, [&](int done, int total) {
+        const int decile = done * 10 / total;
+        if (tty) {
+          std::fprintf(stderr, "\r%s: sample %d/%d", label.c_str(), done, total);
+          if (done == total) std::fprintf(stderr, "\n");
+        } else if (decile != last_decile) {
+          std::fprintf(stderr, "%s: %d%% (%d/%d samples)\n", label.c_str(), decile * 10, done,
+                       total);
+        }
+        last_decile = decile;
+      });
+  if (use_cache) {
+    try {
+      fs::create_directories(cache_dir);
+      write_rgbz_exr(cached.string(), frame_color(frame), frame_plane(frame, 3), false);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: warning: not cached: %s\n", label.c_str(), e.what());
+    }
+  }
+  if (from_cache) *from_cache = false;
+  return frame;
+}
+
+}  // namespace dofcli
