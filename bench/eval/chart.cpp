@@ -37,6 +37,28 @@ Layout layout_for(const std::vector<ChartPoint>& points, double y_step) {
   return l;
 }
 
+// Label positions that do not cover one another: each label tries above its dot, then below,
+// then further out, and keeps the first free place (labels are about 6.5 px a character).
+std::vector<std::array<double, 2>> label_positions(const std::vector<ChartPoint>& points,
+                                                   const Layout& l) {
+  std::vector<std::array<double, 4>> placed;  // x0, y0, x1, y1
+  std::vector<std::array<double, 2>> out;
+  for (const ChartPoint& p : points) {
+    const double x = l.sx(p.ms) + 6, w = 6.5 * static_cast<double>(p.label.size());
+    double y = l.sy(p.value) - 6;
+    for (const double dy : {-6.0, 14.0, -19.0, 27.0, -32.0, 40.0}) {
+      y = l.sy(p.value) + dy;
+      const bool free = std::none_of(placed.begin(), placed.end(), [&](const auto& b) {
+        return x < b[2] && x + w > b[0] && y - 11 < b[3] && y > b[1];
+      });
+      if (free) break;
+    }
+    placed.push_back({x, y - 11, x + w, y});
+    out.push_back({x, y});
+  }
+  return out;
+}
+
 const std::array<double, 13> kTicks = {0.1, 0.2, 0.3, 0.5, 1, 2, 3, 5, 10, 20, 30, 50, 100};
 
 std::string format(double v) {
@@ -85,11 +107,13 @@ std::string chart_svg(const std::vector<ChartPoint>& points, const ChartSpec& sp
   s << "<polyline fill='none' stroke='#c33' stroke-width='1.5' points='";
   for (const ChartPoint& p : pareto_front(points)) s << l.sx(p.ms) << "," << l.sy(p.value) << " ";
   s << "'/>\n";
-  for (const ChartPoint& p : points) {
+  const auto labels = label_positions(points, l);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const ChartPoint& p = points[i];
     const auto c = colour_of(p.label);
     s << "<circle cx='" << l.sx(p.ms) << "' cy='" << l.sy(p.value) << "' r='4' fill='rgb("
       << int(c[0] * 255) << "," << int(c[1] * 255) << "," << int(c[2] * 255) << ")'/>\n<text x='"
-      << l.sx(p.ms) + 6 << "' y='" << l.sy(p.value) - 5 << "'>" << p.label << "</text>\n";
+      << labels[i][0] << "' y='" << labels[i][1] << "'>" << p.label << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();
@@ -134,8 +158,9 @@ std::string write_chart_png(const std::string& path, const std::vector<ChartPoin
   text((l.left + l.w - l.right) / 2, l.h - 10, "post-FX time per frame, ms (log)",
        ib::TextAlignX::Center);
   text(l.left, l.top - 12, spec.y_label, ib::TextAlignX::Left);
-  for (const ChartPoint& p : points)
-    text(l.sx(p.ms) + 6, l.sy(p.value) - 6, p.label, ib::TextAlignX::Left);
+  const auto labels = label_positions(points, l);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    text(labels[i][0], labels[i][1], points[i].label, ib::TextAlignX::Left);
   std::string error;
   if (!img.write(path)) error = img.geterror();
   if (error.empty() && !text_ok) error = "written without labels (no DejaVuSans font)";
