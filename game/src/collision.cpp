@@ -159,4 +159,13 @@ CollisionWorld::Contact CollisionWorld::resolve_sphere(glm::vec3& center, float 
   return contact;
 }
 
+float CollisionWorld::drop_distance(const glm::vec3& center, float radius, float max_drop) const {
+  const float step = 0.5f * radius;
+  for (float d = 0; d < max_drop; d += step) {
+    glm::vec3 c = center - glm::vec3(0, d, 0);
+    if (resolve_sphere(c, radius).hit) return d;
+  }
+  return max_drop;
+}
+
 }  // namespace game

@@ -120,6 +120,17 @@ Game::Game(const engine::Scene& scene, const GameSettings& settings)
   } else {
     player_ = Player(glm::vec3(0, 1.65f, 0), glm::vec3(0, 0, -1));
   }
+  // Walking needs ground: with nothing within 10 m under the camera, fly instead of falling;
+  // a camera lower than a standing eye (a tabletop shot) becomes one standing under it.
+  const float r = player_.tuning().radius, eye_height = player_.tuning().eye_height;
+  const glm::vec3 eye = player_.eye();
+  const float drop = world_.drop_distance(eye, r, 10.0f);
+  if (drop >= 10.0f) {
+    player_.set_flying(true);
+  } else if (drop + r < eye_height) {
+    const float ground = eye.y - drop - r;
+    player_.set_pose({eye.x, ground + eye_height, eye.z}, player_.yaw_deg(), player_.pitch_deg());
+  }
 }
 
 void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
@@ -156,7 +167,7 @@ void Game::step(const Actions& a) {
   requests_.toggle_path |= a.toggle_path;
   requests_.next_method |= a.next_method;
   requests_.next_view |= a.next_view;
-  requests_.quit |= a.quit;
+  requests_.release_cursor |= a.release_cursor;
 }
 
 Requests Game::take_requests() {

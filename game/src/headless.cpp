@@ -92,7 +92,9 @@ std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& 
           write_exr(file, path.blurred(), path.frame());
       }
     }
-    if (options.progress) draw_progress(i + 1, frames, total_ms / (i + 1));
+    // Redrawn once per percent (and at the end), not per frame: a log file stays short.
+    if (options.progress && ((i + 1) * 100 / frames != i * 100 / frames || i + 1 == frames))
+      draw_progress(i + 1, frames, total_ms / (i + 1));
   }
   if (write && !csv) throw std::runtime_error(options.out_dir + "/timing.csv: write failed");
   return records;

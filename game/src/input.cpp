@@ -63,7 +63,7 @@ Actions map_input(const InputState& in, const Bindings& b) {
   a.toggle_path = in.pressed(b.toggle_path);
   a.next_method = in.pressed(b.next_method);
   a.next_view = in.pressed(b.next_view);
-  a.quit = in.pressed(b.quit);
+  a.release_cursor = in.pressed(b.release_cursor);
   return a;
 }
 

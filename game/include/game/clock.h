@@ -9,7 +9,7 @@ class FixedStepClock {
  public:
   // step_s: the simulation step; max_steps_per_frame bounds the catch-up after a stall, so
   // a slow frame cannot make the next one slower still (the excess time is dropped).
-  explicit FixedStepClock(double step_s = 1.0 / 120.0, int max_steps_per_frame = 12);
+  explicit FixedStepClock(double step_s = 1.0 / 120.0, int max_steps_per_frame = 30);
 
   // Banks elapsed seconds and returns how many steps to simulate now.
   int advance(double elapsed_s);

@@ -63,7 +63,8 @@ void apply_script_settings(const Script& script, GameSettings& settings);
 // Things the player asked for this frame that are not simulation (UI, screenshot, ...).
 struct Requests {
   int screenshots = 0;
-  bool toggle_ui = false, toggle_path = false, next_method = false, next_view = false, quit = false;
+  bool toggle_ui = false, toggle_path = false, next_method = false, next_view = false,
+       release_cursor = false;
 };
 
 class Game {

@@ -68,7 +68,8 @@ struct Bindings {
   Key toggle_path = Key::G;  // CPU or GL frame path
   Key next_method = Key::M;
   Key next_view = Key::V;  // final, CoC, depth
-  Key quit = Key::Escape;
+  Key release_cursor =
+      Key::Escape;  // give the mouse back to the UI (click the scene to look again)
   float look_deg_per_px = 0.12f;
   bool invert_y = false;
 };
@@ -82,7 +83,7 @@ struct Actions {
   glm::vec2 look_deg{0.0f};  // x: yaw to the right, y: pitch up
   float focus_notches = 0;   // wheel: + focuses nearer
   bool toggle_fly = false, toggle_ui = false, screenshot = false, toggle_path = false,
-       next_method = false, next_view = false, quit = false;
+       next_method = false, next_view = false, release_cursor = false;
 };
 
 Actions map_input(const InputState& input, const Bindings& bindings);

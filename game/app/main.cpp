@@ -1,0 +1,247 @@
+// dofgame: the game sample. A first-person walk through a scene with depth of field, aim
+// down sights on the right mouse button, and a Dear ImGui panel; or, with --headless (or no
+// display), the same game driven by a script, writing frames and a timing CSV.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/scene.h"
+#include "game/game.h"
+#include "game/headless.h"
+#include "window.h"
+
+namespace {
+
+const char* kUsage =
+    "usage: dofgame [--scene NAME|FILE] [--script FILE] [--width W --height H] [flags]\n"
+    "       dofgame --headless --scene SCENE --script FILE --out DIR [--width W --height H]\n"
+    "\n"
+    "A first-person game sample with real-time depth of field, rendered on the CPU.\n"
+    "\n"
+    "Scene and run:\n"
+    "  --scene NAME|FILE    teapots, atrium, bokeh, fence (the generated scenes) or a .glb/.gltf\n"
+    "                       file (default: atrium)\n"
+    "  --script FILE        scripted camera path and input (see assets/game/*.txt); in a window\n"
+    "                       the game plays it in real time and quits at its end\n"
+    "  --width W --height H render size, pixels (default 1280 x 720)\n"
+    "  --threads N          render and post-FX threads, 0 = one per hardware thread (default 0)\n"
+    "  --headless           no window: play the script (default assets/game/walk_atrium.txt)\n"
+    "                       in simulated time, writing frames and timing.csv; also what\n"
+    "                       happens when no display can be opened\n"
+    "  --out DIR            headless output folder (default out/game)\n"
+    "  --format png|exr     headless frames: tone-mapped PNG or linear EXR with depth Z (png)\n"
+    "  --frame-every N      headless: write one frame in N, 0 = none, timings only (1)\n"
+    "  --screenshot FILE    where screenshots go (F12 or a script's 'screenshot'); default\n"
+    "                       out/screenshot_<n>.png\n"
+    "  --vsync | --no-vsync wait for the display's refresh or render as fast as possible\n"
+    "                       (default --no-vsync)\n"
+    "\n"
+    "Lens and depth of field:\n"
+    "  --method circular|gaussian|poisson   (circular)\n"
+    "  --components N       circular components 1..6 (2)\n"
+    "  --quality low|medium|high            taps, points or radius (medium)\n"
+    "  --fov DEG            vertical field of view from the hip (60)\n"
+    "  --zoom X             aiming narrows tan(fov/2) by this (2)\n"
+    "  --f-number N         aperture from the hip (8); --aim-f-number N aiming (1.4)\n"
+    "  --focus M            manual focus distance, metres (5)\n"
+    "  --pull-time S        focus pull time when aiming, seconds (0.35)\n"
+    "\n"
+    "Controls: WASD move, mouse look, Shift sprint, Space jump (fly: up), Ctrl fly down, F walk "
+    "or\n"
+    "fly, right mouse aim down sights, wheel focus (not aiming), M method, V debug view\n"
+    "(final, CoC, depth, sharp), G CPU or GL path, F1 hide the UI, F12 screenshot, Esc free the\n"
+    "mouse for the UI (click the scene to look again).\n";
+
+[[noreturn]] void usage_error(const std::string& what) {
+  std::fprintf(stderr, "dofgame: error: %s (dofgame --help lists the flags)\n", what.c_str());
+  std::exit(2);
+}
+
+struct Flags {
+  std::map<std::string, std::string> values;
+  bool has(const std::string& k) const { return values.count(k) != 0; }
+  std::string text(const std::string& k, const std::string& fallback) const {
+    const auto it = values.find(k);
+    return it == values.end() ? fallback : it->second;
+  }
+  double number(const std::string& k, double fallback, double lo, double hi) const {
+    if (!has(k)) return fallback;
+    const std::string& v = values.at(k);
+    try {
+      std::size_t used = 0;
+      const double d = std::stod(v, &used);
+      if (used != v.size() || !(d >= lo && d <= hi)) throw std::invalid_argument(v);
+      return d;
+    } catch (const std::exception&) {
+      char range[96];
+      std::snprintf(range, sizeof range, "%g..%g", lo, hi);
+      usage_error("--" + k + " wants a number in " + range + ", not '" + v + "'");
+    }
+  }
+};
+
+Flags parse_flags(int argc, char** argv) {
+  static const char* kValued[] = {
+      "scene",  "script",      "width",      "height",       "threads",    "out",
+      "format", "frame-every", "screenshot", "method",       "components", "quality",
+      "fov",    "zoom",        "f-number",   "aim-f-number", "focus",      "pull-time"};
+  static const char* kSwitches[] = {"headless", "vsync", "no-vsync", "help"};
+  Flags f;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-h") a = "--help";
+    if (a.rfind("--", 0) != 0) usage_error("unexpected argument '" + a + "'");
+    std::string name = a.substr(2), value;
+    const auto eq = name.find('=');
+    const bool inline_value = eq != std::string::npos;
+    if (inline_value) {
+      value = name.substr(eq + 1);
+      name.resize(eq);
+    }
+    const bool valued = std::find_if(std::begin(kValued), std::end(kValued),
+                                     [&](const char* k) { return name == k; }) != std::end(kValued);
+    const bool sw = std::find_if(std::begin(kSwitches), std::end(kSwitches),
+                                 [&](const char* k) { return name == k; }) != std::end(kSwitches);
+    if (!valued && !sw) usage_error("unknown flag '--" + name + "'");
+    if (valued && !inline_value) {
+      if (i + 1 >= argc) usage_error("--" + name + " needs a value");
+      value = argv[++i];
+    }
+    if (sw && inline_value) usage_error("--" + name + " takes no value");
+    f.values[name] = value;
+  }
+  return f;
+}
+
+std::string scene_file(const std::string& scene) {
+  for (const char* known : {"teapots", "atrium", "bokeh", "fence"})
+    if (scene == known) return std::string(BOKEH_SCENE_DIR) + "/" + scene + ".glb";
+  return scene;
+}
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;  // Linux reports KiB
+}
+
+game::GameSettings settings_from(const Flags& f) {
+  game::GameSettings s;
+  s.width = static_cast<int>(f.number("width", 1280, 16, 8192));
+  s.height = static_cast<int>(f.number("height", 720, 16, 8192));
+  s.threads = static_cast<int>(f.number("threads", 0, 0, 256));
+  const std::string method = f.text("method", "circular");
+  if (method == "circular")
+    s.dof.method = postfx::Method::Circular;
+  else if (method == "gaussian")
+    s.dof.method = postfx::Method::Gaussian;
+  else if (method == "poisson")
+    s.dof.method = postfx::Method::Poisson;
+  else
+    usage_error("--method must be circular, gaussian or poisson, not '" + method + "'");
+  s.dof.components = static_cast<int>(f.number("components", 2, 1, 6));
+  const std::string quality = f.text("quality", "medium");
+  if (quality == "low")
+    s.dof.quality = game::Quality::Low;
+  else if (quality == "medium")
+    s.dof.quality = game::Quality::Medium;
+  else if (quality == "high")
+    s.dof.quality = game::Quality::High;
+  else
+    usage_error("--quality must be low, medium or high, not '" + quality + "'");
+  s.aim.hip_fov_y_deg = static_cast<float>(f.number("fov", 60, 5, 150));
+  s.aim.zoom = static_cast<float>(f.number("zoom", 2, 1, 10));
+  s.aim.hip_f_number = static_cast<float>(f.number("f-number", 8, 0.5, 64));
+  s.aim.aim_f_number = static_cast<float>(f.number("aim-f-number", 1.4, 0.5, 64));
+  s.manual_focus_m = static_cast<float>(f.number("focus", 5, 0.3, 200));
+  s.pull_time_s = static_cast<float>(f.number("pull-time", 0.35, 0.01, 10));
+  return s;
+}
+
+int run_headless(const Flags& f, const engine::Scene& scene, const game::GameSettings& settings,
+                 const std::string& scene_name) {
+  const std::string script_path =
+      f.text("script", std::string(BOKEH_GAME_ASSETS) + "/walk_atrium.txt");
+  const game::Script script = game::load_script(script_path);
+  game::HeadlessOptions o;
+  o.out_dir = f.text("out", "out/game");
+  o.format = f.text("format", "png");
+  if (o.format != "png" && o.format != "exr") usage_error("--format must be png or exr");
+  o.frame_every = static_cast<int>(f.number("frame-every", 1, 0, 1e6));
+  if (o.frame_every == 0) o.frame_every = 1 << 30;  // timings only (frame 0 still written)
+  std::printf("dofgame: headless: %s, script %s, %dx%d, writing to %s/\n", scene_name.c_str(),
+              script_path.c_str(), settings.width, settings.height, o.out_dir.c_str());
+  std::fflush(stdout);  // before the progress bar on stderr
+  const auto records = game::run_headless(scene, script, settings, o);
+  std::vector<double> ms;
+  for (const auto& r : records) ms.push_back(r.times.total_ms);
+  std::sort(ms.begin(), ms.end());
+  double sum = 0;
+  for (double m : ms) sum += m;
+  const double median = ms[ms.size() / 2];
+  std::printf(
+      "dofgame: %zu frames, frame path mean %.2f ms, median %.2f ms (%.1f fps), peak memory "
+      "%.0f MiB; %s/timing.csv\n",
+      records.size(), sum / ms.size(), median, 1000.0 / median, peak_rss_mib(), o.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Flags flags = parse_flags(argc, argv);
+  if (flags.has("help")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (flags.has("vsync") && flags.has("no-vsync")) usage_error("give --vsync or --no-vsync");
+  const game::GameSettings settings = settings_from(flags);
+  const std::string scene_name = flags.text("scene", "atrium");
+  const std::string path = scene_file(scene_name);
+  try {
+    if (!std::filesystem::exists(path))
+      throw std::runtime_error("cannot read scene '" + path + "': no such file");
+    // Check the script before the (slow) scene load, so a typo fails at once.
+    std::optional<game::Script> script;
+    if (flags.has("script")) {
+      script = game::load_script(flags.text("script", ""));
+      game::GameSettings check = settings;
+      game::apply_script_settings(*script, check);
+    }
+    const engine::Scene scene = engine::load_gltf(path);
+    for (const std::string& w : scene.warnings)
+      std::fprintf(stderr, "dofgame: warning: %s\n", w.c_str());
+    if (flags.has("headless")) return run_headless(flags, scene, settings, scene_name);
+
+    gamewin::WindowOptions wo;
+    wo.vsync = flags.has("vsync");
+    wo.screenshot_path = flags.text("screenshot", "");
+    std::string why;
+    if (!gamewin::display_available(why)) {
+      std::fprintf(stderr, "dofgame: no display (%s): running headless instead\n", why.c_str());
+      return run_headless(flags, scene, settings, scene_name);
+    }
+    const int rc = gamewin::run_window(scene, settings, script ? &*script : nullptr, wo);
+    std::printf("dofgame: peak memory %.0f MiB\n", peak_rss_mib());
+    return rc;
+  } catch (const game::ScriptError& e) {
+    std::fprintf(stderr, "dofgame: error: %s\n", e.what());
+    return 1;
+  } catch (const engine::SceneError& e) {
+    std::fprintf(stderr, "dofgame: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dofgame: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,443 @@
+#include "window.h"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+
+namespace gamewin {
+namespace {
+
+// The colour behind everything; the smoke test checks a screenshot is not all this.
+constexpr float kClear[3] = {0.25f, 0.0f, 0.25f};
+
+std::optional<game::Key> key_of_glfw(int key) {
+  switch (key) {
+    case GLFW_KEY_W: return game::Key::W;
+    case GLFW_KEY_A: return game::Key::A;
+    case GLFW_KEY_S: return game::Key::S;
+    case GLFW_KEY_D: return game::Key::D;
+    case GLFW_KEY_SPACE: return game::Key::Space;
+    case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT: return game::Key::Shift;
+    case GLFW_KEY_LEFT_CONTROL:
+    case GLFW_KEY_RIGHT_CONTROL: return game::Key::Ctrl;
+    case GLFW_KEY_F: return game::Key::F;
+    case GLFW_KEY_F1: return game::Key::F1;
+    case GLFW_KEY_F12: return game::Key::F12;
+    case GLFW_KEY_G: return game::Key::G;
+    case GLFW_KEY_M: return game::Key::M;
+    case GLFW_KEY_V: return game::Key::V;
+    case GLFW_KEY_ESCAPE: return game::Key::Escape;
+    default: return std::nullopt;
+  }
+}
+
+struct App {
+  game::InputState input;
+  bool cursor_captured = false;
+  bool have_last_cursor = false;
+  double last_x = 0, last_y = 0;
+  GLFWwindow* window = nullptr;
+
+  void capture(bool on) {
+    cursor_captured = on;
+    have_last_cursor = false;
+    glfwSetInputMode(window, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+    if (on && glfwRawMouseMotionSupported())
+      glfwSetInputMode(window, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
+  }
+};
+
+App* app_of(GLFWwindow* w) {
+  return static_cast<App*>(glfwGetWindowUserPointer(w));
+}
+
+void on_key(GLFWwindow* w, int key, int, int action, int) {
+  App& app = *app_of(w);
+  // Typing into the UI is not playing.
+  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard && !app.cursor_captured)
+    return;
+  const auto k = key_of_glfw(key);
+  if (!k) return;
+  if (action == GLFW_PRESS) app.input.press(*k);
+  if (action == GLFW_RELEASE) app.input.release(*k);
+}
+
+void on_mouse_button(GLFWwindow* w, int button, int action, int) {
+  App& app = *app_of(w);
+  if (!app.cursor_captured) {
+    // With the mouse free, a click on the scene (not the panel) takes it back for looking.
+    if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse) app.capture(true);
+    return;
+  }
+  const game::Key k = button == GLFW_MOUSE_BUTTON_RIGHT  ? game::Key::MouseRight
+                      : button == GLFW_MOUSE_BUTTON_LEFT ? game::Key::MouseLeft
+                                                         : game::Key::Count;
+  if (k == game::Key::Count) return;
+  if (action == GLFW_PRESS) app.input.press(k);
+  if (action == GLFW_RELEASE) app.input.release(k);
+}
+
+void on_cursor(GLFWwindow* w, double x, double y) {
+  App& app = *app_of(w);
+  if (app.cursor_captured && app.have_last_cursor)
+    app.input.add_mouse({static_cast<float>(x - app.last_x), static_cast<float>(y - app.last_y)});
+  app.last_x = x;
+  app.last_y = y;
+  app.have_last_cursor = true;
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) {
+  App& app = *app_of(w);
+  if (!app.cursor_captured && ImGui::GetIO().WantCaptureMouse) return;
+  app.input.add_scroll(static_cast<float>(dy));
+}
+
+// A running mean that forgets: steady numbers on screen from jittery frames.
+struct Smoothed {
+  double value = 0;
+  bool primed = false;
+  void add(double v) {
+    value = primed ? value + 0.08 * (v - value) : v;
+    primed = true;
+  }
+};
+
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+void draw_sights(ImDrawList* dl, ImVec2 size, float blend) {
+  const ImVec2 c(size.x * 0.5f, size.y * 0.5f);
+  const float u = size.y / 720.0f;  // sizes in 720p pixels
+  if (blend < 0.5f) {               // from the hip: a small cross
+    const ImU32 col = IM_COL32(255, 255, 255, static_cast<int>(200 * (1 - 2 * blend)));
+    for (int s = -1; s <= 1; s += 2) {
+      dl->AddLine({c.x + s * 4 * u, c.y}, {c.x + s * 12 * u, c.y}, col, 1.5f * u);
+      dl->AddLine({c.x, c.y + s * 4 * u}, {c.x, c.y + s * 12 * u}, col, 1.5f * u);
+    }
+  }
+  if (blend <= 0) return;
+  // Iron sights rise into view as the gun comes up: a rear notch and a front post whose tip
+  // is the point of aim.
+  const float rise = (1 - blend) * size.y * 0.45f;
+  const ImU32 metal = IM_COL32(20, 20, 22, static_cast<int>(235 * std::min(1.0f, blend * 1.5f)));
+  const ImU32 dot = IM_COL32(255, 140, 40, static_cast<int>(255 * blend));
+  const float post_w = 7 * u, notch_w = 26 * u, rear_top = c.y + 8 * u + rise;
+  dl->AddRectFilled({c.x - post_w / 2, c.y + rise}, {c.x + post_w / 2, size.y}, metal);
+  dl->AddRectFilled({c.x - 22 * u, c.y + 70 * u + rise}, {c.x + 22 * u, size.y}, metal);
+  dl->AddRectFilled({c.x - 170 * u, rear_top}, {c.x - notch_w / 2, size.y}, metal, 6 * u);
+  dl->AddRectFilled({c.x + notch_w / 2, rear_top}, {c.x + 170 * u, size.y}, metal, 6 * u);
+  dl->AddCircleFilled({c.x, c.y + 2.5f * u + rise}, 2.5f * u, dot);
+}
+
+bool save_screenshot(const std::string& path, int width, int height) {
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(width) * height * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  // GL's rows go bottom-up; files go top-down. The window has no meaningful alpha.
+  std::vector<std::uint8_t> flipped(px.size());
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(px.data() + (height - 1 - y) * row, row, flipped.data() + y * row);
+  for (std::size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;
+  try {
+    const auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+    game::write_rgba8(path, flipped.data(), width, height);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dofgame: screenshot failed: %s\n", e.what());
+    return false;
+  }
+  std::printf("dofgame: screenshot %s (%dx%d)\n", path.c_str(), width, height);
+  return true;
+}
+
+template <class E>
+bool combo(const char* label, E& value, std::initializer_list<std::pair<E, const char*>> items) {
+  const char* current = "?";
+  for (const auto& [v, name] : items)
+    if (v == value) current = name;
+  bool changed = false;
+  if (ImGui::BeginCombo(label, current)) {
+    for (const auto& [v, name] : items)
+      if (ImGui::Selectable(name, v == value)) {
+        value = v;
+        changed = true;
+      }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+}  // namespace
+
+bool display_available(std::string& why) {
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  if ((!x || !*x) && (!wl || !*wl)) {
+    why = "DISPLAY is not set";
+    return false;
+  }
+  if (!glfwInit()) {
+    const char* desc = nullptr;
+    glfwGetError(&desc);
+    why = desc ? desc : "GLFW could not start";
+    return false;
+  }
+  return true;
+}
+
+int run_window(const engine::Scene& scene, const game::GameSettings& initial,
+               const game::Script* script, const WindowOptions& options) {
+  glfwSetErrorCallback([](int code, const char* desc) {
+    std::fprintf(stderr, "dofgame: GLFW %d: %s\n", code, desc);
+  });
+  if (!glfwInit()) return 1;
+  App app;
+  app.window = glfwCreateWindow(initial.width, initial.height, "dofgame", nullptr, nullptr);
+  if (!app.window) {
+    std::fprintf(stderr, "dofgame: error: cannot open a %dx%d window with OpenGL\n", initial.width,
+                 initial.height);
+    glfwTerminate();
+    return 1;
+  }
+  glfwSetWindowUserPointer(app.window, &app);
+  glfwMakeContextCurrent(app.window);
+  bool vsync = options.vsync;
+  glfwSwapInterval(vsync ? 1 : 0);
+  glfwSetKeyCallback(app.window, on_key);
+  glfwSetMouseButtonCallback(app.window, on_mouse_button);
+  glfwSetCursorPosCallback(app.window, on_cursor);
+  glfwSetScrollCallback(app.window, on_scroll);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini dropped in the working directory
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(app.window, true);  // chains to the callbacks above
+  ImGui_ImplOpenGL3_Init("#version 130");
+  app.capture(true);
+
+  game::Game game(scene, initial);
+  game::CpuFramePath cpu(scene, initial.threads);
+  std::optional<game::ScriptPlayer> player;
+  if (script) {
+    game::apply_script_settings(*script, game.settings());
+    player.emplace(*script);
+  }
+
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  int tex_w = 0, tex_h = 0;
+
+  bool ui_visible = true;
+  int screenshot_count = 0;
+  std::string message;
+  Smoothed fps_dt, path_ms, render_ms, setup_ms, raster_ms, light_ms, coc_ms, down_ms, bx_ms, by_ms,
+      comp_ms, disp_ms, upload_ms;
+  using Clock = std::chrono::steady_clock;
+  auto last = Clock::now();
+  long frames = 0;
+  int rc = 0;
+
+  while (!glfwWindowShouldClose(app.window)) {
+    glfwPollEvents();
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - last).count();
+    last = now;
+    if (frames > 0) fps_dt.add(elapsed);
+    // The first frame's clock starts now: loading and start-up are not game time.
+    game.advance(frames == 0 ? 0.0 : elapsed, app.input, player ? &*player : nullptr);
+    const game::Requests req = game.take_requests();
+    game::GameSettings& s = game.settings();
+    if (req.toggle_ui) ui_visible = !ui_visible;
+    if (req.release_cursor) app.capture(false);
+    if (req.next_method)
+      s.dof.method = s.dof.method == postfx::Method::Circular   ? postfx::Method::Gaussian
+                     : s.dof.method == postfx::Method::Gaussian ? postfx::Method::Poisson
+                                                                : postfx::Method::Circular;
+    if (req.next_view) s.view = static_cast<game::DebugView>((static_cast<int>(s.view) + 1) % 4);
+    if (req.toggle_path) message = "GL path: not on main yet; this build has the CPU path only";
+
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(app.window, &fb_w, &fb_h);
+    if (fb_w >= 16 && fb_h >= 16) {  // render at the window's native size
+      s.width = fb_w;
+      s.height = fb_h;
+    }
+    cpu.render(game.camera(), s, game.coc());
+    game.set_crosshair_depth(cpu.probe(game.ads().probe()));
+    const game::FrameTimes& t = cpu.times();
+
+    const auto upload_start = Clock::now();
+    const int w = cpu.frame().width(), h = cpu.frame().height();
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (w != tex_w || h != tex_h) {
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                   cpu.rgba().data());
+      tex_w = w;
+      tex_h = h;
+    } else {
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, cpu.rgba().data());
+    }
+    upload_ms.add(std::chrono::duration<double, std::milli>(Clock::now() - upload_start).count());
+    path_ms.add(t.total_ms);
+    render_ms.add(t.render_ms);
+    setup_ms.add(t.setup_ms);
+    raster_ms.add(t.raster_ms);
+    light_ms.add(t.light_ms);
+    coc_ms.add(t.dof.coc_ms);
+    down_ms.add(t.dof.downsample_ms);
+    bx_ms.add(t.dof.blur_x_ms);
+    by_ms.add(t.dof.blur_y_ms);
+    comp_ms.add(t.dof.composite_ms);
+    disp_ms.add(t.display_ms);
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImDrawList* bg = ImGui::GetBackgroundDrawList();
+    bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture)), {0, 0},
+                 display);
+    draw_sights(bg, display, game.ads().blend());
+
+    if (ui_visible) {
+      ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
+      ImGui::SetNextWindowBgAlpha(0.8f);
+      ImGui::Begin("Depth of field (F1 hides)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+      const double fps = fps_dt.value > 0 ? 1.0 / fps_dt.value : 0.0;
+      ImGui::Text("%.1f fps, frame %.2f ms (frame path %.2f ms)", fps, fps_dt.value * 1000,
+                  path_ms.value);
+      if (ImGui::CollapsingHeader("Time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::Text("render      %6.2f ms (set-up %.2f, raster %.2f, light %.2f)", render_ms.value,
+                    setup_ms.value, raster_ms.value, light_ms.value);
+        ImGui::Text("CoC         %6.2f ms", coc_ms.value);
+        ImGui::Text("downsample  %6.2f ms", down_ms.value);
+        ImGui::Text("blur x      %6.2f ms", bx_ms.value);
+        ImGui::Text("blur y      %6.2f ms", by_ms.value);
+        ImGui::Text("composite   %6.2f ms", comp_ms.value);
+        ImGui::Text("tone map    %6.2f ms, upload %.2f ms", disp_ms.value, upload_ms.value);
+      }
+      const glm::vec3 p = game.player().eye(), d = game.player().forward();
+      ImGui::Text("camera (%.2f, %.2f, %.2f) looking (%.2f, %.2f, %.2f)", p.x, p.y, p.z, d.x, d.y,
+                  d.z);
+      bool flying = game.player().flying();
+      if (ImGui::Checkbox("fly (F)", &flying)) game.player().set_flying(flying);
+      ImGui::SameLine();
+      ImGui::Text("%dx%d, %s", w, h, postfx::to_string(postfx::best_target()));
+
+      ImGui::Separator();
+      ImGui::TextUnformatted("Method");
+      combo("method (M)", s.dof.method,
+            {{postfx::Method::Poisson, "Poisson"},
+             {postfx::Method::Gaussian, "Gaussian"},
+             {postfx::Method::Circular, "circular"}});
+      if (s.dof.method == postfx::Method::Circular)
+        ImGui::SliderInt("components", &s.dof.components, 1, 6);
+      combo("quality", s.dof.quality,
+            {{game::Quality::Low, "low"},
+             {game::Quality::Medium, "medium"},
+             {game::Quality::High, "high"}});
+      combo("view (V)", s.view,
+            {{game::DebugView::Final, "final"},
+             {game::DebugView::Coc, "CoC"},
+             {game::DebugView::Depth, "depth"},
+             {game::DebugView::Sharp, "sharp (no DoF)"}});
+      int path = static_cast<int>(s.path);
+      ImGui::RadioButton("CPU path", &path, 0);
+      ImGui::SameLine();
+      ImGui::BeginDisabled();
+      ImGui::RadioButton("GL path (not built yet)", &path, 1);
+      ImGui::EndDisabled();
+      if (ImGui::Checkbox("vsync", &vsync)) glfwSwapInterval(vsync ? 1 : 0);
+
+      ImGui::Separator();
+      ImGui::TextUnformatted("Lens");
+      const float aspect = static_cast<float>(w) / static_cast<float>(h);
+      const postfx::CocSettings lens = game.coc();
+      ImGui::Text("focus %.2f m (target %.2f m, crosshair %.2f m)%s", lens.lens.focus_m,
+                  game.ads().target_focus_m(), game.crosshair_depth_m(),
+                  game.ads().aiming() ? ", aiming" : "");
+      ImGui::Text("focal length %.1f mm, f/%.2f, sensor %.0f mm", lens.lens.focal_length_mm,
+                  lens.lens.f_number, s.sensor_width_mm);
+      float manual = game.ads().manual_focus_m();
+      if (ImGui::SliderFloat("manual focus (wheel)", &manual, 0.3f, 200.0f, "%.2f m",
+                             ImGuiSliderFlags_Logarithmic))
+        game.ads().set_manual_focus(manual);
+      float hip_focal =
+          game::focal_length_mm(s.aim.hip_fov_y_deg * 3.14159265f / 180, s.sensor_width_mm, aspect);
+      if (ImGui::SliderFloat("focal length (hip)", &hip_focal, 8.0f, 200.0f, "%.1f mm",
+                             ImGuiSliderFlags_Logarithmic))
+        s.aim.hip_fov_y_deg =
+            game::fov_y_rad_of(hip_focal, s.sensor_width_mm, aspect) * 180 / 3.14159265f;
+      ImGui::SliderFloat("f-number (hip)", &s.aim.hip_f_number, 1.0f, 22.0f, "f/%.1f",
+                         ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("f-number (aiming)", &s.aim.aim_f_number, 1.0f, 22.0f, "f/%.1f",
+                         ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("zoom (aiming)", &s.aim.zoom, 1.0f, 6.0f, "%.2fx");
+      ImGui::SliderFloat("focus pull time", &s.pull_time_s, 0.02f, 2.0f, "%.2f s",
+                         ImGuiSliderFlags_Logarithmic);
+      ImGui::SliderFloat("max CoC", &s.max_coc_px, 4.0f, 64.0f, "%.0f px");
+      ImGui::SliderFloat("exposure", &s.exposure_ev, -4.0f, 4.0f, "%.1f EV");
+      ImGui::Text("DoF working memory %.1f MB, peak RSS %.0f MiB",
+                  static_cast<double>(cpu.dof_working_bytes()) / 1e6, peak_rss_mib());
+      if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
+      if (!app.cursor_captured) ImGui::TextDisabled("mouse free: click the scene to look");
+      ImGui::End();
+    }
+    ImGui::Render();
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(kClear[0], kClear[1], kClear[2], 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    for (int i = 0; i < req.screenshots; ++i) {
+      std::string file = options.screenshot_path;
+      if (file.empty() || screenshot_count > 0) {
+        char name[64];
+        std::snprintf(name, sizeof name, "screenshot_%d.png", screenshot_count);
+        file = file.empty() ? std::string("out/") + name
+                            : (std::filesystem::path(file).parent_path() / name).string();
+      }
+      ++screenshot_count;
+      if (!save_screenshot(file, fb_w, fb_h)) rc = 1;
+    }
+    glfwSwapBuffers(app.window);
+    ++frames;
+    if (player && player->finished(game.sim_time_s())) break;
+  }
+  std::printf("dofgame: %ld frames, %.1f fps at the end\n", frames,
+              fps_dt.value > 0 ? 1.0 / fps_dt.value : 0.0);
+  glDeleteTextures(1, &texture);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(app.window);
+  glfwTerminate();
+  return rc;
+}
+
+}  // namespace gamewin
