@@ -8,6 +8,7 @@ add_library(engine STATIC
   src/texture.cpp
   src/tile_pool.cpp
   src/thin_lens.cpp
+  src/light_reference.cpp
 )
 target_include_directories(engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF hwy::hwy Threads::Threads)

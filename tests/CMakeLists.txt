@@ -31,7 +31,12 @@ target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_D
 add_dependencies(game_tests scenes)
 gtest_discover_tests(game_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# GL path tests (issue 5): the GL path against the CPU paths on headless EGL (llvmpipe in CI).
+# GL path tests (issue 5). The light pass's shared-source reference needs no GL.
+add_executable(light_reference_tests test_gl_light_reference.cpp)
+target_include_directories(light_reference_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+target_link_libraries(light_reference_tests PRIVATE engine GTest::gtest_main)
+gtest_discover_tests(light_reference_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The GL path against the CPU paths on headless EGL (llvmpipe in CI).
 if(BOKEH_HAVE_GL)
   add_executable(gl_tests test_gl_postfx.cpp)
   target_link_libraries(gl_tests PRIVATE postfx_gl glpath engine postfx GTest::gtest_main)
