@@ -1,0 +1,61 @@
+// Smoke test of the windowed sample: dofgame under xvfb-run (Mesa llvmpipe) plays a short
+// script, aims, saves a screenshot of the window and quits. The screenshot must show the
+// scene: not blank, not the window's clear colour.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+bool have_xvfb_run() {
+  return std::system("command -v xvfb-run >/dev/null 2>&1") == 0;
+}
+
+TEST(GameWindow, ScriptedRunSavesAScreenshotOfTheScene) {
+  if (!have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (scripts/deps.sh)";
+  const auto dir = std::filesystem::temp_directory_path() / "bokeh_test_game_window";
+  std::filesystem::remove_all(dir);
+  const std::string shot = (dir / "shot.png").string();
+  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 1024x768x24' '") + DOFGAME_EXE +
+                          "' --scene atrium --width 640 --height 360 --script '" +
+                          BOKEH_GAME_ASSETS + "/smoke.txt' --screenshot '" + shot + "' > '" +
+                          (dir / "log.txt").string() + "' 2>&1";
+  std::filesystem::create_directories(dir);
+  const int rc = std::system(cmd.c_str());
+  ASSERT_EQ(rc, 0) << "dofgame under xvfb-run failed; see " << (dir / "log.txt");
+
+  auto in = OIIO::ImageInput::open(shot);
+  ASSERT_TRUE(in) << "no screenshot at " << shot;
+  const OIIO::ImageSpec& spec = in->spec();
+  EXPECT_EQ(spec.width, 640);
+  EXPECT_EQ(spec.height, 360);
+  std::vector<unsigned char> px(static_cast<std::size_t>(spec.width) * spec.height * 3);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, px.data()));
+  in->close();
+
+  // The window's clear colour is (0.25, 0, 0.25): 8-bit (64, 0, 64). The scene covers the
+  // whole window, so almost no pixel may be that, and the image must vary (not one colour).
+  std::size_t clear = 0;
+  double sum = 0, sum2 = 0;
+  const std::size_t n = px.size() / 3;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int r = px[3 * i], g = px[3 * i + 1], b = px[3 * i + 2];
+    if (std::abs(r - 64) <= 2 && g <= 2 && std::abs(b - 64) <= 2) ++clear;
+    const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    sum += y;
+    sum2 += y * y;
+  }
+  const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  EXPECT_LT(static_cast<double>(clear) / n, 0.01) << "screenshot is mostly the clear colour";
+  EXPECT_GT(mean, 20.0) << "screenshot is (nearly) black";
+  EXPECT_GT(sd, 10.0) << "screenshot is one flat colour";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
