@@ -52,8 +52,9 @@ add_subdirectory(bench/eval)
 add_subdirectory(cli)
 # GL path begin (issue 5)
 # The optional GL path: glpath (EGL headless or GLFW context, programs, GPU timers), postfx_gl
-# (the post-FX passes as compute shaders from the shared GLSL), and the dof subcommands that
-# use them. Off, or without the packages, the CPU path builds and runs exactly as before.
+# (the post-FX passes as compute shaders from the shared GLSL), engine_gl (the renderer's
+# G-buffer and light pass), and the dof subcommands that use them. Off, or without the
+# packages, the CPU path builds and runs exactly as before.
 set(BOKEH_HAVE_GL OFF)
 if(BOKEH_GL)
   find_package(PkgConfig)
@@ -66,6 +67,7 @@ if(BOKEH_GL)
     set(BOKEH_HAVE_GL ON)
     add_subdirectory(glpath)
     add_subdirectory(postfx/gl)
+    add_subdirectory(engine/gl)
   else()
     message(WARNING "GL path not built: needs libepoxy-dev, libglfw3-dev and glslang-tools "
                     "(scripts/deps.sh); the CPU path is unaffected")
@@ -73,7 +75,7 @@ if(BOKEH_GL)
 endif()
 target_sources(dof PRIVATE cli/gl_commands.cpp)
 if(BOKEH_HAVE_GL)
-  target_link_libraries(dof PRIVATE postfx_gl glpath)
+  target_link_libraries(dof PRIVATE postfx_gl engine_gl glpath)
   target_compile_definitions(dof PRIVATE BOKEH_HAVE_GL=1)
 endif()
 # GL path end
