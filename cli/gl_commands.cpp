@@ -1,12 +1,15 @@
-// dof gl-info and dof apply --path gl.
+// dof gl-info, and dof apply and dof render with --path gl.
 #include "gl_commands.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "args.h"
 #include "commands.h"
 
 #ifdef BOKEH_HAVE_GL
+#include "engine_gl/renderer_gl.h"
 #include "glpath/context.h"
 #include "postfx_gl/dof_gl.h"
 #endif
@@ -39,6 +42,33 @@ std::string apply_on_gl(const postfx::DofSettings& settings, const postfx::Const
   }
   return glpath::gl_renderer() + ", " + glpath::gl_version();
 }
+
+std::string render_on_gl(const engine::Scene& scene, const engine::Camera& camera,
+                         const engine::RenderSettings& settings, int frames, engine::Frame& frame) {
+  const auto context = open_context(false);
+  std::vector<double> gbuffer, light;
+  try {
+    engine_gl::GlRenderer renderer(scene);
+    for (int i = 0; i < frames; ++i) {
+      engine_gl::GlRenderTimes t;
+      renderer.render(camera, settings, frame, &t);
+      gbuffer.push_back(t.gbuffer_ms);
+      light.push_back(t.light_ms);
+    }
+  } catch (const glpath::GlError& e) {
+    throw RuntimeError(std::string("GL path: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  char line[160];
+  std::snprintf(line, sizeof line, "G-buffer %.2f ms, light %.2f ms (GPU timer queries%s)",
+                median(gbuffer), median(light), frames > 1 ? ", median" : "");
+  return "GL path: " + glpath::gl_renderer() + ", " + glpath::gl_version() + ": " + line;
+}
 #else
 namespace {
 const char* const kNoGl =
@@ -48,6 +78,11 @@ const char* const kNoGl =
 
 std::string apply_on_gl(const postfx::DofSettings&, const postfx::ConstRgbView&,
                         postfx::ConstImageView, const postfx::RgbView&, postfx::PassTimes*) {
+  throw RuntimeError(kNoGl);
+}
+
+std::string render_on_gl(const engine::Scene&, const engine::Camera&, const engine::RenderSettings&,
+                         int, engine::Frame&) {
   throw RuntimeError(kNoGl);
 }
 #endif

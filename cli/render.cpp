@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "engine/renderer.h"
 #include "engine/scene.h"
+#include "gl_commands.h"
 #include "image_io.h"
 #include "postfx/dof.h"
 #include "scene_view.h"
@@ -64,6 +66,10 @@ int run_render(std::span<const std::string> argv_in) {
            {"threads", "N", "0", "render threads, 0 = one per hardware thread", run},
            {"frames", "N", "1", "render N times (the first warms caches) and report the median",
             run},
+           {"path", "NAME", "cpu",
+            "cpu (the software renderer) or gl (GL 4.5 rasteriser G-buffer and the same light "
+            "pass as GLSL, headless EGL; times from GPU timer queries)",
+            run},
        })
     flags.push_back(f);
   Args args(flags);
@@ -93,6 +99,9 @@ int run_render(std::span<const std::string> argv_in) {
   const int frames = args.integer("frames");
   if (frames < 1 || frames > 1000) throw UsageError("--frames must be 1..1000");
   const engine::Shading shading = parse_shading(args.text("shading"));
+  const std::string path = args.text("path");
+  if (path != "cpu" && path != "gl")
+    throw UsageError("unknown path '" + path + "' (use cpu or gl)");
   check_output_path(out, "out", {scene_path});
   if (separate_depth) {
     check_output_path(depth_out, "depth-out", {scene_path, out});
@@ -119,11 +128,19 @@ int run_render(std::span<const std::string> argv_in) {
     const std::string why = postfx::validate(coc_settings);
     if (!why.empty()) throw UsageError(why);
   }
-  engine::Renderer renderer(scene, threads);
   engine::Frame frame;
   std::vector<engine::RenderStats> runs;
   std::vector<double> totals;
-  for (int i = 0; i < frames; ++i) {
+  std::string gl_report;
+  if (path == "gl") {
+    gl_report = render_on_gl(scene, camera, settings, frames, frame);
+    runs.emplace_back().triangles_in = scene.triangle_count();
+    totals.push_back(0.0);
+  }
+  std::optional<engine::Renderer> cpu;
+  if (path == "cpu") cpu.emplace(scene, threads);
+  for (int i = 0; cpu && i < frames; ++i) {
+    engine::Renderer& renderer = *cpu;
     renderer.render(camera, settings, frame);
     runs.push_back(renderer.stats());
     const auto& s = runs.back();
@@ -171,11 +188,14 @@ int run_render(std::span<const std::string> argv_in) {
   std::printf("scene %s: %zu triangles, %zu meshes, %zu lights (loaded in %.1f ms)\n",
               scene_path.c_str(), s.triangles_in, scene.meshes.size(), scene.lights.size(),
               load_ms);
-  std::printf(
-      "frame %dx%d, %d threads%s: setup+binning %.2f ms, raster+G-buffer %.2f ms, light %.2f ms, "
-      "total %.2f ms (%zu triangles after clipping and culling, %zu tiles)\n",
-      width, height, renderer.threads(), frames > 1 ? ", median" : "", s.setup_ms, s.raster_ms,
-      s.light_ms, s.setup_ms + s.raster_ms + s.light_ms, s.triangles_setup, s.tiles);
+  if (cpu)
+    std::printf(
+        "frame %dx%d, %d threads%s: setup+binning %.2f ms, raster+G-buffer %.2f ms, light %.2f ms, "
+        "total %.2f ms (%zu triangles after clipping and culling, %zu tiles)\n",
+        width, height, cpu->threads(), frames > 1 ? ", median" : "", s.setup_ms, s.raster_ms,
+        s.light_ms, s.setup_ms + s.raster_ms + s.light_ms, s.triangles_setup, s.tiles);
+  else
+    std::printf("frame %dx%d, %s\n", width, height, gl_report.c_str());
   if (kind == OutputKind::Ldr8 && !separate_depth)
     std::printf("wrote %s (%s; no depth: give --depth-out FILE.exr for it)\n", out.c_str(),
                 describe(kind));
