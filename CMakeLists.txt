@@ -77,6 +77,13 @@ target_sources(dof PRIVATE cli/gl_commands.cpp)
 if(BOKEH_HAVE_GL)
   target_link_libraries(dof PRIVATE postfx_gl engine_gl glpath)
   target_compile_definitions(dof PRIVATE BOKEH_HAVE_GL=1)
+  if(BOKEH_BUILD_BENCH)
+    # CPU SIMD against GL, pass by pass, on the same frame in one run (README, "The GL path").
+    add_executable(gl_bench bench/gl_bench.cpp)
+    target_link_libraries(gl_bench PRIVATE postfx_gl engine_gl glpath postfx engine)
+    target_compile_definitions(gl_bench PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")
+    add_dependencies(gl_bench scenes)
+  endif()
 endif()
 # GL path end
 # game sample begin (issue 6)

@@ -1,0 +1,235 @@
+// The same frame through the CPU SIMD post-FX and the GL path, pass by pass, on this machine
+// in one run; and the software renderer against the GL renderer on the project's scenes.
+// Prints Markdown tables (README, "The GL path") with GL_RENDERER and the ratios.
+//
+//   gl_bench [--width 1920 --height 1080] [--runs 7] [--threads 0] [--out FILE.md]
+//
+// CPU times are wall clock around each pass (DepthOfField::apply's PassTimes); GL times are
+// GPU timer queries around each pass (GL_TIMESTAMP; on llvmpipe the "GPU" is these same CPU
+// cores). Each figure is the median of --runs frames after one warm-up frame (which on the
+// GL path also compiles the shaders).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/renderer.h"
+#include "engine/scene.h"
+#include "engine_gl/renderer_gl.h"
+#include "glpath/context.h"
+#include "glpath/gl.h"
+#include "postfx/dof.h"
+#include "postfx_gl/dof_gl.h"
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Options {
+  int width = 1920, height = 1080, runs = 7, threads = 0;
+  std::string out;
+};
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "gl_bench: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--width")
+      o.width = std::stoi(value());
+    else if (a == "--height")
+      o.height = std::stoi(value());
+    else if (a == "--runs")
+      o.runs = std::stoi(value());
+    else if (a == "--threads")
+      o.threads = std::stoi(value());
+    else if (a == "--out")
+      o.out = value();
+    else {
+      std::fprintf(stderr, "gl_bench: unknown argument '%s'\n", a.c_str());
+      std::exit(2);
+    }
+  }
+  if (o.width < 16 || o.height < 16 || o.runs < 1 || o.threads < 0) {
+    std::fprintf(stderr, "gl_bench: bad size, runs or threads\n");
+    std::exit(2);
+  }
+  return o;
+}
+
+struct Preset {
+  const char* name;
+  postfx::DofSettings settings;
+};
+
+std::vector<Preset> presets(int threads) {
+  std::vector<Preset> out;
+  auto add = [&](const char* name, postfx::Method m, int components) {
+    postfx::DofSettings s;
+    s.method = m;
+    if (components > 0) s.circular_components = components;
+    s.threads = threads;
+    // The bokeh scene's lens (dof eval's): 80 mm f/1.8 focused on the teapot at 2.35 m.
+    s.coc.lens = {80.0f, 1.8f, 2.35f, 36.0f};
+    out.push_back({name, s});
+  };
+  add("poisson32", postfx::Method::Poisson, 0);
+  add("gaussian13", postfx::Method::Gaussian, 0);
+  add("circular1", postfx::Method::Circular, 1);
+  add("circular2", postfx::Method::Circular, 2);
+  return out;
+}
+
+using PassList = std::vector<double>;  // coc, downsample, blur x, blur y, composite, total
+PassList as_list(const postfx::PassTimes& t) {
+  return {t.coc_ms, t.downsample_ms, t.blur_x_ms, t.blur_y_ms, t.composite_ms, t.total_ms()};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options opt = parse(argc, argv);
+  std::unique_ptr<glpath::Context> context;
+  try {
+    context = glpath::Context::headless();
+  } catch (const glpath::GlUnavailable& e) {
+    std::fprintf(stderr, "gl_bench: %s\n", e.what());
+    return 1;
+  }
+  const std::string renderer_name = glpath::gl_renderer(), version = glpath::gl_version();
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = opt.threads > 0 ? opt.threads : static_cast<int>(hw);
+  std::ostringstream md;
+  md << "GL_RENDERER: " << renderer_name << "; GL_VERSION: " << version
+     << "; CPU threads: " << threads << " of " << hw << "; " << opt.width << "x" << opt.height
+     << "; median of " << opt.runs << " frames\n\n";
+
+  // The frame: the bokeh scene from the software renderer.
+  const engine::Scene scene = engine::load_gltf(std::string(BOKEH_SCENE_DIR) + "/bokeh.glb");
+  engine::Camera camera = *scene.camera;
+  const float aspect = static_cast<float>(opt.width) / static_cast<float>(opt.height);
+  camera.yfov = 2.0f * std::atan(36.0f / aspect / (2.0f * 80.0f));
+  engine::RenderSettings rs;
+  rs.width = opt.width;
+  rs.height = opt.height;
+  engine::Frame frame;
+  engine::Renderer(scene, threads).render(camera, rs, frame);
+  const auto plane = [&](int i) {
+    return postfx::ConstImageView(frame.plane(i), opt.width, opt.height, frame.stride());
+  };
+  const postfx::ConstRgbView color({plane(0), plane(1), plane(2)});
+  const postfx::ConstImageView depth = plane(3);
+  postfx::RgbImage out(opt.width, opt.height);
+
+  md << "| method | pass | CPU " << postfx::to_string(postfx::best_target())
+     << " ms | GL ms | GL / CPU |\n"
+     << "|---|---|---|---|---|\n";
+  const char* pass_names[] = {"coc", "downsample", "blur x", "blur y", "composite", "total"};
+  std::ostringstream transfer;
+  double worst_total_ratio = 1e30;
+  for (const Preset& p : presets(opt.threads)) {
+    postfx::DepthOfField cpu(p.settings);
+    postfx_gl::GlDepthOfField gl(p.settings);
+    std::vector<PassList> cpu_runs, gl_runs;
+    std::vector<double> gl_wall, upload, download;
+    for (int r = 0; r <= opt.runs; ++r) {
+      postfx::PassTimes ct, gt;
+      cpu.apply(color, depth, out.view(), &ct);
+      auto t0 = std::chrono::steady_clock::now();
+      gl.upload(color, depth);
+      glFinish();
+      const double up = ms_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      gl.run_passes(&gt);
+      const double wall = ms_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      gl.download(out.view());
+      const double down = ms_since(t0);
+      if (r == 0) continue;  // warm-up: caches, and the GL driver's shader compilation
+      cpu_runs.push_back(as_list(ct));
+      gl_runs.push_back(as_list(gt));
+      gl_wall.push_back(wall);
+      upload.push_back(up);
+      download.push_back(down);
+    }
+    for (std::size_t i = 0; i < 6; ++i) {
+      std::vector<double> c, g;
+      for (const PassList& l : cpu_runs) c.push_back(l[i]);
+      for (const PassList& l : gl_runs) g.push_back(l[i]);
+      const double cm = median(c), gm = median(g);
+      if (p.settings.method == postfx::Method::Poisson && i == 3) continue;  // no second pass
+      char row[200];
+      std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.2f | %.1fx |\n", p.name, pass_names[i],
+                    cm, gm, cm > 0 ? gm / cm : 0.0);
+      md << (i == 5 ? "| **" + std::string(p.name) + "** | **total** | " : "");
+      if (i == 5) {
+        char tot[120];
+        std::snprintf(tot, sizeof tot, "**%.2f** | **%.2f** | **%.1fx** |\n", cm, gm, gm / cm);
+        md << tot;
+        worst_total_ratio = std::min(worst_total_ratio, gm / cm);
+      } else {
+        md << row;
+      }
+    }
+    char line[200];
+    std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f |\n", p.name, median(gl_wall),
+                  median(upload), median(download));
+    transfer << line;
+  }
+  char verdict[200];
+  std::snprintf(verdict, sizeof verdict,
+                "\nSmallest GL / CPU ratio of the whole post-FX: %.1fx (target: >= 10x on "
+                "llvmpipe): %s\n\n",
+                worst_total_ratio, worst_total_ratio >= 10.0 ? "met" : "not met");
+  md << verdict;
+  md << "GL path outside the passes (wall clock): the passes with glFinish, the upload and the "
+        "read-back of the frame:\n\n| method | passes, wall ms | upload ms | read-back ms |\n"
+        "|---|---|---|---|\n"
+     << transfer.str() << "\n";
+
+  // The renderer: the four scenes, lit, from their cameras.
+  md << "| scene | CPU setup + raster + light ms | GL G-buffer + light ms | GL / CPU |\n"
+     << "|---|---|---|---|\n";
+  for (const char* name : {"teapots", "bokeh", "atrium", "fence"}) {
+    const engine::Scene s = engine::load_gltf(std::string(BOKEH_SCENE_DIR) + "/" + name + ".glb");
+    engine::Renderer cpu(s, threads);
+    engine_gl::GlRenderer gl(s);
+    std::vector<double> c, g;
+    engine::Frame f;
+    for (int r = 0; r <= opt.runs; ++r) {
+      cpu.render(*s.camera, rs, f);
+      engine_gl::GlRenderTimes t;
+      gl.render(*s.camera, rs, f, &t);
+      if (r == 0) continue;
+      const auto& st = cpu.stats();
+      c.push_back(st.setup_ms + st.raster_ms + st.light_ms);
+      g.push_back(t.gbuffer_ms + t.light_ms);
+    }
+    char row[160];
+    std::snprintf(row, sizeof row, "| %s | %.2f | %.2f | %.1fx |\n", name, median(c), median(g),
+                  median(g) / median(c));
+    md << row;
+  }
+  std::fputs(md.str().c_str(), stdout);
+  if (!opt.out.empty()) std::ofstream(opt.out) << md.str();
+  return 0;
+}
