@@ -44,6 +44,13 @@ else()
   target_link_libraries(dofgame PRIVATE game_core)
   set(BOKEH_GAME_WINDOW OFF PARENT_SCOPE)
 endif()
+# The frame path switch offers the GL path's post-FX when it is built (issue 5's postfx_gl).
+if(BOKEH_HAVE_GL)
+  target_sources(dofgame PRIVATE app/gl_stage.cpp)
+  target_link_libraries(dofgame PRIVATE postfx_gl glpath)
+else()
+  target_sources(dofgame PRIVATE app/no_gl_stage.cpp)
+endif()
 target_compile_definitions(dofgame PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
                                            "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
 add_dependencies(dofgame scenes)

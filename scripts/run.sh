@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # The README's main command: installs what is missing (as root; otherwise says what to
-# install), builds the dof tool (Release, in build/), ray-casts the example frame into out/
-# (once; it is kept while newer than the tool) and applies each blur method to it:
+# install), builds (Release, in build/), makes the stills, then plays the game sample:
 #
-#   out/example_color.exr, out/example_depth.exr   the frame: linear HDR colour, depth in metres
+#   a window (dofgame) when a display works: walk the atrium, aim down sights on the right
+#   mouse button (controls in the README); or, with no display, the same game headless on
+#   a scripted walk (assets/game/walk_atrium.txt), writing to out/game/:
+#     frame_NNNNN.png, timing.csv        every 10th frame, and each frame's pass times and lens
+#
+# The stills, in out/ (made once; kept while newer than the tool):
+#   out/example_color.exr, out/example_depth.exr   the example frame: linear HDR colour, depth in metres
 #   out/example_sharp.png                          the frame, tone-mapped (exposure 0, clamp, sRGB)
 #   out/example_<method>.exr / .png                depth of field: circular, gaussian, poisson
 #   out/<scene>.exr, out/<scene>_sharp.png         the project scenes (teapots, bokeh, atrium,
 #   out/<scene>_circular.png                       fence) rendered by `dof render` at 1280x720,
 #                                                  then circular depth of field on each
 #
-# Extra arguments go to every `dof apply`, after the defaults here, so they override them:
-#   scripts/run.sh --f-number 2.8 --focus 1.5
+# Extra arguments go to dofgame, e.g. scripts/run.sh --scene bokeh --f-number 2.8 --headless
 # BUILD_DIR and OUT_DIR override build/ and out/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -27,7 +31,7 @@ if ! cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >"$build/run.configure.lo
   cat "$build/run.configure.log"
   exit 1
 fi
-cmake --build "$build" -j"$jobs" --target dof scenes
+cmake --build "$build" -j"$jobs" --target dof dofgame scenes
 dof=$build/cli/dof
 
 color=$out/example_color.exr depth=$out/example_depth.exr
@@ -50,7 +54,7 @@ for m in circular gaussian poisson; do
   echo "== dof apply: $m"
   # shellcheck disable=SC2086  # method_flags entries are word lists
   "$dof" apply --color "$color" --depth "$depth" --out "$out/example_$m.exr" \
-    "${lens[@]}" ${method_flags[$m]} "$@"
+    "${lens[@]}" ${method_flags[$m]}
   "$dof" convert --in "$out/example_$m.exr" --out "$out/example_$m.png"
 done
 
@@ -66,13 +70,19 @@ for scene in teapots bokeh atrium fence; do
     --focal-length "$f"
   "$dof" convert --in "$out/$scene.exr" --out "$out/${scene}_sharp.png"
   "$dof" apply --color "$out/$scene.exr" --depth "$out/$scene.exr" --out "$out/${scene}_circular.png" \
-    --focal-length "$f" --f-number "$n" --focus "$focus" --method circular --components 2 "$@"
+    --focal-length "$f" --f-number "$n" --focus "$focus" --method circular --components 2
 done
 
 echo
-echo "Results in $(cd "$out" && pwd)/:"
+echo "Stills in $(cd "$out" && pwd)/:"
 for f in example_color.exr example_depth.exr example_sharp.png \
          example_circular.{exr,png} example_gaussian.{exr,png} example_poisson.{exr,png} \
          {teapots,bokeh,atrium,fence}.exr {teapots,bokeh,atrium,fence}_{sharp,circular}.png; do
   echo "  $f"
 done
+
+# The game: a window when the display works (dofgame itself falls back to the headless run
+# when it cannot open one), else the scripted walk written to out/game/.
+echo
+echo "== dofgame (the game sample)"
+"$build/game/dofgame" --scene atrium --out "$out/game" --frame-every 10 "$@"

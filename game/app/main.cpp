@@ -18,6 +18,7 @@
 #include "engine/scene.h"
 #include "game/game.h"
 #include "game/headless.h"
+#include "gl_stage.h"
 #include "window.h"
 
 namespace {
@@ -45,6 +46,8 @@ const char* kUsage =
     "                       out/screenshot_<n>.png\n"
     "  --vsync | --no-vsync wait for the display's refresh or render as fast as possible\n"
     "                       (default --no-vsync)\n"
+    "  --path cpu|gl        depth of field on the CPU (SIMD) or the GL path (GL 4.5 compute\n"
+    "                       shaders; headless through EGL); G switches while playing (cpu)\n"
     "\n"
     "Lens and depth of field:\n"
     "  --method circular|gaussian|poisson   (circular)\n"
@@ -92,9 +95,9 @@ struct Flags {
 
 Flags parse_flags(int argc, char** argv) {
   static const char* kValued[] = {
-      "scene",  "script",      "width",      "height",       "threads",    "out",
-      "format", "frame-every", "screenshot", "method",       "components", "quality",
-      "fov",    "zoom",        "f-number",   "aim-f-number", "focus",      "pull-time"};
+      "scene",       "script",       "width",  "height",     "threads", "out", "format",
+      "frame-every", "screenshot",   "method", "components", "quality", "fov", "zoom",
+      "f-number",    "aim-f-number", "focus",  "pull-time",  "path"};
   static const char* kSwitches[] = {"headless", "vsync", "no-vsync", "help"};
   Flags f;
   for (int i = 1; i < argc; ++i) {
@@ -165,6 +168,13 @@ game::GameSettings settings_from(const Flags& f) {
   s.aim.aim_f_number = static_cast<float>(f.number("aim-f-number", 1.4, 0.5, 64));
   s.manual_focus_m = static_cast<float>(f.number("focus", 5, 0.3, 200));
   s.pull_time_s = static_cast<float>(f.number("pull-time", 0.35, 0.01, 10));
+  const std::string path = f.text("path", "cpu");
+  if (path == "cpu")
+    s.path = game::FramePathKind::Cpu;
+  else if (path == "gl")
+    s.path = game::FramePathKind::Gl;
+  else
+    usage_error("--path must be cpu or gl, not '" + path + "'");
   return s;
 }
 
@@ -179,8 +189,21 @@ int run_headless(const Flags& f, const engine::Scene& scene, const game::GameSet
   if (o.format != "png" && o.format != "exr") usage_error("--format must be png or exr");
   o.frame_every = static_cast<int>(f.number("frame-every", 1, 0, 1e6));
   if (o.frame_every == 0) o.frame_every = 1 << 30;  // timings only (frame 0 still written)
-  std::printf("dofgame: headless: %s, script %s, %dx%d, writing to %s/\n", scene_name.c_str(),
-              script_path.c_str(), settings.width, settings.height, o.out_dir.c_str());
+  std::shared_ptr<void> gl_context;
+  if (settings.path == game::FramePathKind::Gl) {
+    std::string why;
+    gl_context = gamewin::make_headless_gl_context(why);
+    if (!gl_context) throw std::runtime_error("--path gl: no GL 4.5 context: " + why);
+    o.make_gl_stage = [] {
+      std::string why_not;
+      auto stage = gamewin::make_gl_stage(why_not);
+      if (!stage) throw std::runtime_error("--path gl: " + why_not);
+      return stage;
+    };
+  }
+  std::printf("dofgame: headless: %s, script %s, %dx%d, %s path, writing to %s/\n",
+              scene_name.c_str(), script_path.c_str(), settings.width, settings.height,
+              game::to_string(settings.path), o.out_dir.c_str());
   std::fflush(stdout);  // before the progress bar on stderr
   const auto records = game::run_headless(scene, script, settings, o);
   std::vector<double> ms;

@@ -1,5 +1,7 @@
 #include "window.h"
 
+#include "gl_stage.h"
+
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -213,7 +215,16 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   });
   if (!glfwInit()) return 1;
   App app;
+  // GL 4.5 core for the GL path's compute shaders; any GL will do for the CPU path alone.
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   app.window = glfwCreateWindow(initial.width, initial.height, "dofgame", nullptr, nullptr);
+  const bool core45 = app.window != nullptr;
+  if (!app.window) {
+    glfwDefaultWindowHints();
+    app.window = glfwCreateWindow(initial.width, initial.height, "dofgame", nullptr, nullptr);
+  }
   if (!app.window) {
     std::fprintf(stderr, "dofgame: error: cannot open a %dx%d window with OpenGL\n", initial.width,
                  initial.height);
@@ -234,11 +245,21 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini dropped in the working directory
   ImGui::StyleColorsDark();
   ImGui_ImplGlfw_InitForOpenGL(app.window, true);  // chains to the callbacks above
-  ImGui_ImplOpenGL3_Init("#version 130");
+  ImGui_ImplOpenGL3_Init(core45 ? "#version 410 core" : "#version 130");
   app.capture(true);
 
   game::Game game(scene, initial);
-  game::CpuFramePath cpu(scene, initial.threads);
+  game::FramePath cpu(scene, initial.threads);
+  std::string gl_why = "no GL 4.5 core context";
+  if (core45) {
+    if (auto stage = make_gl_stage(gl_why)) cpu.set_gl_stage(std::move(stage));
+  }
+  if (!cpu.has(game::FramePathKind::Gl)) {
+    if (initial.path == game::FramePathKind::Gl)
+      std::fprintf(stderr, "dofgame: GL path unavailable (%s): using the CPU path\n",
+                   gl_why.c_str());
+    game.settings().path = game::FramePathKind::Cpu;
+  }
   std::optional<game::ScriptPlayer> player;
   if (script) {
     game::apply_script_settings(*script, game.settings());
@@ -258,7 +279,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   Smoothed fps_dt, path_ms, render_ms, setup_ms, raster_ms, light_ms, coc_ms, down_ms, bx_ms, by_ms,
       comp_ms, disp_ms, upload_ms;
   using Clock = std::chrono::steady_clock;
-  auto last = Clock::now();
+  auto last = Clock::now(), first_frame = last;
   long frames = 0;
   int rc = 0;
 
@@ -268,6 +289,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
     const double elapsed = std::chrono::duration<double>(now - last).count();
     last = now;
     if (frames > 0) fps_dt.add(elapsed);
+    if (frames == 0) first_frame = now;
     // The first frame's clock starts now: loading and start-up are not game time.
     game.advance(frames == 0 ? 0.0 : elapsed, app.input, player ? &*player : nullptr);
     const game::Requests req = game.take_requests();
@@ -279,7 +301,13 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
                      : s.dof.method == postfx::Method::Gaussian ? postfx::Method::Poisson
                                                                 : postfx::Method::Circular;
     if (req.next_view) s.view = static_cast<game::DebugView>((static_cast<int>(s.view) + 1) % 4);
-    if (req.toggle_path) message = "GL path: not on main yet; this build has the CPU path only";
+    if (req.toggle_path) {
+      if (cpu.has(game::FramePathKind::Gl))
+        s.path =
+            s.path == game::FramePathKind::Cpu ? game::FramePathKind::Gl : game::FramePathKind::Cpu;
+      else
+        message = "GL path unavailable: " + gl_why;
+    }
 
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(app.window, &fb_w, &fb_h);
@@ -368,11 +396,14 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
              {game::DebugView::Depth, "depth"},
              {game::DebugView::Sharp, "sharp (no DoF)"}});
       int path = static_cast<int>(s.path);
-      ImGui::RadioButton("CPU path", &path, 0);
+      ImGui::RadioButton("CPU path (G)", &path, 0);
       ImGui::SameLine();
-      ImGui::BeginDisabled();
-      ImGui::RadioButton("GL path (not built yet)", &path, 1);
+      const bool have_gl = cpu.has(game::FramePathKind::Gl);
+      ImGui::BeginDisabled(!have_gl);
+      ImGui::RadioButton(have_gl ? "GL path: post-FX as compute shaders" : "GL path (unavailable)",
+                         &path, 1);
       ImGui::EndDisabled();
+      s.path = static_cast<game::FramePathKind>(path);
       if (ImGui::Checkbox("vsync", &vsync)) glfwSwapInterval(vsync ? 1 : 0);
 
       ImGui::Separator();
@@ -429,8 +460,10 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
     ++frames;
     if (player && player->finished(game.sim_time_s())) break;
   }
-  std::printf("dofgame: %ld frames, %.1f fps at the end\n", frames,
-              fps_dt.value > 0 ? 1.0 / fps_dt.value : 0.0);
+  const double played_s = std::chrono::duration<double>(Clock::now() - first_frame).count();
+  std::printf("dofgame: %ld frames in %.1f s: %.1f fps (window, UI and upload included)\n", frames,
+              played_s, frames > 1 ? (frames - 1) / played_s : 0.0);
+  cpu.set_gl_stage(nullptr);  // its GL objects go while the context still exists
   glDeleteTextures(1, &texture);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -33,9 +33,10 @@ const std::array<std::uint8_t, kLutSize + 1>& srgb_lut() {
   return lut;
 }
 
-inline std::uint8_t to_srgb8(float v, float scale) {
-  const float x = std::clamp(v * scale, 0.0f, 1.0f) * kLutSize;
-  return srgb_lut()[static_cast<std::size_t>(x + 0.5f)];
+// The table is passed in: a function-local static would be guard-checked per pixel.
+inline std::uint8_t to_srgb8(const std::uint8_t* lut, float v, float scale) {
+  const float x = std::min(std::max(v * scale, 0.0f), 1.0f) * kLutSize + 0.5f;
+  return lut[static_cast<int>(x)];
 }
 
 }  // namespace
@@ -204,16 +205,43 @@ postfx::CocSettings Game::coc() const {
   return c;
 }
 
-CpuFramePath::CpuFramePath(const engine::Scene& scene, int threads)
-    : renderer_(scene, threads), threads_(threads) {}
+void SimdPostFx::configure(const DofChoice& choice_in, const postfx::CocSettings& coc) {
+  DofChoice choice = choice_in;
+  choice.threads = threads_;
+  if (!dof_ || !(choice == choice_)) {
+    dof_ = std::make_unique<postfx::DepthOfField>(dof_settings(choice, coc));
+    choice_ = choice;
+  } else {
+    dof_->set_coc(coc);
+  }
+}
 
-void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
-                          const postfx::CocSettings& coc) {
+void SimdPostFx::apply(const postfx::ConstRgbView& color, postfx::ConstImageView depth,
+                       const postfx::RgbView& out, postfx::PassTimes* times) {
+  dof_->apply(color, depth, out, times);
+}
+
+void SimdPostFx::read_coc(const postfx::ImageView& out) {
+  const postfx::ConstImageView c = dof_->coc();
+  for (int y = 0; y < out.height; ++y) std::copy_n(c.row(y), out.width, out.row(y));
+}
+
+FramePath::FramePath(const engine::Scene& scene, int threads)
+    : renderer_(scene, threads), cpu_(threads), threads_(threads) {}
+
+std::size_t FramePath::dof_working_bytes() const {
+  return last_ == FramePathKind::Gl && gl_ ? gl_->working_bytes() : cpu_.working_bytes();
+}
+
+void FramePath::render(const engine::Camera& camera, const GameSettings& s,
+                       const postfx::CocSettings& coc) {
+  if (!has(s.path))
+    throw std::invalid_argument(std::string("the ") + to_string(s.path) +
+                                " frame path is not available here");
   const auto t0 = Clock::now();
   engine::RenderSettings rs;
   rs.width = s.width;
   rs.height = s.height;
-  rs.environment.exposure = 1.0f;
   renderer_.render(camera, rs, frame_);
   const engine::RenderStats& st = renderer_.stats();
   times_.setup_ms = st.setup_ms;
@@ -221,14 +249,9 @@ void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
   times_.light_ms = st.light_ms;
   times_.render_ms = ms_since(t0);
 
-  DofChoice choice = s.dof;
-  choice.threads = threads_;
-  if (!dof_ || !(choice == dof_choice_)) {
-    dof_ = std::make_unique<postfx::DepthOfField>(dof_settings(choice, coc));
-    dof_choice_ = choice;
-  } else {
-    dof_->set_coc(coc);
-  }
+  PostFxStage& stage = s.path == FramePathKind::Gl ? *gl_ : static_cast<PostFxStage&>(cpu_);
+  last_ = s.path;
+  stage.configure(s.dof, coc);
   const int w = frame_.width(), h = frame_.height();
   if (out_.width() != w || out_.height() != h) out_ = postfx::RgbImage(w, h);
   const postfx::ConstImageView depth(frame_.depth(), w, h, frame_.stride());
@@ -238,11 +261,16 @@ void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
       postfx::ConstImageView(frame_.blue(), w, h, frame_.stride())});
   times_.dof = {};
   const bool need_dof = s.view == DebugView::Final || s.view == DebugView::Coc;
-  if (need_dof) dof_->apply(color, depth, out_.view(), &times_.dof);
+  if (need_dof) stage.apply(color, depth, out_.view(), &times_.dof);
+  if (s.view == DebugView::Coc) {
+    if (coc_.width() != w || coc_.height() != h) coc_ = postfx::Plane(w, h);
+    stage.read_coc(coc_.view());
+  }
 
   const auto t_display = Clock::now();
   rgba_.resize(static_cast<std::size_t>(w) * h * 4);
   const float scale = std::exp2(s.exposure_ev);
+  const std::uint8_t* lut = srgb_lut().data();
   for (int y = 0; y < h; ++y) {
     std::uint8_t* px = rgba_.data() + static_cast<std::size_t>(y) * w * 4;
     switch (s.view) {
@@ -253,22 +281,22 @@ void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
         const float* g = sharp ? frame_.green() + y * frame_.stride() : out_.c[1].row(y);
         const float* b = sharp ? frame_.blue() + y * frame_.stride() : out_.c[2].row(y);
         for (int x = 0; x < w; ++x, px += 4) {
-          px[0] = to_srgb8(r[x], scale);
-          px[1] = to_srgb8(g[x], scale);
-          px[2] = to_srgb8(b[x], scale);
+          px[0] = to_srgb8(lut, r[x], scale);
+          px[1] = to_srgb8(lut, g[x], scale);
+          px[2] = to_srgb8(lut, b[x], scale);
           px[3] = 255;
         }
         break;
       }
       case DebugView::Coc: {  // green in focus, red behind, blue in front (as dof render)
-        const float* c = dof_->coc().row(y);
+        const float* c = coc_.row(y);
         const float full = coc.max_coc_px;
         for (int x = 0; x < w; ++x, px += 4) {
           const float t = std::min(1.0f, std::abs(c[x]) / full);
           const bool in_focus = std::abs(c[x]) <= 1.0f;
-          px[0] = in_focus ? 0 : (c[x] > 0 ? to_srgb8(t, 1) : 0);
+          px[0] = in_focus ? 0 : (c[x] > 0 ? to_srgb8(lut, t, 1) : 0);
           px[1] = in_focus ? 255 : 0;
-          px[2] = in_focus ? 0 : (c[x] < 0 ? to_srgb8(t, 1) : 0);
+          px[2] = in_focus ? 0 : (c[x] < 0 ? to_srgb8(lut, t, 1) : 0);
           px[3] = 255;
         }
         break;
@@ -276,7 +304,7 @@ void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
       case DebugView::Depth: {  // 1 / (1 + depth) as grey: near white, sky black
         const float* d = frame_.depth() + y * frame_.stride();
         for (int x = 0; x < w; ++x, px += 4) {
-          const std::uint8_t v = to_srgb8(1.0f / (1.0f + d[x]), 1);
+          const std::uint8_t v = to_srgb8(lut, 1.0f / (1.0f + d[x]), 1);
           px[0] = px[1] = px[2] = v;
           px[3] = 255;
         }
@@ -288,7 +316,7 @@ void CpuFramePath::render(const engine::Camera& camera, const GameSettings& s,
   times_.total_ms = ms_since(t0);
 }
 
-float CpuFramePath::probe(const ProbeSettings& p) const {
+float FramePath::probe(const ProbeSettings& p) const {
   return probe_focus_depth(frame_.depth(), frame_.width(), frame_.height(),
                            static_cast<long>(frame_.stride()), frame_.width() / 2,
                            frame_.height() / 2, p);

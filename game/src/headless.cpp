@@ -1,5 +1,7 @@
 #include "game/headless.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,13 +12,16 @@ namespace game {
 namespace {
 
 void draw_progress(int done, int total, double ms_per_frame) {
+  // On a terminal the bar redraws in place; in a log, one line per tenth.
+  static const bool tty = isatty(2) != 0;
+  if (!tty && done * 10 / total == (done - 1) * 10 / total && done != total) return;
   constexpr int kWidth = 40;
   const int filled = total > 0 ? done * kWidth / total : kWidth;
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r[%s] %d/%d frames, %.1f ms/frame", bar.c_str(), done, total,
-               ms_per_frame);
-  if (done == total) std::fputc('\n', stderr);
+  std::fprintf(stderr, "%s[%s] %d/%d frames, %.1f ms/frame", tty ? "\r" : "", bar.c_str(), done,
+               total, ms_per_frame);
+  if (done == total || !tty) std::fputc('\n', stderr);
   std::fflush(stderr);
 }
 
@@ -40,7 +45,11 @@ std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& 
            "frame_ms\n";
   }
   Game game(scene, settings);
-  CpuFramePath path(scene, settings.threads);
+  FramePath path(scene, settings.threads);
+  if (settings.path == FramePathKind::Gl) {
+    if (!options.make_gl_stage) throw std::invalid_argument("no GL path in this run");
+    path.set_gl_stage(options.make_gl_stage());
+  }
   ScriptPlayer player(script);
   InputState input;
   const int frames = std::max(1, static_cast<int>(std::lround(script.duration_s * script.fps)));

@@ -113,11 +113,49 @@ struct FrameTimes {
   double total_ms = 0;    // the whole frame path, wall clock
 };
 
-// Software renderer + SIMD post-FX + tone map. Buffers are kept between frames; the post-FX
-// is rebuilt only when the method or quality changes.
-class CpuFramePath {
+// The depth of field behind the frame path switch: the CPU's SIMD chain (SimdPostFx) or the
+// GL path's compute shaders (in dofgame, where a GL 4.5 context exists).
+class PostFxStage {
  public:
-  CpuFramePath(const engine::Scene& scene, int threads);
+  virtual ~PostFxStage() = default;
+  virtual FramePathKind kind() const = 0;
+  // Builds the chain for these settings when they differ from the last (method, quality,
+  // components), else only changes the lens.
+  virtual void configure(const DofChoice& choice, const postfx::CocSettings& coc) = 0;
+  // times: each pass (wall clock on the CPU, GPU timer queries on GL).
+  virtual void apply(const postfx::ConstRgbView& color, postfx::ConstImageView depth,
+                     const postfx::RgbView& out, postfx::PassTimes* times) = 0;
+  // The full-res signed CoC of the last apply (for the CoC view).
+  virtual void read_coc(const postfx::ImageView& out) = 0;
+  virtual std::size_t working_bytes() const = 0;
+};
+
+class SimdPostFx : public PostFxStage {
+ public:
+  explicit SimdPostFx(int threads) : threads_(threads) {}
+  FramePathKind kind() const override { return FramePathKind::Cpu; }
+  void configure(const DofChoice& choice, const postfx::CocSettings& coc) override;
+  void apply(const postfx::ConstRgbView& color, postfx::ConstImageView depth,
+             const postfx::RgbView& out, postfx::PassTimes* times) override;
+  void read_coc(const postfx::ImageView& out) override;
+  std::size_t working_bytes() const override { return dof_ ? dof_->working_bytes() : 0; }
+
+ private:
+  std::unique_ptr<postfx::DepthOfField> dof_;
+  DofChoice choice_;
+  int threads_;
+};
+
+// Software renderer, then the post-FX stage of settings.path, then tone map to 8-bit for
+// display. Buffers are kept between frames.
+class FramePath {
+ public:
+  FramePath(const engine::Scene& scene, int threads);
+  // Offers the GL path's stage (dofgame does, when it has a GL 4.5 context).
+  void set_gl_stage(std::unique_ptr<PostFxStage> stage) { gl_ = std::move(stage); }
+  bool has(FramePathKind kind) const { return kind == FramePathKind::Cpu || gl_ != nullptr; }
+
+  // Throws std::invalid_argument when settings.path names a stage this path does not have.
   void render(const engine::Camera& camera, const GameSettings& settings,
               const postfx::CocSettings& coc);
   const engine::Frame& frame() const { return frame_; }  // the sharp frame + depth
@@ -125,15 +163,17 @@ class CpuFramePath {
   // Display pixels: RGBA8, sRGB, row 0 at the top.
   const std::vector<std::uint8_t>& rgba() const { return rgba_; }
   const FrameTimes& times() const { return times_; }
-  std::size_t dof_working_bytes() const { return dof_ ? dof_->working_bytes() : 0; }
+  std::size_t dof_working_bytes() const;
   float probe(const ProbeSettings& probe) const;
 
  private:
   engine::Renderer renderer_;
   engine::Frame frame_;
-  std::unique_ptr<postfx::DepthOfField> dof_;
-  DofChoice dof_choice_;
+  SimdPostFx cpu_;
+  std::unique_ptr<PostFxStage> gl_;
+  FramePathKind last_ = FramePathKind::Cpu;
   postfx::RgbImage out_;
+  postfx::Plane coc_;  // the CoC view's copy
   std::vector<std::uint8_t> rgba_;
   FrameTimes times_;
   int threads_;

@@ -2,6 +2,8 @@
 // frame's timings and lens.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,8 @@ struct HeadlessOptions {
   std::string format = "png";  // png (tone-mapped) or exr (linear RGB + Z)
   bool progress = true;        // a progress bar on stderr
   int frame_every = 1;         // write one frame in N (timings are kept for all)
+  // For settings.path == Gl: makes the GL path's stage (on a context the caller holds).
+  std::function<std::unique_ptr<PostFxStage>()> make_gl_stage;
 };
 
 struct FrameRecord {
