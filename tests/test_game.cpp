@@ -67,19 +67,27 @@ TEST(FocusPull, ConvergesWithinThePullTimeWithoutOvershoot) {
   }
 }
 
-TEST(FocusPull, RetargetMidPullOvershootsLittle) {
-  // The crosshair moves from a far wall to a near one halfway through a pull: the spring
-  // carries speed, so it may pass the new target; stated bound 3 % of the new step.
-  game::FocusPull pull(0.3f, 20.0f);
-  for (int i = 0; i < 18; ++i) pull.update(2.0f, kDt);
-  const float mid_d = 1 / pull.distance_m();
-  float worst = 0;
-  for (int i = 0; i < 120; ++i) {
-    pull.update(5.0f, kDt);
-    worst = std::max(worst, (1 / 5.0f) - 1 / pull.distance_m());
+TEST(FocusPull, RetargetMidPullNeverPassesTheNewTarget) {
+  // Pulling from 20 m towards 1 m, the crosshair moves to a wall at 5 m a few steps in: the
+  // focus is then still beyond 5 m and moving fast towards 1 m. Without a stop the spring's
+  // carried speed would take it past 5 m (by 26 % of the remaining step, two steps in).
+  for (int steps_before : {1, 2, 3}) {
+    game::FocusPull pull(0.3f, 20.0f);
+    for (int i = 0; i < steps_before; ++i) pull.update(1.0f, kDt);
+    ASSERT_GT(pull.distance_m(), 5.0f);
+    float nearest = pull.distance_m();
+    for (int i = 0; i < 120; ++i) {
+      pull.update(5.0f, kDt);
+      nearest = std::min(nearest, pull.distance_m());
+    }
+    EXPECT_GE(nearest, 5.0f - 1e-4f) << steps_before;
+    EXPECT_NEAR(pull.distance_m(), 5.0f, 1e-3f);
   }
-  EXPECT_LE(worst / (mid_d - 1 / 5.0f), 0.03f);
-  EXPECT_NEAR(pull.distance_m(), 5.0f, 0.01f);
+  // Pulled back the other way mid-pull (speed away from the new target): converges too.
+  game::FocusPull back(0.3f, 20.0f);
+  for (int i = 0; i < 18; ++i) back.update(2.0f, kDt);
+  for (int i = 0; i < 60; ++i) back.update(8.0f, kDt);
+  EXPECT_NEAR(back.distance_m(), 8.0f, 0.1f);
 }
 
 // --- crosshair probe --------------------------------------------------------------------

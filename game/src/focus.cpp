@@ -55,7 +55,15 @@ void FocusPull::update(float target_m, float dt) {
   const float decay = std::exp(-omega_ * dt);
   const float tmp = (velocity_ + omega_ * e) * dt;
   velocity_ = (velocity_ - omega_ * tmp) * decay;
-  dioptres_ = target + (e + tmp) * decay;
+  const float next_e = (e + tmp) * decay;
+  // Speed carried from an earlier target (the crosshair swept on mid-pull) could take the
+  // spring past this one; a focus pull that passes its mark looks wrong, so stop on it.
+  if (next_e * e < 0) {
+    dioptres_ = target;
+    velocity_ = 0;
+  } else {
+    dioptres_ = target + next_e;
+  }
   // Never past infinity: a distance stays positive and finite.
   dioptres_ = std::max(dioptres_, 1e-6f);
 }

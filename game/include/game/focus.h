@@ -24,8 +24,10 @@ float probe_focus_depth(const float* depth, int width, int height, long stride, 
 // A focus pull: a critically damped spring on the focus in dioptres (1 / metres), the way a
 // lens's focus ring moves, so near-to-far and far-to-near pulls look alike and sky (0 D) is
 // an ordinary target. Integrated exactly per step, so for a target held still it approaches
-// monotonically and never overshoots; the stiffness is chosen so that after pull_time_s the
-// remaining error is 1 % of the step (the spring's (1 + w t) e^{-w t} = 0.01 at w t = 6.64).
+// monotonically; the stiffness is chosen so that after pull_time_s the remaining error is 1 %
+// of the step (the spring's (1 + w t) e^{-w t} = 0.01 at w t = 6.64). When the target moves
+// mid-pull, the speed carried could pass the new one: the pull stops on it instead, so it
+// never overshoots.
 class FocusPull {
  public:
   explicit FocusPull(float pull_time_s = 0.35f, float distance_m = 5.0f);
