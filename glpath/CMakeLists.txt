@@ -6,7 +6,8 @@ target_link_libraries(glpath PUBLIC PkgConfig::EPOXY PRIVATE glfw ${CMAKE_DL_LIB
 
 # glpath_add_shaders(TARGET t VAR_PREFIX p SOURCES a.comp ... INCLUDE_DIRS d ...): each source
 # is flattened (its #includes inlined), validated with glslangValidator at build time, and
-# embedded as the constant <p><Name> in the header <name>.glsl.h of t's generated folder, so
+# embedded as the constant <p><name>_<stage> in the header <name>.<stage>.h (coc.comp.h) of
+# t's generated folder, so
 # nothing is read from the source tree at run time.
 set(GLPATH_EMBED_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_glsl.cmake CACHE INTERNAL "")
 function(glpath_add_shaders)
@@ -18,9 +19,9 @@ function(glpath_add_shaders)
     get_filename_component(name ${src} NAME_WE)
     get_filename_component(ext ${src} EXT)
     string(SUBSTRING ${ext} 1 -1 stage)
-    string(MAKE_C_IDENTIFIER ${name} ident)
+    string(MAKE_C_IDENTIFIER ${name}_${stage} ident)
     set(flat ${gen}/${name}${ext})
-    set(header ${gen}/${name}.glsl.h)
+    set(header ${gen}/${name}${ext}.h)
     set(stamp ${gen}/${name}${ext}.validated)
     add_custom_command(
       OUTPUT ${header} ${flat} ${stamp}

@@ -6,16 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "circular_x.glsl.h"
-#include "circular_y.glsl.h"
-#include "coc.glsl.h"
-#include "composite.glsl.h"
-#include "downsample.glsl.h"
-#include "gaussian.glsl.h"
+#include "circular_x.comp.h"
+#include "circular_y.comp.h"
+#include "coc.comp.h"
+#include "composite.comp.h"
+#include "downsample.comp.h"
+#include "gaussian.comp.h"
 #include "glpath/context.h"
 #include "glpath/gl.h"
 #include "pass_tables.h"
-#include "poisson.glsl.h"
+#include "poisson.comp.h"
 
 namespace postfx_gl {
 
@@ -79,13 +79,13 @@ GlDepthOfField::GlDepthOfField(const postfx::DofSettings& settings) : settings_(
   state_ = std::make_unique<State>();
   State& s = *state_;
   s.tables = postfx::make_pass_tables(settings);
-  s.coc = glpath::compute_program("coc.comp", kPostfxGlsl_coc);
-  s.downsample = glpath::compute_program("downsample.comp", kPostfxGlsl_downsample);
-  s.composite = glpath::compute_program("composite.comp", kPostfxGlsl_composite);
+  s.coc = glpath::compute_program("coc.comp", kPostfxGlsl_coc_comp);
+  s.downsample = glpath::compute_program("downsample.comp", kPostfxGlsl_downsample_comp);
+  s.composite = glpath::compute_program("composite.comp", kPostfxGlsl_composite_comp);
   const postfx::PassTables& t = s.tables;
   switch (settings.method) {
     case postfx::Method::Poisson: {
-      s.blur_x = glpath::compute_program("poisson.comp", kPostfxGlsl_poisson);
+      s.blur_x = glpath::compute_program("poisson.comp", kPostfxGlsl_poisson_comp);
       std::vector<glm::vec4> points;
       for (std::size_t i = 0; i < t.poisson_x.size(); ++i)
         points.emplace_back(t.poisson_x[i], t.poisson_y[i], t.poisson_length[i], 0.0f);
@@ -95,7 +95,7 @@ GlDepthOfField::GlDepthOfField(const postfx::DofSettings& settings) : settings_(
       break;
     }
     case postfx::Method::Gaussian: {
-      s.blur_x = glpath::compute_program("gaussian.comp", kPostfxGlsl_gaussian);
+      s.blur_x = glpath::compute_program("gaussian.comp", kPostfxGlsl_gaussian_comp);
       std::vector<glm::vec2> taps;
       for (std::size_t i = 0; i < t.gauss_offsets.size(); ++i)
         taps.emplace_back(t.gauss_offsets[i], t.gauss_weights[i]);
@@ -104,8 +104,8 @@ GlDepthOfField::GlDepthOfField(const postfx::DofSettings& settings) : settings_(
       break;
     }
     case postfx::Method::Circular: {
-      s.blur_x = glpath::compute_program("circular_x.comp", kPostfxGlsl_circular_x);
-      s.blur_y = glpath::compute_program("circular_y.comp", kPostfxGlsl_circular_y);
+      s.blur_x = glpath::compute_program("circular_x.comp", kPostfxGlsl_circular_x_comp);
+      s.blur_y = glpath::compute_program("circular_y.comp", kPostfxGlsl_circular_y_comp);
       const int taps = static_cast<int>(t.circ_offsets.size());
       std::vector<glm::vec4> weights;
       for (int c = 0; c < t.circ_components; ++c)
