@@ -142,11 +142,11 @@ void draw_sights(ImDrawList* dl, ImVec2 size, float blend) {
   const float rise = (1 - blend) * size.y * 0.45f;
   const ImU32 metal = IM_COL32(20, 20, 22, static_cast<int>(235 * std::min(1.0f, blend * 1.5f)));
   const ImU32 dot = IM_COL32(255, 140, 40, static_cast<int>(255 * blend));
-  const float post_w = 7 * u, notch_w = 26 * u, rear_top = c.y + 8 * u + rise;
+  const float post_w = 6 * u, notch_w = 22 * u, rear_top = c.y + 16 * u + rise;
   dl->AddRectFilled({c.x - post_w / 2, c.y + rise}, {c.x + post_w / 2, size.y}, metal);
-  dl->AddRectFilled({c.x - 22 * u, c.y + 70 * u + rise}, {c.x + 22 * u, size.y}, metal);
-  dl->AddRectFilled({c.x - 170 * u, rear_top}, {c.x - notch_w / 2, size.y}, metal, 6 * u);
-  dl->AddRectFilled({c.x + notch_w / 2, rear_top}, {c.x + 170 * u, size.y}, metal, 6 * u);
+  dl->AddRectFilled({c.x - 16 * u, c.y + 90 * u + rise}, {c.x + 16 * u, size.y}, metal);
+  dl->AddRectFilled({c.x - 100 * u, rear_top}, {c.x - notch_w / 2, size.y}, metal, 4 * u);
+  dl->AddRectFilled({c.x + notch_w / 2, rear_top}, {c.x + 100 * u, size.y}, metal, 4 * u);
   dl->AddCircleFilled({c.x, c.y + 2.5f * u + rise}, 2.5f * u, dot);
 }
 
