@@ -7,8 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pass_tables.h"
 #include "passes.h"
-#include "postfx/kernels.h"
 #include "thread_pool.h"
 
 namespace postfx {
@@ -116,17 +116,13 @@ Target best_target() {
   return Target::Scalar;
 }
 
-// Kernel tables in the form the passes take; the pointers in the params point in here.
+// Kernel tables in the form the passes take; the pointers in the params point into tables,
+// which the GL path builds the same way (pass_tables.h).
 struct DepthOfField::Kernels {
   CocParams coc{};
-  PoissonDisc disc;
-  std::vector<float> poisson_x, poisson_y, poisson_length;
+  PassTables tables;
   PoissonParams poisson{};
-  std::vector<float> gauss_offsets, gauss_weights;
   GaussParams gauss{};
-  CircularKernel circular;
-  std::vector<float> circ_offsets;
-  std::vector<std::vector<float>> circ_x_re, circ_x_im;
   CircularParams circ{};
   const PassKernels* passes = nullptr;
 };
@@ -142,46 +138,27 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
   Kernels& k = *kernels_;
   k.passes = &kernels_for(target_);
 
+  k.tables = make_pass_tables(settings);
+  PassTables& t = k.tables;
   switch (settings.method) {
-    case Method::Poisson: {
-      k.disc = make_poisson_disc(settings.poisson_points);
-      for (const Point2& p : k.disc.points) {
-        k.poisson_x.push_back(p.x);
-        k.poisson_y.push_back(p.y);
-        k.poisson_length.push_back(std::hypot(p.x, p.y));
-      }
-      k.poisson = {settings.poisson_points, k.poisson_x.data(), k.poisson_y.data(),
-                   k.poisson_length.data(), settings.poisson_depth_aware};
+    case Method::Poisson:
+      k.poisson = {settings.poisson_points, t.poisson_x.data(), t.poisson_y.data(),
+                   t.poisson_length.data(), settings.poisson_depth_aware};
       break;
-    }
-    case Method::Gaussian: {
-      const int half = (settings.gaussian_taps - 1) / 2;
-      for (int i = -half; i <= half; ++i) k.gauss_offsets.push_back(static_cast<float>(i) / half);
-      k.gauss_weights = gaussian_weights(settings.gaussian_taps, settings.gaussian_sigma);
-      k.gauss = {settings.gaussian_taps, k.gauss_offsets.data(), k.gauss_weights.data()};
+    case Method::Gaussian:
+      k.gauss = {settings.gaussian_taps, t.gauss_offsets.data(), t.gauss_weights.data()};
       break;
-    }
-    case Method::Circular: {
-      const int r = settings.circular_radius;
-      k.circular = make_circular_kernel(settings.circular_components, r);
-      for (int i = -r; i <= r; ++i) k.circ_offsets.push_back(static_cast<float>(i) / r);
-      k.circ.components = settings.circular_components;
-      k.circ.taps = 2 * r + 1;
-      k.circ.offsets = k.circ_offsets.data();
-      k.circ_x_re.resize(k.circ.components);
-      k.circ_x_im.resize(k.circ.components);
+    case Method::Circular:
+      k.circ.components = t.circ_components;
+      k.circ.taps = static_cast<int>(t.circ_offsets.size());
+      k.circ.offsets = t.circ_offsets.data();
       for (int c = 0; c < k.circ.components; ++c) {
-        for (auto w : k.circular.weights[c]) {
-          k.circ_x_re[c].push_back(w.real());
-          k.circ_x_im[c].push_back(w.imag());
-        }
-        k.circ.x_re[c] = k.circ_x_re[c].data();
-        k.circ.x_im[c] = k.circ_x_im[c].data();
-        k.circ.y_re[c] = k.circular.y_weight_re[c].data();
-        k.circ.y_im[c] = k.circular.y_weight_im[c].data();
+        k.circ.x_re[c] = t.circ_x_re[c].data();
+        k.circ.x_im[c] = t.circ_x_im[c].data();
+        k.circ.y_re[c] = t.circ_y_re[c].data();
+        k.circ.y_im[c] = t.circ_y_im[c].data();
       }
       break;
-    }
   }
 }
 
@@ -211,9 +188,7 @@ void DepthOfField::prepare(int width, int height) {
       for (int i = 0; i < planes; ++i) circ_tmp_.emplace_back(hw, hh);
     }
   }
-  auto& c = settings_.coc;
-  kernels_->coc = {c.model, thin_lens_scale_px(c.lens, width), c.lens.focus_m, c.focal_range_m,
-                   c.max_coc_px};
+  kernels_->coc = make_coc_params(settings_.coc, width);
 }
 
 void DepthOfField::set_coc(const CocSettings& coc) {
@@ -221,9 +196,7 @@ void DepthOfField::set_coc(const CocSettings& coc) {
   next.coc = coc;
   if (std::string err = validate(next); !err.empty()) throw std::invalid_argument(err);
   settings_.coc = coc;
-  if (width_ > 0)
-    kernels_->coc = {coc.model, thin_lens_scale_px(coc.lens, width_), coc.lens.focus_m,
-                     coc.focal_range_m, coc.max_coc_px};
+  if (width_ > 0) kernels_->coc = make_coc_params(coc, width_);
 }
 
 std::size_t DepthOfField::working_bytes() const {
