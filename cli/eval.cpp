@@ -309,6 +309,9 @@ int run_eval(std::span<const std::string> argv) {
       {"temporal-frames", "N", "5",
        "frames of a quarter-pixel camera pan for the flicker metric (0: skip it)"},
       {"temporal-samples", "K", "256", "lens samples of each flicker frame's truth"},
+      {"max-coc", "PX", "auto",
+       "CoC diameter clamp of every method; auto: the lens's CoC at infinity, so no far blur is "
+       "clamped (the truth has no clamp)"},
       {"runs", "N", "5", "timed runs per preset; the median is reported"},
       {"threads", "N", "2", "post-FX threads"},
       {"no-gallery", "", "off", "skip the gallery images and crops"},
@@ -343,6 +346,10 @@ int run_eval(std::span<const std::string> argv) {
     throw UsageError(
         "--samples 1..65536, --runs >= 1, --threads >= 0, --temporal-frames 0 or >= 2, "
         "--temporal-samples >= 1");
+  const bool auto_max_coc = args.text("max-coc") == "auto";
+  const float max_coc = auto_max_coc ? 0.0f : args.number("max-coc");
+  if (!auto_max_coc && !(max_coc >= 1.0f && max_coc <= 256.0f))
+    throw UsageError("--max-coc must be auto or 1..256");
   const bool convergence = args.has("convergence"), gallery = !args.has("no-gallery");
   const bool use_cache = !args.has("no-cache");
   const fs::path cache_dir =
@@ -444,6 +451,10 @@ int run_eval(std::span<const std::string> argv) {
       const Preset& preset = all[pi];
       postfx::DofSettings s = preset.settings;
       s.coc.lens = {lens.focal_length_mm, lens.f_number, lens.focus_m, kSensorMm};
+      s.coc.max_coc_px =
+          auto_max_coc
+              ? std::clamp(std::ceil(postfx::thin_lens_scale_px(s.coc.lens, width)), 1.0f, 256.0f)
+              : max_coc;
       s.threads = threads;
       postfx::DepthOfField dof(s);
       postfx::RgbImage out(width, height);
@@ -630,8 +641,9 @@ int run_eval(std::span<const std::string> argv) {
   }
   json << "]}\n";
   std::ostringstream header;
-  header << width << "x" << height << ", ground truth " << samples << " lens samples, post-FX "
-         << threads << " threads, SIMD target " << target << ", median of " << runs
+  header << width << "x" << height << ", ground truth " << samples << " lens samples, CoC clamp "
+         << (auto_max_coc ? std::string("at the lens's CoC at infinity") : num(max_coc, 1) + " px")
+         << ", post-FX " << threads << " threads, SIMD target " << target << ", median of " << runs
          << " timed runs; flicker over " << temporal_frames << " frames (truth " << temporal_samples
          << " samples each).";
   std::string scene_list;
