@@ -329,7 +329,7 @@ TEST(Metrics, NearEdgeBandCatchesHardNearEdges) {
 
 // Fine bright stripes slightly out of focus while the camera pans a quarter pixel a frame: the
 // quarter-res pipeline aliases them, so its output flickers more than the truth, and more than
-// a full-resolution disc blur of the same frames. The input frames are anti-aliased (16
+// a full-resolution disc blur of the same frames. The input frames are anti-aliased (256
 // jittered pinhole renders), or the renderer's own stair-stepping would swamp both.
 TEST(Metrics, FlickerCatchesQuarterResShimmer) {
   constexpr int kW = 192, kH = 128, kFrames = 6;
