@@ -30,13 +30,14 @@ target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_D
                                              "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
 add_dependencies(game_tests scenes)
 gtest_discover_tests(game_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-# The windowed sample under xvfb-run (skipped when xvfb-run is missing). Release builds only:
-# under the sanitizers, Mesa's and X11's own allocations would be reported as our leaks.
-if(BOKEH_GAME_WINDOW AND NOT BOKEH_SANITIZE AND NOT BOKEH_TSAN)
+# The windowed sample under xvfb-run (skipped when xvfb-run is missing). Not under TSan, whose
+# reports would be about Mesa's own threads; under ASan see test_game_window.cpp.
+if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
   add_executable(game_window_tests test_game_window.cpp)
   target_link_libraries(game_window_tests PRIVATE OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_definitions(game_window_tests PRIVATE "DOFGAME_EXE=\"$<TARGET_FILE:dofgame>\""
-                             "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
+                             "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\""
+                             "GAME_SANITIZED=$<BOOL:${BOKEH_SANITIZE}>")
   add_dependencies(game_window_tests dofgame scenes)
   gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -22,7 +22,11 @@ TEST(GameWindow, ScriptedRunSavesAScreenshotOfTheScene) {
   const auto dir = std::filesystem::temp_directory_path() / "bokeh_test_game_window";
   std::filesystem::remove_all(dir);
   const std::string shot = (dir / "shot.png").string();
-  const std::string cmd = std::string("xvfb-run -a -s '-screen 0 1024x768x24' '") + DOFGAME_EXE +
+  // Under ASan, dofgame runs with every check but LeakSanitizer's: the GL driver leaks two
+  // small blocks (112 bytes) from a library it has unloaded by exit, so no suppression can
+  // name it. The rest of this suite keeps leak checking.
+  const std::string env = GAME_SANITIZED ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " : "";
+  const std::string cmd = env + "xvfb-run -a -s '-screen 0 1024x768x24' '" + DOFGAME_EXE +
                           "' --scene atrium --width 640 --height 360 --script '" +
                           BOKEH_GAME_ASSETS + "/smoke.txt' --screenshot '" + shot + "' > '" +
                           (dir / "log.txt").string() + "' 2>&1";
