@@ -31,6 +31,16 @@ inline SharedContext& shared_context() {
   return s;
 }
 
+// Releases the context when the tests are done, before exit: the driver's worker threads are
+// then gone by the time LeakSanitizer stops the world at exit (it crashed now and then when
+// they were torn down by a static destructor instead).
+class ReleaseContextAtTearDown : public ::testing::Environment {
+ public:
+  void TearDown() override { shared_context().context.reset(); }
+};
+inline ::testing::Environment* const kReleaseContext =
+    ::testing::AddGlobalTestEnvironment(new ReleaseContextAtTearDown);
+
 inline bool in_ci() {
   const char* ci = std::getenv("CI");
   return ci && std::strcmp(ci, "true") == 0;

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <link.h>
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -35,6 +36,23 @@ std::string hex(EGLint v) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(v));
   return buf;
+}
+
+// Under AddressSanitizer, keeps every library loaded now (the GL driver and what it pulled in)
+// mapped until exit. EGL unloads Mesa's driver when the display is terminated; its caches,
+// still pointed to from the driver's own globals, then looked leaked to LeakSanitizer (whose
+// check at exit no longer saw those globals), with frames it could not name. Kept mapped, the
+// driver's memory is reachable again and nothing is reported, so no suppression is needed.
+void keep_driver_mapped_for_leak_reports() {
+#if defined(__SANITIZE_ADDRESS__)
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        if (info->dlpi_name && info->dlpi_name[0] == '/')
+          dlopen(info->dlpi_name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+#endif
 }
 
 struct Candidate {
@@ -139,6 +157,7 @@ std::unique_ptr<Context> Context::headless() {
       note(e.what());
       continue;  // out's destructor releases the context
     }
+    keep_driver_mapped_for_leak_reports();
     return out;
   }
   throw GlUnavailable("no GL 4.5 core context through EGL" +
@@ -170,6 +189,7 @@ std::unique_ptr<Context> Context::window(int width, int height, const char* titl
   out->platform_ = "GLFW";
   glfwMakeContextCurrent(w);
   require_gl45();
+  keep_driver_mapped_for_leak_reports();
   return out;
 }
 
