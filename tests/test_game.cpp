@@ -2,6 +2,7 @@
 // sights, the fixed-step clock, collision, scripts, and a headless scripted run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -416,6 +417,28 @@ TEST(DofSetCoc, MatchesAFreshChainWithThatLens) {
                   out_fresh.c[static_cast<std::size_t>(c)].at(x, y));
   b.lens.f_number = 0;
   EXPECT_THROW(changed.set_coc(b), std::invalid_argument);
+}
+
+TEST(FramePath, DisplayPixelsDoNotDependOnTheThreadCount) {
+  const engine::Scene scene = engine::load_gltf(kScenes + "/atrium.glb");
+  game::GameSettings settings;
+  settings.width = 200;
+  settings.height = 113;  // odd: the helper thread's half is not the main thread's
+  game::Game game(scene, settings);
+  std::vector<std::uint8_t> first[2];  // final, CoC view
+  for (int threads : {1, 2, 3}) {
+    game::FramePath path(scene, threads);
+    for (int v = 0; v < 2; ++v) {
+      settings.view = v == 0 ? game::DebugView::Final : game::DebugView::Coc;
+      path.render(game.camera(), settings, game.coc());
+      if (threads == 1) first[v] = path.rgba();
+      EXPECT_EQ(path.rgba(), first[v]) << threads << " threads, view " << v;
+    }
+  }
+  ASSERT_EQ(first[0].size(), 200u * 113u * 4u);
+  EXPECT_NE(first[0], first[1]);
+  EXPECT_NE(std::count(first[0].begin(), first[0].end(), std::uint8_t{0}),
+            static_cast<std::ptrdiff_t>(first[0].size()));  // not blank
 }
 
 // --- a headless scripted run ------------------------------------------------------------

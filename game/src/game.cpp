@@ -227,7 +227,50 @@ void SimdPostFx::read_coc(const postfx::ImageView& out) {
 }
 
 FramePath::FramePath(const engine::Scene& scene, int threads)
-    : renderer_(scene, threads), cpu_(threads), threads_(threads) {}
+    : renderer_(scene, threads), cpu_(threads), threads_(threads) {
+  if (renderer_.threads() > 1) helper_ = std::make_unique<HelperThread>();
+}
+
+FramePath::~FramePath() = default;
+
+HelperThread::HelperThread() : thread_([this] { loop(); }) {}
+
+HelperThread::~HelperThread() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    quit_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void HelperThread::run(std::function<void()> job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job_ = std::move(job);
+    busy_ = true;
+  }
+  wake_.notify_all();
+}
+
+void HelperThread::wait() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_.wait(lock, [this] { return !busy_; });
+}
+
+void HelperThread::loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [this] { return quit_ || busy_; });
+    if (quit_) return;
+    std::function<void()> job = std::move(job_);
+    lock.unlock();
+    job();
+    lock.lock();
+    busy_ = false;
+    done_.notify_all();
+  }
+}
 
 std::size_t FramePath::dof_working_bytes() const {
   return last_ == FramePathKind::Gl && gl_ ? gl_->working_bytes() : cpu_.working_bytes();
@@ -271,46 +314,57 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
   rgba_.resize(static_cast<std::size_t>(w) * h * 4);
   const float scale = std::exp2(s.exposure_ev);
   const std::uint8_t* lut = srgb_lut().data();
-  for (int y = 0; y < h; ++y) {
-    std::uint8_t* px = rgba_.data() + static_cast<std::size_t>(y) * w * 4;
-    switch (s.view) {
-      case DebugView::Final:
-      case DebugView::Sharp: {
-        const bool sharp = s.view == DebugView::Sharp;
-        const float* r = sharp ? frame_.red() + y * frame_.stride() : out_.c[0].row(y);
-        const float* g = sharp ? frame_.green() + y * frame_.stride() : out_.c[1].row(y);
-        const float* b = sharp ? frame_.blue() + y * frame_.stride() : out_.c[2].row(y);
-        for (int x = 0; x < w; ++x, px += 4) {
-          px[0] = to_srgb8(lut, r[x], scale);
-          px[1] = to_srgb8(lut, g[x], scale);
-          px[2] = to_srgb8(lut, b[x], scale);
-          px[3] = 255;
+  auto display_rows = [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      std::uint8_t* px = rgba_.data() + static_cast<std::size_t>(y) * w * 4;
+      switch (s.view) {
+        case DebugView::Final:
+        case DebugView::Sharp: {
+          const bool sharp = s.view == DebugView::Sharp;
+          const float* r = sharp ? frame_.red() + y * frame_.stride() : out_.c[0].row(y);
+          const float* g = sharp ? frame_.green() + y * frame_.stride() : out_.c[1].row(y);
+          const float* b = sharp ? frame_.blue() + y * frame_.stride() : out_.c[2].row(y);
+          for (int x = 0; x < w; ++x, px += 4) {
+            px[0] = to_srgb8(lut, r[x], scale);
+            px[1] = to_srgb8(lut, g[x], scale);
+            px[2] = to_srgb8(lut, b[x], scale);
+            px[3] = 255;
+          }
+          break;
         }
-        break;
-      }
-      case DebugView::Coc: {  // green in focus, red behind, blue in front (as dof render)
-        const float* c = coc_.row(y);
-        const float full = coc.max_coc_px;
-        for (int x = 0; x < w; ++x, px += 4) {
-          const float t = std::min(1.0f, std::abs(c[x]) / full);
-          const bool in_focus = std::abs(c[x]) <= 1.0f;
-          px[0] = in_focus ? 0 : (c[x] > 0 ? to_srgb8(lut, t, 1) : 0);
-          px[1] = in_focus ? 255 : 0;
-          px[2] = in_focus ? 0 : (c[x] < 0 ? to_srgb8(lut, t, 1) : 0);
-          px[3] = 255;
+        case DebugView::Coc: {  // green in focus, red behind, blue in front (as dof render)
+          const float* c = coc_.row(y);
+          const float full = coc.max_coc_px;
+          for (int x = 0; x < w; ++x, px += 4) {
+            const float t = std::min(1.0f, std::abs(c[x]) / full);
+            const bool in_focus = std::abs(c[x]) <= 1.0f;
+            px[0] = in_focus ? 0 : (c[x] > 0 ? to_srgb8(lut, t, 1) : 0);
+            px[1] = in_focus ? 255 : 0;
+            px[2] = in_focus ? 0 : (c[x] < 0 ? to_srgb8(lut, t, 1) : 0);
+            px[3] = 255;
+          }
+          break;
         }
-        break;
-      }
-      case DebugView::Depth: {  // 1 / (1 + depth) as grey: near white, sky black
-        const float* d = frame_.depth() + y * frame_.stride();
-        for (int x = 0; x < w; ++x, px += 4) {
-          const std::uint8_t v = to_srgb8(lut, 1.0f / (1.0f + d[x]), 1);
-          px[0] = px[1] = px[2] = v;
-          px[3] = 255;
+        case DebugView::Depth: {  // 1 / (1 + depth) as grey: near white, sky black
+          const float* d = frame_.depth() + y * frame_.stride();
+          for (int x = 0; x < w; ++x, px += 4) {
+            const std::uint8_t v = to_srgb8(lut, 1.0f / (1.0f + d[x]), 1);
+            px[0] = px[1] = px[2] = v;
+            px[3] = 255;
+          }
+          break;
         }
-        break;
       }
     }
+  };
+  // Half the rows on the helper thread: the tone map is the one pass that would otherwise
+  // leave a core idle. Rows are independent, so the result is the same either way.
+  if (helper_) {
+    helper_->run([&] { display_rows(h / 2, h); });
+    display_rows(0, h / 2);
+    helper_->wait();
+  } else {
+    display_rows(0, h);
   }
   times_.display_ms = ms_since(t_display);
   times_.total_ms = ms_since(t0);

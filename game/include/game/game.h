@@ -4,9 +4,13 @@
 // headless runner drives the same Game from a script.
 #pragma once
 
+#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <vector>
 
 #include "engine/renderer.h"
@@ -146,11 +150,32 @@ class SimdPostFx : public PostFxStage {
   int threads_;
 };
 
+// One worker thread kept for the frame's own small jobs (half the tone map), so nothing is
+// started per frame.
+class HelperThread {
+ public:
+  HelperThread();
+  ~HelperThread();
+  HelperThread(const HelperThread&) = delete;
+  HelperThread& operator=(const HelperThread&) = delete;
+  void run(std::function<void()> job);  // starts it; one job at a time
+  void wait();                          // until it is done
+
+ private:
+  void loop();
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::function<void()> job_;
+  bool busy_ = false, quit_ = false;
+  std::thread thread_;
+};
+
 // Software renderer, then the post-FX stage of settings.path, then tone map to 8-bit for
 // display. Buffers are kept between frames.
 class FramePath {
  public:
   FramePath(const engine::Scene& scene, int threads);
+  ~FramePath();
   // Offers the GL path's stage (dofgame does, when it has a GL 4.5 context).
   void set_gl_stage(std::unique_ptr<PostFxStage> stage) { gl_ = std::move(stage); }
   bool has(FramePathKind kind) const { return kind == FramePathKind::Cpu || gl_ != nullptr; }
@@ -177,6 +202,7 @@ class FramePath {
   std::vector<std::uint8_t> rgba_;
   FrameTimes times_;
   int threads_;
+  std::unique_ptr<HelperThread> helper_;
 };
 
 // Writes an RGBA8 image as PNG (or any 8-bit format OpenImageIO knows by the extension);
