@@ -378,11 +378,11 @@ TEST(Script, EventsReachTheInputInTheirStep) {
       game::parse_script("at 0.1 press w\nat 0.2 release w\nat 0.2 screenshot\n", "s");
   game::ScriptPlayer player(s);
   game::InputState in;
-  EXPECT_EQ(player.feed(0.0, 0.1, in), 0);
+  EXPECT_EQ(player.feed(0.1, in), 0);
   EXPECT_FALSE(in.down(game::Key::W));
-  player.feed(0.1, 0.15, in);
+  player.feed(0.15, in);
   EXPECT_TRUE(in.down(game::Key::W));
-  EXPECT_EQ(player.feed(0.15, 0.25, in), 1);
+  EXPECT_EQ(player.feed(0.25, in), 1);
   EXPECT_FALSE(in.down(game::Key::W));
 }
 

@@ -144,7 +144,7 @@ void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
   for (int i = 0; i < steps; ++i) {
     const double t0 = clock_.sim_time_s() - (steps - i) * clock_.step_s();
     if (script) {
-      requests_.screenshots += script->feed(t0, t0 + clock_.step_s(), input);
+      requests_.screenshots += script->feed(t0 + clock_.step_s(), input);
     }
     step(map_input(input, settings_.bindings));
     input.consume();

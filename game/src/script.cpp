@@ -168,12 +168,11 @@ bool script_pose_at(const Script& s, double t, ScriptPose& pose) {
   return true;
 }
 
-int ScriptPlayer::feed(double t0, double t1, InputState& input) {
+int ScriptPlayer::feed(double t1, InputState& input) {
   int screenshots = 0;
   const auto& ev = script_->events;
   while (next_ < ev.size() && ev[next_].t < t1) {
     const ScriptEvent& e = ev[next_++];
-    if (e.t < t0 - 1e-9) continue;  // skipped (a stall dropped its step)
     switch (e.type) {
       case ScriptEvent::Type::Press: input.press(e.key); break;
       case ScriptEvent::Type::Release: input.release(e.key); break;

@@ -17,8 +17,6 @@ class FixedStepClock {
   // Simulated seconds so far (whole steps).
   double sim_time_s() const { return static_cast<double>(steps_) * step_s_; }
   long long steps() const { return steps_; }
-  // Fraction of a step banked but not simulated, 0..1 (for interpolation).
-  double alpha() const { return banked_s_ / step_s_; }
   // Seconds dropped because a frame needed more than max_steps_per_frame.
   double dropped_s() const { return dropped_s_; }
 

@@ -37,7 +37,6 @@ class CollisionWorld {
   // How far a sphere falls from center before it touches something, up to max_drop (then
   // max_drop): whether a spawn point has ground under it.
   float drop_distance(const glm::vec3& center, float radius, float max_drop) const;
-  std::size_t triangle_count() const { return triangles_.size(); }
 
  private:
   void build();

@@ -68,8 +68,8 @@ bool script_pose_at(const Script& script, double t, ScriptPose& pose);
 class ScriptPlayer {
  public:
   explicit ScriptPlayer(const Script& script) : script_(&script) {}
-  // Feeds the events with t0 <= t < t1; returns how many screenshots were asked for.
-  int feed(double t0, double t1, InputState& input);
+  // Feeds the events before t1 not fed yet; returns how many screenshots were asked for.
+  int feed(double t1, InputState& input);
   bool finished(double t) const { return t >= script_->duration_s; }
   const Script& script() const { return *script_; }
 
