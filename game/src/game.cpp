@@ -114,8 +114,6 @@ Game::Game(const engine::Scene& scene, const GameSettings& settings)
       ads_(settings.aim, settings.pull_time_s, settings.manual_focus_m),
       clock_(1.0 / settings.sim_hz),
       crosshair_m_(settings.manual_focus_m) {
-  // The probe's square covers about 2 % of the image height, whatever the resolution.
-  ads_.probe().radius_px = std::clamp(settings.height / 100, 2, 16);
   if (scene.camera) {
     player_ = Player(scene.camera->position, scene.camera->forward);
   } else {
@@ -142,16 +140,14 @@ void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
   }
   const int steps = clock_.advance(elapsed_s);
   for (int i = 0; i < steps; ++i) {
-    const double t0 = clock_.sim_time_s() - (steps - i) * clock_.step_s();
-    if (script) {
-      requests_.screenshots += script->feed(t0 + clock_.step_s(), input);
-    }
+    const double step_end = clock_.sim_time_s() - (steps - i - 1) * clock_.step_s();
+    if (script) requests_.screenshots += script->feed(step_end, input);
     step(map_input(input, settings_.bindings));
     input.consume();
     if (script) {
       // The path owns the camera while it lasts; events (aim, scroll, keys) still apply.
       ScriptPose pose;
-      if (script_pose_at(script->script(), t0 + clock_.step_s(), pose))
+      if (script_pose_at(script->script(), step_end, pose))
         player_.set_pose(pose.eye, pose.yaw_deg, pose.pitch_deg);
     }
   }
@@ -160,8 +156,11 @@ void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
 void Game::step(const Actions& a) {
   const float dt = static_cast<float>(clock_.step_s());
   player_.step(a, dt, world_, ads_.look_scale());
+  // The panel edits settings_ while playing; the window's size may change too.
   ads_.tuning() = settings_.aim;
   ads_.pull().set_pull_time(settings_.pull_time_s);
+  // The probe's square covers about 2 % of the image height, whatever the resolution.
+  ads_.probe().radius_px = std::clamp(settings_.height / 100, 2, 16);
   ads_.step(a.aim, crosshair_m_, a.focus_notches, dt);
   if (a.screenshot) ++requests_.screenshots;
   requests_.toggle_ui |= a.toggle_ui;
