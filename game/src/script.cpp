@@ -148,11 +148,7 @@ Script load_script(const std::string& path) {
 }
 
 bool script_pose_at(const Script& s, double t, ScriptPose& pose) {
-  if (s.poses.empty() || t > s.poses.back().t) return false;
-  if (t <= s.poses.front().t) {
-    pose = s.poses.front();
-    return true;
-  }
+  if (s.poses.empty() || t < s.poses.front().t || t > s.poses.back().t) return false;
   const auto next = std::upper_bound(s.poses.begin(), s.poses.end(), t,
                                      [](double v, const ScriptPose& p) { return v < p.t; });
   const ScriptPose& b = next == s.poses.end() ? s.poses.back() : *next;

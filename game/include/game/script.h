@@ -13,8 +13,9 @@
 //   at 3   scroll N                    wheel notches (+ focuses nearer)
 //   at 3.5 screenshot                  save a screenshot (windowed runs; headless saves all)
 //
-// Poses are keyframes: between two the eye and view are interpolated linearly; until the last
-// one the camera follows the path, after it the player moves freely from there.
+// Poses are keyframes: between two the eye and view are interpolated linearly. From the first
+// to the last the camera follows the path; before and after it the player moves freely (to
+// place the player once, give the same pose at two close times).
 #pragma once
 
 #include <stdexcept>
@@ -60,8 +61,7 @@ struct Script {
 Script parse_script(const std::string& text, const std::string& name);
 Script load_script(const std::string& path);  // ScriptError when unreadable or malformed
 
-// The pose the path gives at time t, if t is within the path (a single pose holds at its time
-// only... and before it).
+// The pose the path gives at time t, if t is within [first pose, last pose].
 bool script_pose_at(const Script& script, double t, ScriptPose& pose);
 
 // Replays a script's events into an InputState, step by step.
