@@ -56,10 +56,9 @@ if(BOKEH_HAVE_GL)
   gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   # dof gl-info, apply --path gl and render --path gl, run as the built command.
   add_executable(gl_cli_tests test_gl_cli.cpp cli_test_helpers.cpp)
-  target_link_libraries(gl_cli_tests PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO)
+  target_link_libraries(gl_cli_tests PRIVATE glpath GTest::gtest_main OpenImageIO::OpenImageIO)
   target_compile_definitions(gl_cli_tests PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\""
                                                  "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
-  target_include_directories(gl_cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/glpath/include)
   add_dependencies(gl_cli_tests dof scenes)
   gtest_discover_tests(gl_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

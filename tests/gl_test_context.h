@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "glpath/context.h"
@@ -18,17 +19,23 @@ struct SharedContext {
   std::string failure;
 };
 
+// Empty until a test first asks for the context.
+inline std::optional<SharedContext>& context_slot() {
+  static std::optional<SharedContext> slot;
+  return slot;
+}
+
 inline SharedContext& shared_context() {
-  static SharedContext s = [] {
-    SharedContext out;
+  auto& slot = context_slot();
+  if (!slot) {
+    slot.emplace();
     try {
-      out.context = glpath::Context::headless();
+      slot->context = glpath::Context::headless();
     } catch (const std::exception& e) {
-      out.failure = e.what();
+      slot->failure = e.what();
     }
-    return out;
-  }();
-  return s;
+  }
+  return *slot;
 }
 
 // Releases the context when the tests are done, before exit: the driver's worker threads are
@@ -36,7 +43,7 @@ inline SharedContext& shared_context() {
 // they were torn down by a static destructor instead).
 class ReleaseContextAtTearDown : public ::testing::Environment {
  public:
-  void TearDown() override { shared_context().context.reset(); }
+  void TearDown() override { context_slot().reset(); }
 };
 inline ::testing::Environment* const kReleaseContext =
     ::testing::AddGlobalTestEnvironment(new ReleaseContextAtTearDown);
