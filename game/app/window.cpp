@@ -71,28 +71,28 @@ App* app_of(GLFWwindow* w) {
 
 void on_key(GLFWwindow* w, int key, int, int action, int) {
   App& app = *app_of(w);
-  // Typing into the UI is not playing.
-  if (ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard && !app.cursor_captured)
-    return;
   const auto k = key_of_glfw(key);
   if (!k) return;
-  if (action == GLFW_PRESS) app.input.press(*k);
+  // Releases always count, or a key held while the panel took the keyboard would stick.
   if (action == GLFW_RELEASE) app.input.release(*k);
+  // Typing into the panel is not playing.
+  const bool panel_typing =
+      ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard && !app.cursor_captured;
+  if (action == GLFW_PRESS && !panel_typing) app.input.press(*k);
 }
 
 void on_mouse_button(GLFWwindow* w, int button, int action, int) {
   App& app = *app_of(w);
+  const game::Key k = button == GLFW_MOUSE_BUTTON_RIGHT  ? game::Key::MouseRight
+                      : button == GLFW_MOUSE_BUTTON_LEFT ? game::Key::MouseLeft
+                                                         : game::Key::Count;
+  if (k != game::Key::Count && action == GLFW_RELEASE) app.input.release(k);
   if (!app.cursor_captured) {
     // With the mouse free, a click on the scene (not the panel) takes it back for looking.
     if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse) app.capture(true);
     return;
   }
-  const game::Key k = button == GLFW_MOUSE_BUTTON_RIGHT  ? game::Key::MouseRight
-                      : button == GLFW_MOUSE_BUTTON_LEFT ? game::Key::MouseLeft
-                                                         : game::Key::Count;
-  if (k == game::Key::Count) return;
-  if (action == GLFW_PRESS) app.input.press(k);
-  if (action == GLFW_RELEASE) app.input.release(k);
+  if (k != game::Key::Count && action == GLFW_PRESS) app.input.press(k);
 }
 
 void on_cursor(GLFWwindow* w, double x, double y) {
