@@ -61,4 +61,12 @@ if(BOKEH_HAVE_GL)
                                                  "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
   add_dependencies(gl_cli_tests dof scenes)
   gtest_discover_tests(gl_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The GLFW window context, on a virtual X server where xvfb-run is installed (CI has it).
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME cli.GlCli.WindowContextUnderXvfb
+             COMMAND ${XVFB_RUN} -a $<TARGET_FILE:dof> gl-info --window)
+    set_tests_properties(cli.GlCli.WindowContextUnderXvfb PROPERTIES
+                         PASS_REGULAR_EXPRESSION "platform +GLFW.*GL_VERSION +4\\.[5-9]" TIMEOUT 120)
+  endif()
 endif()
