@@ -10,6 +10,7 @@
 #include <limits>
 #include <tuple>
 
+#include "glsl.h"
 #include "raster.h"
 #include "tile_pool.h"
 
@@ -469,13 +470,19 @@ struct Renderer::Impl {
     s.uv = {tile.uv[0][i], tile.uv[1][i]};
     s.duv_dx = {tile.duv_dx[0][i], tile.duv_dx[1][i]};
     s.duv_dy = {tile.duv_dy[0][i], tile.duv_dy[1][i]};
-    glm::vec4 base = mat.base_color;
-    if (mat.base_texture != nullptr)
-      base *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture));
-    glm::vec3 emissive = mat.emissive;
-    if (mat.emissive_texture != nullptr && emissive != glm::vec3(0.0f))
-      emissive *=
-          glm::vec3(mat.emissive_texture->sample(s.uv, footprint(s, *mat.emissive_texture)));
+    const bool base_texture = mat.base_texture != nullptr;
+    const glm::vec4 base = glsl::materialBaseColor(
+        mat.base_color, base_texture ? 1 : 0,
+        base_texture ? mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture))
+                     : glm::vec4(1.0f));
+    // An emissive texture under a zero factor changes nothing: skip its sample.
+    const bool emissive_texture =
+        mat.emissive_texture != nullptr && mat.emissive != glm::vec3(0.0f);
+    const glm::vec3 emissive = glsl::materialEmissive(
+        mat.emissive, emissive_texture ? 1 : 0,
+        emissive_texture
+            ? glm::vec3(mat.emissive_texture->sample(s.uv, footprint(s, *mat.emissive_texture)))
+            : glm::vec3(1.0f));
     for (int c = 0; c < 3; ++c) {
       tile.albedo[c][i] = base[c];
       tile.emissive[c][i] = emissive[c];
@@ -485,12 +492,14 @@ struct Renderer::Impl {
   static bool alpha_test(const void* context, const SetupTriangle& t, int px, int row) {
     const Impl& self = *static_cast<const Impl*>(context);
     const MaterialData& mat = self.materials[static_cast<std::size_t>(t.material)];
-    float alpha = mat.base_color.a;
+    glm::vec4 texel(1.0f);
     if (mat.base_texture != nullptr) {
       const Surface s = surface_at(t, px, row, false);
-      alpha *= mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture)).a;
+      texel = mat.base_texture->sample(s.uv, footprint(s, *mat.base_texture));
     }
-    return alpha >= mat.alpha_cutoff;
+    const float alpha =
+        glsl::materialBaseColor(mat.base_color, mat.base_texture != nullptr ? 1 : 0, texel).a;
+    return glsl::materialKeepsFragment(alpha, mat.alpha_cutoff);
   }
 
   // Tiled light culling: the lights whose range reaches the box around what this tile sees

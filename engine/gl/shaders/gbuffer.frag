@@ -1,6 +1,7 @@
-// GL renderer, G-buffer pass: the material (base colour x texture, emissive x texture, alpha
-// cut-out) and the normal (flipped when a double-sided surface is seen from behind).
+// GL renderer, G-buffer pass: the material (engine/shaders/material.glsl, shared with the
+// software renderer) and the normal (flipped when a double-sided surface is seen from behind).
 #version 450
+#extension GL_GOOGLE_include_directive : require
 layout(location = 0) in vec3 v_normal;
 layout(location = 1) in vec2 v_uv;
 layout(location = 2) in float v_depth;
@@ -16,14 +17,14 @@ layout(location = 0) out vec4 o_albedo;
 layout(location = 1) out vec4 o_normal;
 layout(location = 2) out vec4 o_emissive;
 layout(location = 3) out float o_depth;
+#include "material.glsl"
 
 void main() {
-  vec4 base = u_baseColor;
-  if (u_hasBaseTexture != 0) base *= texture(u_baseTexture, v_uv);
-  if (u_alphaMask != 0 && base.a < u_alphaCutoff) discard;
-  vec3 emissive = u_emissive;
-  if (u_hasEmissiveTexture != 0 && emissive != vec3(0.0f))
-    emissive *= texture(u_emissiveTexture, v_uv).rgb;
+  // Sampled unconditionally: texture() needs the derivatives of the whole 2x2 quad.
+  vec4 base = materialBaseColor(u_baseColor, u_hasBaseTexture, texture(u_baseTexture, v_uv));
+  if (u_alphaMask != 0 && !materialKeepsFragment(base.a, u_alphaCutoff)) discard;
+  vec3 emissive = materialEmissive(u_emissive, u_hasEmissiveTexture,
+                                   texture(u_emissiveTexture, v_uv).rgb);
   vec3 n = normalize(v_normal);
   o_albedo = vec4(base.rgb, 1.0f);
   o_normal = vec4(gl_FrontFacing ? n : -n, 0.0f);
