@@ -6,6 +6,7 @@
 # + tone map) and its parts, the fps that median allows, and the process's peak memory.
 #
 #   bash game/bench.sh [BUILD_DIR] [extra dofgame flags, e.g. --path gl --method gaussian]
+#   SCENES="atrium fence" bash game/bench.sh build    (a subset)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build=${1:-build}
@@ -24,7 +25,7 @@ median() {  # column name, csv: the median of that column
 
 echo "| scene | resolution | fps (median frame) | frame ms | render ms | DoF ms | tone map ms | peak memory |"
 echo "|---|---|---|---|---|---|---|---|"
-for scene in teapots atrium bokeh fence; do
+for scene in ${SCENES:-teapots atrium bokeh fence}; do
   for size in 1280x720 1920x1080; do
     w=${size%x*} h=${size#*x}
     log=$out/$scene-$size.log
