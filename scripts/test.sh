@@ -29,7 +29,10 @@ if command -v clang-format >/dev/null; then
 fi
 
 build_and_test release -DCMAKE_BUILD_TYPE=Release
+# LSan: Mesa's GL driver (the GL path's tests) keeps allocations it never frees; suppressed by
+# library name only (scripts/lsan_mesa.supp).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_mesa.supp" \
   build_and_test asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DBOKEH_SANITIZE=ON -DBOKEH_BUILD_BENCH=OFF
 # TSan: the threaded code: the post-FX suite (its pool at 1, 2 and 7 threads) and the renderer.
 TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Raster)\.' \

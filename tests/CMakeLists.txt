@@ -53,20 +53,24 @@ if(BOKEH_HAVE_GL)
   target_link_libraries(gl_tests PRIVATE postfx_gl engine_gl glpath engine postfx GTest::gtest_main)
   target_compile_definitions(gl_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
   add_dependencies(gl_tests scenes)
-  gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # Mesa's own leaks are suppressed by library name in the ASan build (scripts/lsan_mesa.supp).
+  set(_gl_lsan "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/scripts/lsan_mesa.supp")
+  gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "${_gl_lsan}")
   # dof gl-info, apply --path gl and render --path gl, run as the built command.
   add_executable(gl_cli_tests test_gl_cli.cpp cli_test_helpers.cpp)
   target_link_libraries(gl_cli_tests PRIVATE glpath GTest::gtest_main OpenImageIO::OpenImageIO)
   target_compile_definitions(gl_cli_tests PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\""
                                                  "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
   add_dependencies(gl_cli_tests dof scenes)
-  gtest_discover_tests(gl_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(gl_cli_tests TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "${_gl_lsan}")
   # The GLFW window context, on a virtual X server where xvfb-run is installed (CI has it).
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     add_test(NAME cli.GlCli.WindowContextUnderXvfb
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:dof> gl-info --window)
     set_tests_properties(cli.GlCli.WindowContextUnderXvfb PROPERTIES
-                         PASS_REGULAR_EXPRESSION "platform +GLFW.*GL_VERSION +4\\.[5-9]" TIMEOUT 120)
+                         PASS_REGULAR_EXPRESSION "platform +GLFW.*GL_VERSION +4\\.[5-9]" TIMEOUT 120
+                         ENVIRONMENT "${_gl_lsan}")
   endif()
 endif()

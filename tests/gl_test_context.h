@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "glpath/context.h"
@@ -19,34 +18,21 @@ struct SharedContext {
   std::string failure;
 };
 
-// Empty until a test first asks for the context.
-inline std::optional<SharedContext>& context_slot() {
-  static std::optional<SharedContext> slot;
-  return slot;
-}
-
+// Made when a test first asks for it, and never destroyed: the driver's worker threads then
+// sit idle at exit. Torn down at exit (or at tear-down), they were still going away when
+// LeakSanitizer stopped the world, and its tracer crashed now and then (ctest, ASan build).
 inline SharedContext& shared_context() {
-  auto& slot = context_slot();
-  if (!slot) {
-    slot.emplace();
+  static SharedContext* const shared = [] {
+    auto* s = new SharedContext;  // reachable from this static: not a leak
     try {
-      slot->context = glpath::Context::headless();
+      s->context = glpath::Context::headless();
     } catch (const std::exception& e) {
-      slot->failure = e.what();
+      s->failure = e.what();
     }
-  }
-  return *slot;
+    return s;
+  }();
+  return *shared;
 }
-
-// Releases the context when the tests are done, before exit: the driver's worker threads are
-// then gone by the time LeakSanitizer stops the world at exit (it crashed now and then when
-// they were torn down by a static destructor instead).
-class ReleaseContextAtTearDown : public ::testing::Environment {
- public:
-  void TearDown() override { context_slot().reset(); }
-};
-inline ::testing::Environment* const kReleaseContext =
-    ::testing::AddGlobalTestEnvironment(new ReleaseContextAtTearDown);
 
 inline bool in_ci() {
   const char* ci = std::getenv("CI");

@@ -163,27 +163,15 @@ TEST_P(GlRendererScenes, DepthAndUnlitColourMatchTheSoftwareRendererOffSilhouett
   const Comparison lit = compare(sw_frame, gl_frame);
   report(std::string(GetParam()) + " lit", lit);
   expect_close(lit);
-}
 
-INSTANTIATE_TEST_SUITE_P(Scenes, GlRendererScenes,
-                         ::testing::Values("teapots", "bokeh", "atrium", "fence"));
-
-// The comparison sees a wrong frame: a camera moved by 2 cm fails it.
-TEST(GlRenderer, AMovedCameraIsDetected) {
-  REQUIRE_GL_CONTEXT();
-  const engine::Scene scene = load("teapots");
-  engine::RenderSettings rs;
-  rs.width = 240;
-  rs.height = 135;
-  rs.shading = engine::Shading::Unlit;
-  engine::Renderer software(scene, 1);
-  engine_gl::GlRenderer gl(scene);
-  engine::Frame sw_frame, gl_frame;
-  software.render(*scene.camera, rs, sw_frame);
+  // The comparison sees a wrong frame: the GL camera moved by 2 cm fails it.
   engine::Camera moved = *scene.camera;
   moved.position.x += 0.02f;
   gl.render(moved, rs, gl_frame);
   EXPECT_LT(compare(sw_frame, gl_frame).depth_within, 0.999);
 }
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GlRendererScenes,
+                         ::testing::Values("teapots", "bokeh", "atrium", "fence"));
 
 }  // namespace

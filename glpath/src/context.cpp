@@ -40,9 +40,9 @@ std::string hex(EGLint v) {
 
 // Under AddressSanitizer, keeps every library loaded now (the GL driver and what it pulled in)
 // mapped until exit. EGL unloads Mesa's driver when the display is terminated; its caches,
-// still pointed to from the driver's own globals, then looked leaked to LeakSanitizer (whose
-// check at exit no longer saw those globals), with frames it could not name. Kept mapped, the
-// driver's memory is reachable again and nothing is reported, so no suppression is needed.
+// still pointed to from the driver's own globals, then looked leaked to LeakSanitizer, with
+// frames it could not name. Kept mapped, that memory is reachable, and what the driver really
+// never frees is named, so scripts/lsan_mesa.supp can suppress it by library.
 void keep_driver_mapped_for_leak_reports() {
 #if defined(__SANITIZE_ADDRESS__)
   dl_iterate_phdr(
