@@ -304,7 +304,7 @@ int run_eval(std::span<const std::string> argv) {
       {"scene-dir", "DIR", BOKEH_SCENE_DIR, "where the generated .glb scenes are"},
       {"width", "PX", "960", "image width, pixels"},
       {"height", "PX", "540", "image height, pixels"},
-      {"samples", "K", "1024", "ground-truth lens samples"},
+      {"samples", "K", "2048", "ground-truth lens samples"},
       {"convergence", "", "off", "also render the truth with 2K samples and report the change"},
       {"temporal-frames", "N", "5",
        "frames of a quarter-pixel camera pan for the flicker metric (0: skip it)"},

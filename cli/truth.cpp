@@ -35,9 +35,9 @@ int run_truth(std::span<const std::string> argv_in) {
   for (Flag f : std::vector<Flag>{
            {"f-number", "N", "2", "aperture f-number (> 0)", lens_group},
            {"focus", "M", "5", "focus distance, metres (beyond the focal length)", lens_group},
-           {"samples", "K", "1024",
-            "lens samples, stratified over the aperture (rounded up to a square); at 256 "
-            "small far highlights still show grain",
+           {"samples", "K", "2048",
+            "lens samples, stratified over the aperture (rounded up to a square); doubling "
+            "2048 changes no eval score by 0.1 dB at 1920x1080",
             run},
            {"threads", "N", "0", "render threads, 0 = one per hardware thread", run},
            {"cache-dir", "DIR", "", "where results are cached (default: ~/.cache/bokeh/truth)",
