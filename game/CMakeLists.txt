@@ -44,10 +44,10 @@ else()
   target_link_libraries(dofgame PRIVATE game_core)
   set(BOKEH_GAME_WINDOW OFF PARENT_SCOPE)
 endif()
-# The frame path switch offers the GL path's post-FX when it is built (issue 5's postfx_gl).
+# The frame path switch offers the GL path when it is built (issue 5's engine_gl, postfx_gl).
 if(BOKEH_HAVE_GL)
   target_sources(dofgame PRIVATE app/gl_stage.cpp)
-  target_link_libraries(dofgame PRIVATE postfx_gl glpath)
+  target_link_libraries(dofgame PRIVATE postfx_gl engine_gl glpath)
 else()
   target_sources(dofgame PRIVATE app/no_gl_stage.cpp)
 endif()

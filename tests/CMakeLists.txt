@@ -37,7 +37,8 @@ if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
   target_link_libraries(game_window_tests PRIVATE OpenImageIO::OpenImageIO GTest::gtest_main)
   target_compile_definitions(game_window_tests PRIVATE "DOFGAME_EXE=\"$<TARGET_FILE:dofgame>\""
                              "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\""
-                             "GAME_SANITIZED=$<BOOL:${BOKEH_SANITIZE}>")
+                             "GAME_SANITIZED=$<BOOL:${BOKEH_SANITIZE}>"
+                             "DOFGAME_HAS_GL=$<BOOL:${BOKEH_HAVE_GL}>")
   add_dependencies(game_window_tests dofgame scenes)
   gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -59,6 +62,65 @@ TEST(GameWindow, ScriptedRunSavesAScreenshotOfTheScene) {
   EXPECT_LT(static_cast<double>(clear) / n, 0.01) << "screenshot is mostly the clear colour";
   EXPECT_GT(mean, 20.0) << "screenshot is (nearly) black";
   EXPECT_GT(sd, 10.0) << "screenshot is one flat colour";
+  std::filesystem::remove_all(dir);
+}
+
+// The columns of dofgame's timing.csv, by name, one vector per column.
+std::map<std::string, std::vector<double>> read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> columns;
+  if (!std::getline(in, line)) return columns;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i)
+      columns[names[i]].push_back(std::stod(cell));
+  }
+  return columns;
+}
+
+int run_headless(const std::string& path, const std::filesystem::path& out) {
+  const std::string env = GAME_SANITIZED ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " : "";
+  const std::string cmd = env + "'" + DOFGAME_EXE + "' --headless --path " + path +
+                          " --scene atrium --width 192 --height 108 --frame-every 0 --script '" +
+                          BOKEH_GAME_ASSETS + "/ads_atrium.txt' --out '" + out.string() + "' > '" +
+                          out.string() + ".log' 2>&1";
+  return std::system(cmd.c_str());
+}
+
+// The GL path (GL renderer, GL depth of field, read back) on headless EGL: the scripted aim
+// reads the same depths under the crosshair as the CPU path, so the focus follows the script
+// the same way.
+TEST(GamePaths, GlPathFocusFollowsTheScriptLikeTheCpuPath) {
+  if (!DOFGAME_HAS_GL) GTEST_SKIP() << "built without the GL path";
+  const auto dir = std::filesystem::temp_directory_path() / "bokeh_test_game_paths";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  ASSERT_EQ(run_headless("cpu", dir / "cpu"), 0);
+  if (run_headless("gl", dir / "gl") != 0) {
+    std::ifstream log(dir / "gl.log");
+    std::stringstream text;
+    text << log.rdbuf();
+    if (text.str().find("no GL 4.5 context") != std::string::npos)
+      GTEST_SKIP() << "no GL 4.5 here: " << text.str();
+    FAIL() << "dofgame --path gl failed: " << text.str();
+  }
+  auto cpu = read_csv(dir / "cpu" / "timing.csv");
+  auto gl = read_csv(dir / "gl" / "timing.csv");
+  ASSERT_EQ(cpu["frame"].size(), 80u);
+  ASSERT_EQ(gl["frame"].size(), 80u);
+  for (std::size_t i = 0; i < 80; ++i) {
+    const double c = cpu["crosshair_m"][i], g = gl["crosshair_m"][i];
+    EXPECT_NEAR(g, c, 0.02 * c) << "frame " << i;
+    EXPECT_NEAR(gl["focus_m"][i], cpu["focus_m"][i], 0.02 * cpu["focus_m"][i]) << "frame " << i;
+  }
+  // And what the script asks for: 3.5 m on the wall while aimed, the sky far.
+  EXPECT_NEAR(gl["focus_m"][28], 3.5, 0.05);  // t = 1.45 s
+  EXPECT_GT(gl["focus_m"][73], 100.0);        // t = 3.7 s
   std::filesystem::remove_all(dir);
 }
 

@@ -1,6 +1,7 @@
-// The GL path's depth of field (postfx_gl: the passes as GL 4.5 compute shaders from the
-// shared GLSL) as the frame path's post-FX stage. The renderer stays the software one: the
-// GL renderer (engine/gl) is not on main yet.
+// The GL path as the frame path's stage: the scene drawn by engine_gl (GL's rasteriser into a
+// G-buffer, the light pass as a compute shader) and the depth of field by postfx_gl (the
+// passes as GL 4.5 compute shaders), both from the same GLSL as the CPU path. Each reads its
+// result back: the probe, the tone map and screenshots work on the CPU's copy.
 #pragma once
 
 #include <memory>
@@ -12,7 +13,8 @@ namespace gamewin {
 
 // Null (with the reason in why) when the current context is not GL 4.5 core or the shaders
 // do not build.
-std::unique_ptr<game::PostFxStage> make_gl_stage(std::string& why);
+// The scene must outlive the stage.
+std::unique_ptr<game::PostFxStage> make_gl_stage(const engine::Scene& scene, std::string& why);
 
 // A headless GL 4.5 context (EGL) for --headless --path gl; null with the reason in why.
 // The context must outlive the stage.

@@ -194,9 +194,9 @@ int run_headless(const Flags& f, const engine::Scene& scene, const game::GameSet
     std::string why;
     gl_context = gamewin::make_headless_gl_context(why);
     if (!gl_context) throw std::runtime_error("--path gl: no GL 4.5 context: " + why);
-    o.make_gl_stage = [] {
+    o.make_gl_stage = [&scene] {
       std::string why_not;
-      auto stage = gamewin::make_gl_stage(why_not);
+      auto stage = gamewin::make_gl_stage(scene, why_not);
       if (!stage) throw std::runtime_error("--path gl: " + why_not);
       return stage;
     };

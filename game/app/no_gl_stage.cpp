@@ -4,7 +4,7 @@
 
 namespace gamewin {
 
-std::unique_ptr<game::PostFxStage> make_gl_stage(std::string& why) {
+std::unique_ptr<game::PostFxStage> make_gl_stage(const engine::Scene&, std::string& why) {
   why = "this build has no GL path (configure with -DBOKEH_GL=ON and the GL packages)";
   return nullptr;
 }

@@ -252,7 +252,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   game::FramePath cpu(scene, initial.threads);
   std::string gl_why = "no GL 4.5 core context";
   if (core45) {
-    if (auto stage = make_gl_stage(gl_why)) cpu.set_gl_stage(std::move(stage));
+    if (auto stage = make_gl_stage(scene, gl_why)) cpu.set_gl_stage(std::move(stage));
   }
   if (!cpu.has(game::FramePathKind::Gl)) {
     if (initial.path == game::FramePathKind::Gl)
@@ -400,8 +400,8 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       ImGui::SameLine();
       const bool have_gl = cpu.has(game::FramePathKind::Gl);
       ImGui::BeginDisabled(!have_gl);
-      ImGui::RadioButton(have_gl ? "GL path: post-FX as compute shaders" : "GL path (unavailable)",
-                         &path, 1);
+      ImGui::RadioButton(have_gl ? "GL path (render + DoF in GL)" : "GL path (unavailable)", &path,
+                         1);
       ImGui::EndDisabled();
       s.path = static_cast<game::FramePathKind>(path);
       if (ImGui::Checkbox("vsync", &vsync)) glfwSwapInterval(vsync ? 1 : 0);

@@ -284,14 +284,16 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
   engine::RenderSettings rs;
   rs.width = s.width;
   rs.height = s.height;
-  renderer_.render(camera, rs, frame_);
-  const engine::RenderStats& st = renderer_.stats();
-  times_.setup_ms = st.setup_ms;
-  times_.raster_ms = st.raster_ms;
-  times_.light_ms = st.light_ms;
+  PostFxStage& stage = s.path == FramePathKind::Gl ? *gl_ : static_cast<PostFxStage&>(cpu_);
+  if (!stage.render(camera, rs, frame_, times_)) {
+    renderer_.render(camera, rs, frame_);
+    const engine::RenderStats& st = renderer_.stats();
+    times_.setup_ms = st.setup_ms;
+    times_.raster_ms = st.raster_ms;
+    times_.light_ms = st.light_ms;
+  }
   times_.render_ms = ms_since(t0);
 
-  PostFxStage& stage = s.path == FramePathKind::Gl ? *gl_ : static_cast<PostFxStage&>(cpu_);
   last_ = s.path;
   stage.configure(s.dof, coc);
   const int w = frame_.width(), h = frame_.height();

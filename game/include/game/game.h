@@ -117,12 +117,19 @@ struct FrameTimes {
   double total_ms = 0;    // the whole frame path, wall clock
 };
 
-// The depth of field behind the frame path switch: the CPU's SIMD chain (SimdPostFx) or the
-// GL path's compute shaders (in dofgame, where a GL 4.5 context exists).
+// What the frame path switch switches: the depth of field (the CPU's SIMD chain, SimdPostFx,
+// or the GL path's compute shaders, in dofgame where a GL 4.5 context exists) and, for the GL
+// path, the renderer too.
 class PostFxStage {
  public:
   virtual ~PostFxStage() = default;
   virtual FramePathKind kind() const = 0;
+  // A stage that draws the frame itself (the GL path: GL's rasteriser, read back) fills frame
+  // and times' render fields and returns true; otherwise the software renderer draws it.
+  virtual bool render(const engine::Camera&, const engine::RenderSettings&, engine::Frame&,
+                      FrameTimes&) {
+    return false;
+  }
   // Builds the chain for these settings when they differ from the last (method, quality,
   // components), else only changes the lens.
   virtual void configure(const DofChoice& choice, const postfx::CocSettings& coc) = 0;
