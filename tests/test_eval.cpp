@@ -190,6 +190,25 @@ postfx::RgbImage apply_dof(const engine::Frame& sharp, const Lens& lens, postfx:
   return out;
 }
 
+// The scene's unlit pinhole frame and its thin-lens ground truth with `samples` lens samples.
+struct SharpAndTruth {
+  engine::Frame sharp, truth;
+};
+SharpAndTruth render_sharp_and_truth(const engine::Scene& scene, int w, int h, const Lens& lens,
+                                     int samples) {
+  const engine::Camera camera = pinhole(w, h, lens.f_mm);
+  engine::RenderSettings settings;
+  settings.width = w;
+  settings.height = h;
+  settings.shading = engine::Shading::Unlit;
+  engine::Renderer renderer(scene, 2);
+  SharpAndTruth out;
+  renderer.render(camera, settings, out.sharp);
+  engine::render_thin_lens(renderer, camera, settings,
+                           {lens.f_mm, lens.f_number, lens.focus_m, samples}, out.truth);
+  return out;
+}
+
 // One small, very bright light 20 m away before a dark wall, the lens focused at 2 m: its
 // bokeh should be a disc of the thin-lens diameter (about 24 px here).
 TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
@@ -199,16 +218,7 @@ TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
   scene.materials = {emissive(glm::vec3(0.01f)), emissive(glm::vec3(200.0f))};
   scene.meshes.push_back(quad_at({-40, -40}, {40, 40}, -40.0f, 0));
   scene.meshes.push_back(quad_at({-0.03f, -0.03f}, {0.03f, 0.03f}, -20.0f, 1));
-  const engine::Camera camera = pinhole(kW, kH, lens.f_mm);
-  engine::RenderSettings settings;
-  settings.width = kW;
-  settings.height = kH;
-  settings.shading = engine::Shading::Unlit;
-  engine::Renderer renderer(scene, 2);
-  engine::Frame sharp, truth;
-  renderer.render(camera, settings, sharp);
-  engine::render_thin_lens(renderer, camera, settings,
-                           {lens.f_mm, lens.f_number, lens.focus_m, 1024}, truth);
+  const auto [sharp, truth] = render_sharp_and_truth(scene, kW, kH, lens, 1024);
   postfx::Plane coc;
   const postfx::RgbImage circular3 = apply_dof(sharp, lens, postfx::Method::Circular, 3, &coc);
   const std::vector<eval::Highlight> lights = eval::find_highlights(view_of(sharp), coc.view());
@@ -273,16 +283,7 @@ TEST(Metrics, NearEdgeBandCatchesHardNearEdges) {
   for (int i = -12; i <= 12; ++i)
     scene.meshes.push_back(quad_at({0.1f * i, -3.0f}, {0.1f * i + 0.05f, 3.0f}, -3.99f, 1));
   scene.meshes.push_back(quad_at({-0.05f, -0.05f}, {0.05f, 0.05f}, -1.0f, 2));
-  const engine::Camera camera = pinhole(kW, kH, lens.f_mm);
-  engine::RenderSettings settings;
-  settings.width = kW;
-  settings.height = kH;
-  settings.shading = engine::Shading::Unlit;
-  engine::Renderer renderer(scene, 2);
-  engine::Frame sharp, truth;
-  renderer.render(camera, settings, sharp);
-  engine::render_thin_lens(renderer, camera, settings,
-                           {lens.f_mm, lens.f_number, lens.focus_m, 256}, truth);
+  const auto [sharp, truth] = render_sharp_and_truth(scene, kW, kH, lens, 256);
   postfx::Plane coc;
   const postfx::RgbImage seed = apply_dof(sharp, lens, postfx::Method::Circular, 2, &coc);
   const eval::Mask band = eval::near_edge_band(depth_of(sharp), coc.view());
