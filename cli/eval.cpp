@@ -92,6 +92,7 @@ struct Row {
   double ms = 0;             // the median total
   std::size_t working_bytes = 0;
   double psnr_linear = NAN, psnr_srgb = NAN, ssim = NAN, halo_psnr = NAN, near_psnr = NAN;
+  double halo_psnr_linear = NAN, halo_ssim = NAN, near_psnr_linear = NAN, near_ssim = NAN;
   double bokeh_iou = NAN, bokeh_asymmetry = NAN, bokeh_ripple = NAN, bokeh_edge = NAN;
   double flicker = NAN;
   double psnr_srgb_2k = NAN;  // against the truth with twice the samples (--convergence)
@@ -243,7 +244,8 @@ void write_report(const fs::path& dir, const std::vector<Row>& rows,
         "that blurry foreground should cover. Bokeh: isolated highlights against the ideal disc "
         "(IoU 1, asymmetry 0, ripple 0 are ideal; edge error against the truth's radial "
         "profile). Flicker: frame-to-frame change minus the truth's, camera panning a quarter "
-        "pixel a frame over anti-aliased input.\n";
+        "pixel a frame over anti-aliased input. eval.csv and eval.json also hold each band's "
+        "linear PSNR and SSIM.\n";
   md << "\n## B.1: time per pass, ms (mean over scenes)\n\n"
         "| preset | CoC | downsample | blur x | blur y | composite |\n|---|---|---|---|---|---|\n";
   for (const std::string& p : order)
@@ -490,8 +492,16 @@ int run_eval(std::span<const std::string> argv) {
       row.psnr_linear = eval::psnr_linear(out.view(), frame_color(truth), everything);
       row.psnr_srgb = eval::psnr_srgb(out.view(), frame_color(truth), everything);
       row.ssim = eval::ssim(out.view(), frame_color(truth), everything);
-      if (halo.count() > 0) row.halo_psnr = eval::psnr_srgb(out.view(), frame_color(truth), halo);
-      if (near.count() > 0) row.near_psnr = eval::psnr_srgb(out.view(), frame_color(truth), near);
+      if (halo.count() > 0) {
+        row.halo_psnr = eval::psnr_srgb(out.view(), frame_color(truth), halo);
+        row.halo_psnr_linear = eval::psnr_linear(out.view(), frame_color(truth), halo);
+        row.halo_ssim = eval::ssim(out.view(), frame_color(truth), halo);
+      }
+      if (near.count() > 0) {
+        row.near_psnr = eval::psnr_srgb(out.view(), frame_color(truth), near);
+        row.near_psnr_linear = eval::psnr_linear(out.view(), frame_color(truth), near);
+        row.near_ssim = eval::ssim(out.view(), frame_color(truth), near);
+      }
       if (!lights.empty()) {
         std::array<double, 4> sum{};
         for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -603,7 +613,9 @@ int run_eval(std::span<const std::string> argv) {
   std::ofstream csv(out_dir / "eval.csv"), json(out_dir / "eval.json");
   csv << "scene,preset,method,ms,coc_ms,downsample_ms,blur_x_ms,blur_y_ms,composite_ms,"
          "working_bytes,psnr_linear_db,psnr_srgb_db,ssim,halo_band_psnr_srgb_db,"
-         "near_edge_band_psnr_srgb_db,bokeh_iou,bokeh_asymmetry,bokeh_ripple,bokeh_edge_error,"
+         "halo_band_psnr_linear_db,halo_band_ssim,near_edge_band_psnr_srgb_db,"
+         "near_edge_band_psnr_linear_db,near_edge_band_ssim,bokeh_iou,bokeh_asymmetry,bokeh_ripple,"
+         "bokeh_edge_error,"
          "flicker_255,psnr_srgb_2k_db\n";
   const std::string target = postfx::to_string(postfx::best_target());
   json << "{\"width\": " << width << ", \"height\": " << height << ", \"samples\": " << samples
@@ -616,9 +628,10 @@ int run_eval(std::span<const std::string> argv) {
         << num(r.passes.blur_x_ms) << "," << num(r.passes.blur_y_ms) << ","
         << num(r.passes.composite_ms) << "," << r.working_bytes << "," << num(r.psnr_linear) << ","
         << num(r.psnr_srgb) << "," << num(r.ssim) << "," << num(r.halo_psnr) << ","
-        << num(r.near_psnr) << "," << num(r.bokeh_iou) << "," << num(r.bokeh_asymmetry) << ","
-        << num(r.bokeh_ripple) << "," << num(r.bokeh_edge) << "," << num(r.flicker) << ","
-        << num(r.psnr_srgb_2k) << "\n";
+        << num(r.halo_psnr_linear) << "," << num(r.halo_ssim) << "," << num(r.near_psnr) << ","
+        << num(r.near_psnr_linear) << "," << num(r.near_ssim) << "," << num(r.bokeh_iou) << ","
+        << num(r.bokeh_asymmetry) << "," << num(r.bokeh_ripple) << "," << num(r.bokeh_edge) << ","
+        << num(r.flicker) << "," << num(r.psnr_srgb_2k) << "\n";
     json << "  {\"scene\": \"" << r.scene << "\", \"preset\": \"" << r.preset
          << "\", \"method\": \"" << r.method << "\", \"ms\": " << json_num(r.ms)
          << ", \"passes_ms\": {\"coc\": " << json_num(r.passes.coc_ms)
@@ -630,7 +643,11 @@ int run_eval(std::span<const std::string> argv) {
          << ", \"psnr_linear_db\": " << json_num(r.psnr_linear)
          << ", \"psnr_srgb_db\": " << json_num(r.psnr_srgb) << ", \"ssim\": " << json_num(r.ssim)
          << ", \"halo_band_psnr_srgb_db\": " << json_num(r.halo_psnr)
+         << ", \"halo_band_psnr_linear_db\": " << json_num(r.halo_psnr_linear)
+         << ", \"halo_band_ssim\": " << json_num(r.halo_ssim)
          << ", \"near_edge_band_psnr_srgb_db\": " << json_num(r.near_psnr)
+         << ", \"near_edge_band_psnr_linear_db\": " << json_num(r.near_psnr_linear)
+         << ", \"near_edge_band_ssim\": " << json_num(r.near_ssim)
          << ", \"bokeh\": {\"iou\": " << json_num(r.bokeh_iou)
          << ", \"asymmetry\": " << json_num(r.bokeh_asymmetry)
          << ", \"ripple\": " << json_num(r.bokeh_ripple)
