@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "args.h"
@@ -112,14 +114,6 @@ std::string json_num(double v) {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-postfx::RgbImage copy_of(const postfx::ConstRgbView& v) {
-  postfx::RgbImage img(v.width(), v.height());
-  for (int c = 0; c < 3; ++c)
-    for (int y = 0; y < v.height(); ++y)
-      for (int x = 0; x < v.width(); ++x) img.c[c].at(x, y) = v.c[c].at(x, y);
-  return img;
 }
 
 // |error| of the tone-mapped images, the largest over R, G, B, mapped 0 .. 0.25 onto black,
@@ -391,6 +385,7 @@ int run_eval(std::span<const std::string> argv) {
     engine::RenderSettings settings;
     settings.width = width;
     settings.height = height;
+    const std::uint64_t scene_hash = scene_file_hash(path);
     engine::Renderer renderer(scene, 0);
     engine::Frame sharp;
     renderer.render(camera, settings, sharp);
@@ -398,7 +393,7 @@ int run_eval(std::span<const std::string> argv) {
                               std::to_string(wanted.size()) + "]";
     const engine::ThinLensSettings thin_lens{lens.focal_length_mm, lens.f_number, lens.focus_m,
                                              samples};
-    const engine::Frame truth = cached_truth(renderer, {path, camera, settings, thin_lens},
+    const engine::Frame truth = cached_truth(renderer, {scene_hash, camera, settings, thin_lens},
                                              cache_dir, use_cache, label + " truth");
     SceneImages images;
     images.name = scene_name;
@@ -406,7 +401,7 @@ int run_eval(std::span<const std::string> argv) {
     if (convergence) {
       engine::ThinLensSettings twice = thin_lens;
       twice.samples = 2 * samples;
-      truth_2k = cached_truth(renderer, {path, camera, settings, twice}, cache_dir, use_cache,
+      truth_2k = cached_truth(renderer, {scene_hash, camera, settings, twice}, cache_dir, use_cache,
                               label + " truth, 2K samples");
       images.truth_k_vs_2k_psnr = eval::psnr_srgb(frame_color(truth), frame_color(truth_2k),
                                                   eval::everything(width, height));
@@ -423,11 +418,11 @@ int run_eval(std::span<const std::string> argv) {
       const std::string frame_label =
           label + " pan frame " + std::to_string(t + 1) + "/" + std::to_string(temporal_frames);
       pan_input.push_back(cached_truth(
-          renderer, {path, moved, settings, {lens.focal_length_mm, 1e6f, lens.focus_m, 16}},
+          renderer, {scene_hash, moved, settings, {lens.focal_length_mm, 1e6f, lens.focus_m, 16}},
           cache_dir, use_cache, frame_label + " input"));
       pan_truth.push_back(
           cached_truth(renderer,
-                       {path,
+                       {scene_hash,
                         moved,
                         settings,
                         {lens.focal_length_mm, lens.f_number, lens.focus_m, temporal_samples}},
@@ -536,7 +531,7 @@ int run_eval(std::span<const std::string> argv) {
         write_rgb((gallery_dir / (preset.name + "_error.png")).string(),
                   error_heat_map(out.view(), frame_color(truth)).view(), OutputKind::Ldr8);
         if (std::find(kCropPresets.begin(), kCropPresets.end(), preset.name) != kCropPresets.end())
-          crop_sources.emplace(preset.name, copy_of(out.view()));
+          crop_sources.emplace(preset.name, std::move(out));  // out is not used after this
       }
       std::fprintf(stderr,
                    "%s: %-22s %7.2f ms  PSNR %6.2f dB (sRGB %6.2f)  SSIM %.4f  halo %s  near %s  "

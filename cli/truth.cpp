@@ -90,7 +90,7 @@ int run_truth(std::span<const std::string> argv_in) {
   settings.shading = shading_name == "lit" ? engine::Shading::Lit : engine::Shading::Unlit;
   settings.environment.exposure = std::exp2(args.number("exposure"));
 
-  const TruthRequest request{scene_path, view.camera, settings, lens};
+  const TruthRequest request{scene_file_hash(scene_path), view.camera, settings, lens};
   const bool use_cache = !args.has("no-cache");
   const fs::path cache_dir =
       args.has("cache-dir") ? fs::path(args.text("cache-dir")) : default_truth_cache_dir();

@@ -34,6 +34,10 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
+std::uint64_t scene_file_hash(const std::string& path) {
+  return fnv1a(read_file(path));
+}
+
 fs::path default_truth_cache_dir() {
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
     return fs::path(xdg) / "bokeh" / "truth";
@@ -70,7 +74,7 @@ fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
       << r.lens.f_number << " " << r.lens.focus_m << " " << r.lens.samples;
   char name[32];
   std::snprintf(name, sizeof name, "%016llx.exr",
-                static_cast<unsigned long long>(fnv1a(key.str(), fnv1a(read_file(r.scene_path)))));
+                static_cast<unsigned long long>(fnv1a(key.str(), r.scene_hash)));
   return dir / name;
 }
 

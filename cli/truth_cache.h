@@ -2,6 +2,7 @@
 // the same scene, camera, lens and size, so a second request (by either) is a file read.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -13,8 +14,11 @@ namespace dofcli {
 // ~/.cache/bokeh/truth (or $XDG_CACHE_HOME/bokeh/truth).
 std::filesystem::path default_truth_cache_dir();
 
+// The FNV-1a hash of a scene file's bytes: part of every cache key, read once per scene.
+std::uint64_t scene_file_hash(const std::string& path);
+
 struct TruthRequest {
-  std::string scene_path;  // its bytes are part of the key
+  std::uint64_t scene_hash;  // scene_file_hash() of the scene the renderer draws
   engine::Camera camera;
   engine::RenderSettings settings;  // width, height, shading, exposure count
   engine::ThinLensSettings lens;

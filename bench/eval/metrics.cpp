@@ -131,10 +131,6 @@ Mask halo_band(postfx::ConstImageView depth, postfx::ConstImageView coc, int rad
   return band;
 }
 
-}  // namespace eval
-
-namespace eval {
-
 Mask near_edge_band(postfx::ConstImageView depth, postfx::ConstImageView coc, float min_coc,
                     float gap) {
   const int w = depth.width, h = depth.height;
