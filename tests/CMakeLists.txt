@@ -75,3 +75,11 @@ if(BOKEH_HAVE_GL)
                          ENVIRONMENT "${_gl_lsan}")
   endif()
 endif()
+
+# Bit-exact output of every method, preset, target and thread count against stored hashes.
+add_executable(golden_tests test_golden.cpp)
+target_link_libraries(golden_tests PRIVATE engine postfx GTest::gtest_main)
+target_compile_definitions(golden_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
+                           "BOKEH_GOLDEN_FILE=\"${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dof_hashes.txt\"")
+add_dependencies(golden_tests scenes)
+gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
