@@ -2,7 +2,11 @@
 find_package(TinyGLTF CONFIG REQUIRED)
 
 add_library(engine STATIC
-  src/gltf_loader.cpp
+  src/gltf/file.cpp
+  src/gltf/accessors.cpp
+  src/gltf/materials.cpp
+  src/gltf/meshes.cpp
+  src/gltf/nodes.cpp
   src/renderer.cpp
   src/raster_simd.cpp
   src/texture.cpp
@@ -11,6 +15,6 @@ add_library(engine STATIC
   src/light_reference.cpp
 )
 target_include_directories(engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(engine PUBLIC glm::glm PRIVATE TinyGLTF::TinyGLTF hwy::hwy Threads::Threads)
+target_link_libraries(engine PUBLIC base glm::glm PRIVATE TinyGLTF::TinyGLTF hwy::hwy Threads::Threads)
 # The same Highway targets as postfx: portable fallback, SSE4, AVX2, AVX-512.
 target_compile_definitions(engine PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")

@@ -10,6 +10,7 @@
 #include <limits>
 #include <tuple>
 
+#include "base/timing.h"
 #include "glsl.h"
 #include "raster.h"
 #include "tile_pool.h"
@@ -17,7 +18,8 @@
 namespace engine {
 
 Frame::Frame(int width, int height) : width_(width), height_(height) {
-  stride_ = (static_cast<std::ptrdiff_t>(width) + 15) / 16 * 16;
+  stride_ = (static_cast<std::ptrdiff_t>(width) + base::kRowAlignFloats - 1) /
+            base::kRowAlignFloats * base::kRowAlignFloats;
   for (auto& p : planes_) p.assign(static_cast<std::size_t>(stride_) * height, 0.0f);
 }
 
@@ -37,9 +39,7 @@ using namespace detail;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+using base::ms_since;
 
 constexpr std::uint32_t kTrianglesPerChunk = 4096;
 constexpr int kChunkShift = 20;  // visibility id = chunk << 20 | index within the chunk

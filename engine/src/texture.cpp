@@ -6,16 +6,15 @@
 #include <cstdint>
 #include <cstring>
 
-namespace engine {
+#include "base/srgb.h"
 
-float srgb_to_linear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+namespace engine {
 
 MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sampler) {
   if (image.width <= 0 || image.height <= 0) return;
   std::array<float, 256> decode{};
-  for (int i = 0; i < 256; ++i) decode[static_cast<std::size_t>(i)] = srgb_to_linear(i / 255.0f);
+  for (int i = 0; i < 256; ++i)
+    decode[static_cast<std::size_t>(i)] = base::srgb_to_linear(i / 255.0f);
 
   // Level sizes first, so every level lives in one array.
   std::vector<std::pair<int, int>> sizes = {{image.width, image.height}};

@@ -63,9 +63,6 @@ class MipTexture {
   Sampler sampler_;
 };
 
-// sRGB transfer function, decode (8-bit code value / 255 -> linear).
-float srgb_to_linear(float encoded);
-
 // Sampling is inlined into the renderer's G-buffer loop, which calls it for most pixels.
 namespace texture_detail {
 

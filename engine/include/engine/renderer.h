@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "base/image.h"
 #include "engine/scene.h"
 
 namespace engine {
@@ -41,8 +42,8 @@ struct RenderSettings {
   glm::vec2 jitter{0.0f};
 };
 
-// Planar float32 frame; rows padded to 16 floats. depth is metres along the view axis,
-// +inf where only sky is seen.
+// Planar float32 frame; rows padded to base::kRowAlignFloats. depth is metres along the view
+// axis, +inf where only sky is seen.
 class Frame {
  public:
   Frame() = default;
@@ -60,6 +61,12 @@ class Frame {
   const float* green() const { return plane(1); }
   const float* blue() const { return plane(2); }
   const float* depth() const { return plane(3); }
+  // The planes as image views, without a copy: what postfx reads.
+  base::ConstImageView plane_view(int i) const { return {plane(i), width_, height_, stride_}; }
+  base::ConstRgbView color() const {
+    return base::ConstRgbView({plane_view(0), plane_view(1), plane_view(2)});
+  }
+  base::ConstImageView depth_view() const { return plane_view(3); }
 
  private:
   int width_ = 0, height_ = 0;

@@ -1,11 +1,11 @@
-#include "postfx/image.h"
+#include "base/image.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
 
-namespace postfx {
+namespace base {
 
 Plane::Plane(int width, int height) : width_(width), height_(height) {
   if (width < 0 || height < 0) throw std::invalid_argument("Plane: negative size");
@@ -27,4 +27,4 @@ void Plane::fill(float value) {
   std::fill_n(data_.get(), static_cast<std::size_t>(stride_) * height_, value);
 }
 
-}  // namespace postfx
+}  // namespace base
