@@ -16,19 +16,19 @@
 #include <vector>
 
 #include "args.h"
+#include "base/srgb.h"
 
 namespace fs = std::filesystem;
 
 namespace dofcli {
 
+// In double, as image files have always been decoded and encoded here.
 float srgb_to_linear(float v) {
-  const double c = v;
-  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+  return static_cast<float>(base::srgb_to_linear(static_cast<double>(v)));
 }
 
 float linear_to_srgb(float v) {
-  const double c = v;
-  return static_cast<float>(c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+  return static_cast<float>(base::linear_to_srgb(static_cast<double>(v)));
 }
 
 namespace {

@@ -152,12 +152,12 @@ int run_render(std::span<const std::string> argv_in) {
             [&](std::size_t a, std::size_t b) { return totals[a] < totals[b]; });
   const engine::RenderStats& s = runs[order[order.size() / 2]];
 
-  postfx::ConstRgbView rgb = frame_color(frame);
+  postfx::ConstRgbView rgb = frame.color();
   postfx::RgbImage coc_image;
   if (coc_view) {
     postfx::DepthOfField dof(coc_settings);
     dof.prepare(width, height);
-    dof.pass_coc(frame_plane(frame, 3));
+    dof.pass_coc(frame.depth_view());
     coc_image = postfx::RgbImage(width, height);
     const float full = coc_settings.coc.max_coc_px;
     for (int y = 0; y < height; ++y)
@@ -175,7 +175,7 @@ int run_render(std::span<const std::string> argv_in) {
     write_rgb(out, rgb, kind);
     if (separate_depth) {
       try {
-        write_plane_exr(depth_out, frame_plane(frame, 3), "Z");
+        write_plane_exr(depth_out, frame.depth_view(), "Z");
       } catch (...) {
         std::error_code ec;
         std::filesystem::remove(out, ec);  // both or neither
@@ -183,7 +183,7 @@ int run_render(std::span<const std::string> argv_in) {
       }
     }
   } else {
-    write_rgbz_exr(out, rgb, frame_plane(frame, 3), half);
+    write_rgbz_exr(out, rgb, frame.depth_view(), half);
   }
   std::printf("scene %s: %zu triangles, %zu meshes, %zu lights (loaded in %.1f ms)\n",
               scene_path.c_str(), s.triangles_in, scene.meshes.size(), scene.lights.size(),

@@ -13,15 +13,6 @@
 
 namespace dofcli {
 
-// A rendered frame's planes as postfx images, without a copy: 0-2 colour, 3 depth.
-inline postfx::ConstImageView frame_plane(const engine::Frame& f, int plane) {
-  return {f.plane(plane), f.width(), f.height(), f.stride()};
-}
-inline postfx::ConstRgbView frame_color(const engine::Frame& f) {
-  return postfx::ConstRgbView(std::array<postfx::ConstImageView, 3>{
-      frame_plane(f, 0), frame_plane(f, 1), frame_plane(f, 2)});
-}
-
 // Flags by help group, for a command to assemble around its own.
 std::vector<Flag> scene_input_flags();  // --scene
 std::vector<Flag> image_flags();        // --width --height --exposure

@@ -112,11 +112,11 @@ int run_truth(std::span<const std::string> argv_in) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // An EXR output is the cached file itself, copied, so it is encoded once.
   if (kind == OutputKind::Ldr8)
-    write_rgb(out, frame_color(frame), kind);
+    write_rgb(out, frame.color(), kind);
   else if (use_cache && fs::exists(cached, ec))
     copy_atomically(cached, out);
   else
-    write_rgbz_exr(out, frame_color(frame), frame_plane(frame, 3), false);
+    write_rgbz_exr(out, frame.color(), frame.depth_view(), false);
   const int rendered = static_cast<int>(engine::thin_lens_samples(lens).size());
   std::printf("%d lens samples (%.1f mm f/%s, focus %s m) in %.1f s; wrote %s\n", rendered,
               lens.focal_length_mm, format_number(lens.f_number).c_str(),

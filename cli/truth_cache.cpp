@@ -116,7 +116,7 @@ engine::Frame cached_truth(engine::Renderer& renderer, const TruthRequest& reque
   if (use_cache) {
     try {
       fs::create_directories(cache_dir);
-      write_rgbz_exr(cached.string(), frame_color(frame), frame_plane(frame, 3), false);
+      write_rgbz_exr(cached.string(), frame.color(), frame.depth_view(), false);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: warning: not cached: %s\n", label.c_str(), e.what());
     }

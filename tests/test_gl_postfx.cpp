@@ -240,13 +240,12 @@ TEST(GlPostfx, EveryMethodMatchesTheSimdPathOnTheScenes) {
     engine::Renderer renderer(scene, 1);
     engine::Frame frame;
     renderer.render(camera, rs, frame);
-    auto plane = [&](int i) { return ConstImageView(frame.plane(i), w, h, frame.stride()); };
-    const ConstRgbView color({plane(0), plane(1), plane(2)});
+    const ConstRgbView color = frame.color();
     for (Preset p : every_method()) {
       if (p.settings.coc.model != postfx::CocModelKind::ThinLens) continue;
       p.settings.coc.lens = {sl.focal_length_mm, sl.f_number, sl.focus_m, 36.0f};
       expect_agreement(std::string(sl.name) + "/" + p.name,
-                       compare_paths(p.settings, color, plane(3)));
+                       compare_paths(p.settings, color, frame.depth_view()));
     }
   }
 }
