@@ -1,4 +1,4 @@
-# postfx: depth of field on any colour + depth pair. Depends on nothing else of ours.
+# postfx: depth of field on any colour + depth pair. Depends on nothing else of ours but base.
 
 # The kernel coefficients live once, in data/circular_kernels.csv; compile them in.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/data/circular_kernels.csv _csv_lines)
@@ -14,19 +14,24 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/circular_kernels_dat
      CONTENT "// Generated from postfx/data/circular_kernels.csv; do not edit.\n${_rows}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/circular_kernels.csv)
 
+# Each method is a folder under methods/: its GLSL, its compute-shader wrappers, its C++ module
+# (registry entry, tables, reference rows, CPU chain) and its SIMD rows; src/registry.cpp lists
+# them. The GL wrappers and *_gl.cpp files are built by gl/.
+file(GLOB _method_sources CONFIGURE_DEPENDS methods/*/*.cpp)
+list(FILTER _method_sources EXCLUDE REGEX "_gl\\.cpp$")
 add_library(postfx
-  src/image.cpp
   src/kernels.cpp
   src/thread_pool.cpp
   src/passes_reference.cpp
-  src/passes_simd.cpp
-  src/pass_tables.cpp
+  src/shared_passes_simd.cpp
+  src/registry.cpp
   src/dof.cpp
+  ${_method_sources}
 )
 target_include_directories(postfx
   PUBLIC include
-  PRIVATE src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(postfx PUBLIC glm::glm PRIVATE hwy::hwy Threads::Threads)
+  PRIVATE src ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(postfx PUBLIC base glm::glm PRIVATE hwy::hwy Threads::Threads)
 # Compile the SIMD passes for Highway's portable fallback, SSE4, AVX2 and AVX-512 only.
 target_compile_definitions(postfx PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 

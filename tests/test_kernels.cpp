@@ -117,11 +117,11 @@ Disc measure_disc(ConstImageView v) {
           std::sqrt(2 * moment / energy)};
 }
 
-Disc blur_point(Method m, float coc_px, int components = 2) {
+Disc blur_point(const std::string& m, float coc_px, int components = 2) {
   PointLight scene;
   DofSettings s;
   s.method = m;
-  s.circular_components = components;
+  if (s.method == "circular") s.params["components"] = components;
   s.coc.lens = ThinLens{50, 1, 5, 36};
   // Pick the f-number so a point at infinity has exactly coc_px.
   s.coc.lens.f_number =
@@ -137,7 +137,7 @@ Disc blur_point(Method m, float coc_px, int components = 2) {
 TEST(Bokeh, CircularDiscRadiusMatchesTheCoc) {
   for (float coc : {24.0f, 32.0f})
     for (int c : {1, 2, 4}) {
-      const Disc d = blur_point(Method::Circular, coc, c);
+      const Disc d = blur_point("circular", coc, c);
       EXPECT_NEAR(d.r_half, coc / 4, 1.0) << "CoC " << coc << ", " << c << " components";
       EXPECT_NEAR(d.r_moment, coc / 4, 1.0) << "CoC " << coc << ", " << c << " components";
     }
@@ -145,14 +145,14 @@ TEST(Bokeh, CircularDiscRadiusMatchesTheCoc) {
 
 TEST(Bokeh, PoissonDiscRadiusMatchesTheCoc) {
   for (float coc : {24.0f, 32.0f}) {
-    const Disc d = blur_point(Method::Poisson, coc);
+    const Disc d = blur_point("poisson", coc);
     EXPECT_NEAR(d.r_moment, coc / 4, 1.0) << "CoC " << coc;
   }
 }
 
 TEST(Bokeh, GaussianEdgeIsSofterThanCircular) {
-  const Disc circ = blur_point(Method::Circular, 32.0f);
-  const Disc gauss = blur_point(Method::Gaussian, 32.0f);
+  const Disc circ = blur_point("circular", 32.0f);
+  const Disc gauss = blur_point("gaussian", 32.0f);
   const double circ_edge = circ.r_10 - circ.r_90, gauss_edge = gauss.r_10 - gauss.r_90;
   EXPECT_GT(gauss_edge, 1.5 * circ_edge)
       << "circular edge " << circ_edge << " px, gaussian " << gauss_edge;
@@ -166,8 +166,8 @@ TEST(Bokeh, PoissonHaloFixKeepsTheEnergyOfABlurredHighlight) {
     for (int x = 64; x < 66; ++x) scene.depth.at(x, y) = 40.0f;
   auto energy = [&](bool depth_aware) {
     DofSettings s;
-    s.method = Method::Poisson;
-    s.poisson_depth_aware = depth_aware;
+    s.method = "poisson";
+    s.params["halo-fix"] = depth_aware ? 1 : 0;
     s.coc.lens = ThinLens{50, 1, 5, 36};
     s.coc.lens.f_number =
         static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / 32.0);
@@ -202,8 +202,8 @@ TEST(Bokeh, PoissonHaloFixReducesBleedingOntoTheBackground) {
         for (auto& p : color.c) p.at(x, y) = 0.1f;
   auto bleed = [&](bool depth_aware) {
     DofSettings s;
-    s.method = Method::Poisson;
-    s.poisson_depth_aware = depth_aware;
+    s.method = "poisson";
+    s.params["halo-fix"] = depth_aware ? 1 : 0;
     s.coc.model = CocModelKind::FocalRange;  // background at full blur, square sharp
     s.coc.lens.focus_m = focus;
     s.coc.focal_range_m = 1.0f;

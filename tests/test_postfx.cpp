@@ -17,11 +17,11 @@ using testutil::mean;
 
 namespace {
 
-DofSettings settings_for(Method m, Target t, int components = 2) {
+DofSettings settings_for(const std::string& m, Target t, int components = 2) {
   DofSettings s;
   s.method = m;
   s.target = t;
-  s.circular_components = components;
+  if (m == "circular") s.params["components"] = components;
   s.threads = 2;
   return s;
 }
@@ -38,8 +38,8 @@ ThinLens lens_with_infinity_coc(float coc_px, int width) {
   return l;
 }
 
-std::vector<Method> all_methods() {
-  return {Method::Poisson, Method::Gaussian, Method::Circular};
+std::vector<std::string> all_methods() {
+  return {"poisson", "gaussian", "circular"};
 }
 
 }  // namespace
@@ -58,7 +58,7 @@ TEST(Coc, ThinLensMatchesTheTextbookFormula) {
 }
 
 TEST(Coc, PassIsSignedClampedAndHandlesSky) {
-  DofSettings s = settings_for(Method::Gaussian, Target::Scalar);
+  DofSettings s = settings_for("gaussian", Target::Scalar);
   s.coc.lens = {50, 1.4f, 2.0f, 36};
   s.coc.max_coc_px = 20;
   DepthOfField dof(s);
@@ -77,7 +77,7 @@ TEST(Coc, PassIsSignedClampedAndHandlesSky) {
 }
 
 TEST(Coc, FocalRangeModelIsLinearAndSaturates) {
-  DofSettings s = settings_for(Method::Gaussian, Target::Scalar);
+  DofSettings s = settings_for("gaussian", Target::Scalar);
   s.coc.model = CocModelKind::FocalRange;
   s.coc.lens.focus_m = 4;
   s.coc.focal_range_m = 2;
@@ -97,7 +97,7 @@ TEST(Coc, FocalRangeModelIsLinearAndSaturates) {
 }
 
 TEST(Downsample, OddSizesAverageTheClampedTwoByTwoBlock) {
-  DofSettings s = settings_for(Method::Gaussian, Target::Scalar);
+  DofSettings s = settings_for("gaussian", Target::Scalar);
   for (Target t : available_targets()) {
     s.target = t;
     DepthOfField dof(s);
@@ -123,7 +123,7 @@ TEST(Downsample, OddSizesAverageTheClampedTwoByTwoBlock) {
 TEST(Dof, ZeroCocIsIdentityForEveryMethodAndTarget) {
   const int w = 61, h = 35;
   RgbImage in = testutil::random_color(w, h, 7);
-  for (Method m : all_methods())
+  for (const std::string& m : all_methods())
     for (Target t : available_targets()) {
       DofSettings s = settings_for(m, t);
       Plane depth = testutil::constant_plane(w, h, s.coc.lens.focus_m);
@@ -132,7 +132,7 @@ TEST(Dof, ZeroCocIsIdentityForEveryMethodAndTarget) {
       dof.apply(in.view(), depth.view(), out.view());
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_LE(max_abs_diff(out.c[ch].view(), in.c[ch].view()), 1e-6)
-            << to_string(m) << "/" << to_string(t);
+            << m << "/" << to_string(t);
     }
 }
 
@@ -141,9 +141,9 @@ TEST(Dof, ConstantCocConservesEnergyForEveryMethod) {
   const int w = 256, h = 160;
   RgbImage in = testutil::random_color(w, h, 11);
   Plane depth = testutil::constant_plane(w, h, std::numeric_limits<float>::infinity());
-  for (Method m : all_methods())
+  for (const std::string& m : all_methods())
     for (int components : {1, 2, 6}) {
-      if (m != Method::Circular && components != 2) continue;
+      if (m != "circular" && components != 2) continue;
       DofSettings s = settings_for(m, best_target(), components);
       s.coc.lens = lens_with_infinity_coc(24.0f, w);
       DepthOfField dof(s);
@@ -152,7 +152,7 @@ TEST(Dof, ConstantCocConservesEnergyForEveryMethod) {
       EXPECT_NEAR(dof.coc().at(10, 10), 24.0f, 1e-3);
       for (int ch = 0; ch < 3; ++ch) {
         const double before = mean(in.c[ch].view()), after = mean(out.c[ch].view());
-        EXPECT_NEAR(after / before, 1.0, 0.005) << to_string(m) << " components " << components;
+        EXPECT_NEAR(after / before, 1.0, 0.005) << m << " components " << components;
       }
     }
 }
@@ -164,7 +164,7 @@ TEST(Dof, OutputDoesNotDependOnThreadCount) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       depth.at(x, y) = 0.6f + 0.15f * static_cast<float>((x * 7 + y * 13) % 97);
-  for (Method m : all_methods()) {
+  for (const std::string& m : all_methods()) {
     std::vector<RgbImage> outs;
     for (int threads : {1, 2, 7}) {
       DofSettings s = settings_for(m, best_target());
@@ -175,7 +175,7 @@ TEST(Dof, OutputDoesNotDependOnThreadCount) {
     }
     for (std::size_t i = 1; i < outs.size(); ++i)
       for (int ch = 0; ch < 3; ++ch)
-        EXPECT_EQ(max_abs_diff(outs[0].c[ch].view(), outs[i].c[ch].view()), 0.0) << to_string(m);
+        EXPECT_EQ(max_abs_diff(outs[0].c[ch].view(), outs[i].c[ch].view()), 0.0) << m;
   }
 }
 
@@ -189,11 +189,23 @@ TEST(Settings, ValidateRejectsOutOfRangeValues) {
   EXPECT_TRUE(bad([](DofSettings& s) { s.coc.lens.f_number = 0; }));
   EXPECT_TRUE(bad([](DofSettings& s) { s.coc.lens.f_number = -2; }));
   EXPECT_TRUE(bad([](DofSettings& s) { s.coc.lens.focus_m = 0.04f; }));  // inside 50 mm
-  EXPECT_TRUE(bad([](DofSettings& s) { s.circular_components = 7; }));
-  EXPECT_TRUE(bad([](DofSettings& s) { s.circular_radius = 0; }));
-  EXPECT_TRUE(bad([](DofSettings& s) { s.poisson_points = 11; }));
-  EXPECT_TRUE(bad([](DofSettings& s) { s.poisson_points = 65; }));
-  EXPECT_TRUE(bad([](DofSettings& s) { s.gaussian_taps = 12; }));
+  EXPECT_TRUE(bad([](DofSettings& s) { s.params["components"] = 7; }));
+  EXPECT_TRUE(bad([](DofSettings& s) { s.params["radius"] = 0; }));
+  auto method = [](const char* name, const char* param, double v) {
+    return [=](DofSettings& s) {
+      s.method = name;
+      s.params[param] = v;
+    };
+  };
+  EXPECT_TRUE(bad(method("circular", "components", 2.5)));
+  EXPECT_TRUE(bad(method("poisson", "points", 11)));
+  EXPECT_TRUE(bad(method("poisson", "points", 65)));
+  EXPECT_FALSE(bad(method("poisson", "points", 64)));
+  EXPECT_TRUE(bad(method("gaussian", "taps", 12)));
+  EXPECT_TRUE(bad(method("gaussian", "sigma", 0.05)));
+  EXPECT_FALSE(bad(method("gaussian", "sigma", 4)));
+  EXPECT_TRUE(bad(method("gaussian", "points", 32)));  // another method's parameter
+  EXPECT_TRUE(bad([](DofSettings& s) { s.method = "bilateral"; }));
   EXPECT_TRUE(bad([](DofSettings& s) { s.coc.max_coc_px = std::nanf(""); }));
   EXPECT_THROW(DepthOfField([] {
                  DofSettings s;
@@ -201,4 +213,57 @@ TEST(Settings, ValidateRejectsOutOfRangeValues) {
                  return s;
                }()),
                std::invalid_argument);
+}
+
+TEST(Registry, EveryPresetIsValidAndEveryTierExists) {
+  ASSERT_FALSE(methods().empty());
+  for (const MethodInfo* m : methods()) {
+    EXPECT_EQ(find_method(m->name), m);
+    for (const char* tier : {"low", "medium", "high"})
+      EXPECT_NE(find_tier(*m, tier), nullptr) << m->name << " has no " << tier << " preset";
+    for (const Preset& p : m->presets) {
+      const DofSettings s = with_preset(DofSettings{}, *m, p);
+      EXPECT_EQ(s.method, m->name);
+      EXPECT_EQ(validate(s), "") << p.name;
+      EXPECT_EQ(find_preset(*m, p.name), &p);
+    }
+    for (const ParamSpec& spec : m->params) {
+      DofSettings s;
+      s.method = m->name;
+      s.params[spec.name] = spec.default_value;
+      EXPECT_EQ(validate(s), "") << m->name << " " << spec.name;
+      s.params[spec.name] = spec.max + 1;
+      EXPECT_NE(validate(s), "") << m->name << " " << spec.name << " above its range";
+    }
+  }
+  EXPECT_EQ(find_method("no such method"), nullptr);
+}
+
+TEST(Registry, NextMethodVisitsEveryMethodThenWraps) {
+  std::string name = default_method().name;
+  std::vector<std::string> seen;
+  for (std::size_t i = 0; i < methods().size(); ++i) {
+    seen.push_back(name);
+    name = next_method(name).name;
+  }
+  EXPECT_EQ(name, default_method().name);
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(std::unique(seen.begin(), seen.end()), seen.end());
+}
+
+TEST(Registry, DescribeAndPassNamesComeFromTheMethod) {
+  DofSettings s;
+  s.method = "gaussian";
+  s.params["taps"] = 7;
+  EXPECT_EQ(describe(*find_method("gaussian"), s.params), "gaussian (taps 7, sigma 0.5)");
+  DepthOfField dof(s);
+  const std::vector<std::string> expected = {"coc", "downsample", "blur x", "blur y", "composite"};
+  EXPECT_EQ(dof.pass_names(), expected);
+  RgbImage color = testutil::random_color(32, 16, 5), out(32, 16);
+  Plane depth = testutil::constant_plane(32, 16, 9.0f);
+  PassTimes t;
+  dof.apply(color.view(), depth.view(), out.view(), &t);
+  ASSERT_EQ(t.passes.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(t.passes[i].name, expected[i]);
+  EXPECT_EQ(t.ms("no such pass"), 0.0);
 }

@@ -34,29 +34,29 @@ Frame random_frame(int w, int h, std::uint32_t seed) {
 }
 
 struct Case {
-  Method method;
+  std::string method;
   int components;
   CocModelKind model;
 };
 
 std::string name(const Case& c, Target t) {
-  return std::string(to_string(c.method)) + std::to_string(c.components) + "/" + to_string(t);
+  return std::string(c.method) + std::to_string(c.components) + "/" + to_string(t);
 }
 
 }  // namespace
 
 TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
   const Frame f = random_frame(83, 51, 5);
-  const Case cases[] = {{Method::Poisson, 0, CocModelKind::ThinLens},
-                        {Method::Gaussian, 0, CocModelKind::ThinLens},
-                        {Method::Circular, 1, CocModelKind::ThinLens},
-                        {Method::Circular, 2, CocModelKind::FocalRange},
-                        {Method::Circular, 6, CocModelKind::ThinLens}};
+  const Case cases[] = {{"poisson", 0, CocModelKind::ThinLens},
+                        {"gaussian", 0, CocModelKind::ThinLens},
+                        {"circular", 1, CocModelKind::ThinLens},
+                        {"circular", 2, CocModelKind::FocalRange},
+                        {"circular", 6, CocModelKind::ThinLens}};
   int compared = 0;
   for (const Case& c : cases) {
     DofSettings s;
     s.method = c.method;
-    s.circular_components = std::max(1, c.components);
+    if (s.method == "circular") s.params["components"] = std::max(1, c.components);
     s.coc.model = c.model;
     s.coc.lens = ThinLens{50, 1.4f, 3.0f, 36};
     s.coc.focal_range_m = 4;
@@ -73,8 +73,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
       for (int y = 0; y < ref_half.height(); ++y)
         for (int x = 0; x < ref_half.width(); ++x)
           ref_half.c[ch].at(x, y) = ref.half_color().c[ch].at(x, y);
-    ref.pass_blur_x();
-    ref.pass_blur_y();
+    ref.pass_blur();
     RgbImage ref_out(83, 51);
     ref.pass_composite(f.color.view(), ref_out.view());
     const float tol = c.components >= 3 ? 1e-4f : 2e-5f;
@@ -94,8 +93,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_LE(max_abs_diff(simd.half_color().c[ch], ref_half.c[ch].view()), 1e-6 * range)
             << name(c, t) << " downsample";
-      simd.pass_blur_x();
-      simd.pass_blur_y();
+      simd.pass_blur();
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_LE(max_abs_diff(simd.blurred().c[ch], ref.blurred().c[ch]), tol * range)
             << name(c, t) << " blur channel " << ch;

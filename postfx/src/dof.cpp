@@ -7,11 +7,24 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "pass_tables.h"
+#include "method.h"
 #include "passes.h"
 #include "thread_pool.h"
 
 namespace postfx {
+
+namespace {
+std::string describe_range(const ParamSpec& p) {
+  std::ostringstream r;
+  switch (p.kind) {
+    case ParamKind::Integer: r << p.min << ".." << p.max; break;
+    case ParamKind::OddInteger: r << "odd, " << p.min << ".." << p.max; break;
+    case ParamKind::Number: r << "in (" << p.min << ", " << p.max << "]"; break;
+    case ParamKind::Switch: r << "0 or 1"; break;
+  }
+  return r.str();
+}
+}  // namespace
 
 std::string validate(const DofSettings& s) {
   std::ostringstream e;
@@ -36,14 +49,27 @@ std::string validate(const DofSettings& s) {
   if (!e.str().empty()) return e.str();
   if (!std::isfinite(c.max_coc_px) || c.max_coc_px < 0 || c.max_coc_px > 256)
     return "max CoC must be 0..256 px";
-  if (s.circular_components < 1 || s.circular_components > 6) return "components must be 1..6";
-  if (s.circular_radius < 1 || s.circular_radius > (kMaxTaps - 1) / 2)
-    return "radius must be 1..64 taps";
-  if (s.poisson_points < 12 || s.poisson_points > 64) return "Poisson points must be 12..64";
-  if (s.gaussian_taps < 3 || s.gaussian_taps > 63 || s.gaussian_taps % 2 == 0)
-    return "Gaussian taps must be odd, 3..63";
-  if (!std::isfinite(s.gaussian_sigma) || s.gaussian_sigma <= 0.05f || s.gaussian_sigma > 4.0f)
-    return "Gaussian sigma must be in (0.05, 4] CoC radii";
+  const MethodInfo* method = find_method(s.method);
+  if (!method) return "unknown method '" + s.method + "' (use " + method_names() + ")";
+  for (const auto& [name, value] : s.params) {
+    if (find_param(*method, name)) continue;
+    std::string known;
+    for (const ParamSpec& p : method->params) known += (known.empty() ? "" : ", ") + p.name;
+    return method->name + " has no parameter '" + name + "' (its parameters: " + known + ")";
+  }
+  if (std::string err = method_module(s.method).validate(s.params); !err.empty()) return err;
+  for (const ParamSpec& p : method->params) {
+    const double v = param_value(*method, s.params, p.name);
+    const bool whole = v == std::floor(v);
+    bool ok = std::isfinite(v) && v <= p.max;
+    switch (p.kind) {
+      case ParamKind::Integer: ok = ok && whole && v >= p.min; break;
+      case ParamKind::OddInteger: ok = ok && whole && v >= p.min && std::fmod(v, 2.0) != 0; break;
+      case ParamKind::Number: ok = ok && v > p.min; break;
+      case ParamKind::Switch: ok = v == 0 || v == 1; break;
+    }
+    if (!ok) return method->name + " " + p.name + " must be " + describe_range(p);
+  }
   if (s.threads < 0 || s.threads > 256) return "threads must be 0..256";
   return {};
 }
@@ -54,13 +80,28 @@ float thin_lens_scale_px(const ThinLens& lens, int image_width) {
   return static_cast<float>(coc_at_infinity_m / (lens.sensor_width_mm * 1e-3) * image_width);
 }
 
-const char* to_string(Method m) {
-  switch (m) {
-    case Method::Poisson: return "poisson";
-    case Method::Gaussian: return "gaussian";
-    case Method::Circular: return "circular";
-  }
-  return "?";
+DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset) {
+  if (settings.method != method.name) settings.params.clear();
+  settings.method = method.name;
+  for (const auto& [name, value] : preset.values) settings.params[name] = value;
+  return settings;
+}
+
+double PassTimes::total_ms() const {
+  double t = 0;
+  for (const PassTime& p : passes) t += p.ms;
+  return t;
+}
+
+double PassTimes::ms(std::string_view name) const {
+  for (const PassTime& p : passes)
+    if (p.name == name) return p.ms;
+  return 0;
+}
+
+CocParams make_coc_params(const CocSettings& c, int image_width) {
+  return {c.model, thin_lens_scale_px(c.lens, image_width), c.lens.focus_m, c.focal_range_m,
+          c.max_coc_px};
 }
 
 const char* to_string(Target t) {
@@ -90,11 +131,7 @@ std::int64_t hwy_bit(Target t) {
 bool target_available(Target t) {
   if (t == Target::Scalar) return true;
   const std::int64_t bit = hwy_bit(t);
-  return bit != 0 && simd_passes(bit) != nullptr && (simd_supported_targets() & bit) != 0;
-}
-
-const PassKernels& kernels_for(Target t) {
-  return t == Target::Scalar ? reference_passes() : *simd_passes(hwy_bit(t));
+  return bit != 0 && simd_shared_kernels(bit) != nullptr && (simd_supported_targets() & bit) != 0;
 }
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -116,15 +153,9 @@ Target best_target() {
   return Target::Scalar;
 }
 
-// Kernel tables in the form the passes take; the pointers in the params point into tables,
-// which the GL path builds the same way (pass_tables.h).
-struct DepthOfField::Kernels {
+struct DepthOfField::Shared {
   CocParams coc{};
-  PassTables tables;
-  PoissonParams poisson{};
-  GaussParams gauss{};
-  CircularParams circ{};
-  const PassKernels* passes = nullptr;
+  const SharedKernels* kernels = nullptr;
 };
 
 DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
@@ -134,32 +165,14 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
     throw std::invalid_argument(std::string("SIMD target ") + to_string(target_) +
                                 " is not available on this CPU or in this build");
   pool_ = std::make_unique<ThreadPool>(settings.threads);
-  kernels_ = std::make_unique<Kernels>();
-  Kernels& k = *kernels_;
-  k.passes = &kernels_for(target_);
-
-  k.tables = make_pass_tables(settings);
-  PassTables& t = k.tables;
-  switch (settings.method) {
-    case Method::Poisson:
-      k.poisson = {settings.poisson_points, t.poisson_x.data(), t.poisson_y.data(),
-                   t.poisson_length.data(), settings.poisson_depth_aware};
-      break;
-    case Method::Gaussian:
-      k.gauss = {settings.gaussian_taps, t.gauss_offsets.data(), t.gauss_weights.data()};
-      break;
-    case Method::Circular:
-      k.circ.components = t.circ_components;
-      k.circ.taps = static_cast<int>(t.circ_offsets.size());
-      k.circ.offsets = t.circ_offsets.data();
-      for (int c = 0; c < k.circ.components; ++c) {
-        k.circ.x_re[c] = t.circ_x_re[c].data();
-        k.circ.x_im[c] = t.circ_x_im[c].data();
-        k.circ.y_re[c] = t.circ_y_re[c].data();
-        k.circ.y_im[c] = t.circ_y_im[c].data();
-      }
-      break;
-  }
+  shared_ = std::make_unique<Shared>();
+  const std::int64_t bit = hwy_bit(target_);
+  shared_->kernels = bit == 0 ? &reference_shared_kernels() : simd_shared_kernels(bit);
+  const MethodModule& module = method_module(settings.method);
+  chain_ = module.make_chain(settings.params, bit);
+  pass_names_ = {"coc", "downsample"};
+  for (const std::string& n : module.pass_names) pass_names_.push_back(n);
+  pass_names_.push_back("composite");
 }
 
 DepthOfField::~DepthOfField() = default;
@@ -173,22 +186,8 @@ void DepthOfField::prepare(int width, int height) {
   coc_ = Plane(width, height);
   half_coc_ = Plane(hw, hh);
   half_color_ = RgbImage(hw, hh);
-  // The separable blurs are done with the quarter-res colour once their first pass has run,
-  // so their second pass writes over it; only Poisson, which reads and writes in one pass,
-  // needs its own output image.
-  blurred_ = settings_.method == Method::Poisson ? RgbImage(hw, hh) : RgbImage();
-  gauss_tmp_ = RgbImage();
-  circ_tmp_.clear();
-  if (settings_.method == Method::Gaussian) gauss_tmp_ = RgbImage(hw, hh);
-  if (settings_.method == Method::Circular) {
-    const int planes = 6 * settings_.circular_components;
-    if (kernels_->passes->circular_blocked) {
-      circ_tmp_.emplace_back(planes * static_cast<int>(half_coc_.stride()), hh);
-    } else {
-      for (int i = 0; i < planes; ++i) circ_tmp_.emplace_back(hw, hh);
-    }
-  }
-  kernels_->coc = make_coc_params(settings_.coc, width);
+  chain_->prepare({half_color_.view(), half_coc_.view()});
+  shared_->coc = make_coc_params(settings_.coc, width);
 }
 
 void DepthOfField::set_coc(const CocSettings& coc) {
@@ -196,99 +195,55 @@ void DepthOfField::set_coc(const CocSettings& coc) {
   next.coc = coc;
   if (std::string err = validate(next); !err.empty()) throw std::invalid_argument(err);
   settings_.coc = coc;
-  if (width_ > 0) kernels_->coc = make_coc_params(coc, width_);
+  if (width_ > 0) shared_->coc = make_coc_params(coc, width_);
 }
 
 std::size_t DepthOfField::working_bytes() const {
-  std::size_t b = coc_.bytes() + half_coc_.bytes() + half_color_.bytes() + blurred_.bytes() +
-                  gauss_tmp_.bytes();
-  for (const Plane& p : circ_tmp_) b += p.bytes();
-  return b;
-}
-
-RgbView DepthOfField::blur_output() {
-  return settings_.method == Method::Poisson ? blurred_.view() : half_color_.view();
+  return coc_.bytes() + half_coc_.bytes() + half_color_.bytes() + chain_->working_bytes();
 }
 
 ConstRgbView DepthOfField::blurred() const {
-  return settings_.method == Method::Poisson ? blurred_.view() : half_color_.view();
-}
-
-CircularTemp DepthOfField::circular_temp() {
-  CircularTemp t;
-  if (kernels_->passes->circular_blocked) {
-    t.blocked = circ_tmp_.at(0).view();
-  } else {
-    for (Plane& p : circ_tmp_) t.planes.push_back(p.view());
-  }
-  return t;
+  return chain_->blurred();
 }
 
 void DepthOfField::pass_coc(ConstImageView depth) {
-  const auto& k = *kernels_;
+  const Shared& k = *shared_;
   pool_->parallel_for(height_,
-                      [&](int y0, int y1) { k.passes->coc(k.coc, depth, coc_.view(), y0, y1); });
+                      [&](int y0, int y1) { k.kernels->coc(k.coc, depth, coc_.view(), y0, y1); });
 }
 
 void DepthOfField::pass_downsample(const ConstRgbView& color) {
-  const auto& k = *kernels_;
+  const Shared& k = *shared_;
   const RgbView half = half_color_.view();
   pool_->parallel_for(half_coc_.height(), [&](int y0, int y1) {
-    k.passes->downsample(color, coc_.view(), half, half_coc_.view(), y0, y1);
+    k.kernels->downsample(color, coc_.view(), half, half_coc_.view(), y0, y1);
   });
 }
 
-void DepthOfField::pass_blur_x() {
-  const auto& k = *kernels_;
-  const ConstRgbView in = half_color_.view();
-  const int rows = half_coc_.height();
-  switch (settings_.method) {
-    case Method::Poisson: {
-      const RgbView out = blur_output();
-      pool_->parallel_for(rows, [&](int y0, int y1) {
-        k.passes->poisson(k.poisson, in, half_coc_.view(), out, y0, y1);
-      });
-      break;
-    }
-    case Method::Gaussian: {
-      const RgbView out = gauss_tmp_.view();
-      pool_->parallel_for(rows, [&](int y0, int y1) {
-        k.passes->gauss_x(k.gauss, in, half_coc_.view(), out, y0, y1);
-      });
-      break;
-    }
-    case Method::Circular: {
-      const CircularTemp out = circular_temp();
-      pool_->parallel_for(rows, [&](int y0, int y1) {
-        k.passes->circ_x(k.circ, in, half_coc_.view(), out, y0, y1);
-      });
-      break;
-    }
-  }
-}
-
-void DepthOfField::pass_blur_y() {
-  const auto& k = *kernels_;
-  const int rows = half_coc_.height();
-  const RgbView out = blur_output();
-  if (settings_.method == Method::Gaussian) {
-    const ConstRgbView in = gauss_tmp_.view();
-    pool_->parallel_for(rows, [&](int y0, int y1) {
-      k.passes->gauss_y(k.gauss, in, half_coc_.view(), out, y0, y1);
-    });
-  } else if (settings_.method == Method::Circular) {
-    const CircularTemp in = circular_temp();
-    pool_->parallel_for(
-        rows, [&](int y0, int y1) { k.passes->circ_y(k.circ, in, half_coc_.view(), out, y0, y1); });
-  }
+void DepthOfField::pass_blur() {
+  for (const MethodPass& p : chain_->passes()) pool_->parallel_for(half_coc_.height(), p.rows);
 }
 
 void DepthOfField::pass_composite(const ConstRgbView& color, const RgbView& out) {
-  const auto& k = *kernels_;
+  const Shared& k = *shared_;
   const ConstRgbView blurred_view = blurred();
   pool_->parallel_for(height_, [&](int y0, int y1) {
-    k.passes->composite(color, coc_.view(), blurred_view, out, y0, y1);
+    k.kernels->composite(color, coc_.view(), blurred_view, out, y0, y1);
   });
+}
+
+void DepthOfField::run_pass(std::size_t index, const FrameIo& io) {
+  const std::size_t method_passes = chain_->passes().size();
+  if (index == 0)
+    pass_coc(io.depth);
+  else if (index == 1)
+    pass_downsample(io.color);
+  else if (index < 2 + method_passes)
+    pool_->parallel_for(half_coc_.height(), chain_->passes()[index - 2].rows);
+  else if (index == 2 + method_passes)
+    pass_composite(io.color, io.out);
+  else
+    throw std::out_of_range("DepthOfField::run_pass: no pass " + std::to_string(index));
 }
 
 void DepthOfField::apply(const ConstRgbView& color, ConstImageView depth, const RgbView& out,
@@ -302,22 +257,13 @@ void DepthOfField::apply(const ConstRgbView& color, ConstImageView depth, const 
     throw std::invalid_argument("depth must be the size of the colour image");
   prepare(w, h);
   PassTimes t;
-  auto t0 = std::chrono::steady_clock::now();
-  pass_coc(depth);
-  t.coc_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  pass_downsample(color);
-  t.downsample_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  pass_blur_x();
-  t.blur_x_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  pass_blur_y();
-  t.blur_y_ms = ms_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  pass_composite(color, out);
-  t.composite_ms = ms_since(t0);
-  if (times) *times = t;
+  const FrameIo io{color, depth, out};
+  for (std::size_t i = 0; i < pass_names_.size(); ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run_pass(i, io);
+    t.passes.push_back({pass_names_[i], ms_since(t0)});
+  }
+  if (times) *times = std::move(t);
 }
 
 }  // namespace postfx

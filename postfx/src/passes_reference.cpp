@@ -1,5 +1,6 @@
-// The scalar reference path: plain loops over the per-pixel math of passes.h, which in turn
-// calls the shared shader source. Slow and exact; every SIMD target is tested against it.
+// The scalar reference of the shared passes: plain loops over the per-pixel math of passes.h,
+// which in turn calls the shared shader source. Slow and exact; every SIMD target is tested
+// against it. Each method's reference rows are in its own folder.
 #include "passes.h"
 
 namespace postfx {
@@ -16,36 +17,6 @@ void downsample_rows(const ConstRgbView& color, ConstImageView coc, const RgbVie
     for (int x = 0; x < half_coc.width; ++x) ref::downsample(color, coc, half, half_coc, x, y);
 }
 
-void poisson_rows(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
-                  const RgbView& out, int y0, int y1) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::poisson(p, in, coc, out, x, y);
-}
-
-void gauss_x_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                  const RgbView& out, int y0, int y1) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, true);
-}
-
-void gauss_y_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                  const RgbView& out, int y0, int y1) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
-}
-
-void circ_x_rows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const CircularTemp& out, int y0, int y1) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_x(p, in, coc, out.planes.data(), x, y);
-}
-
-void circ_y_rows(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1) {
-  for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_y(p, in.planes.data(), coc, out, x, y);
-}
-
 void composite_rows(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
                     const RgbView& out, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
@@ -54,10 +25,8 @@ void composite_rows(const ConstRgbView& color, ConstImageView coc, const ConstRg
 
 }  // namespace
 
-const PassKernels& reference_passes() {
-  static const PassKernels table{coc_rows,     downsample_rows, poisson_rows,
-                                 gauss_x_rows, gauss_y_rows,    circ_x_rows,
-                                 circ_y_rows,  composite_rows,  false};
+const SharedKernels& reference_shared_kernels() {
+  static const SharedKernels table{coc_rows, downsample_rows, composite_rows};
   return table;
 }
 

@@ -3,13 +3,14 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "postfx/image.h"
+#include "postfx/methods.h"
 
 namespace postfx {
 
-enum class Method { Poisson, Gaussian, Circular };
 enum class CocModelKind { ThinLens, FocalRange };
 
 // Which implementation runs the passes. Scalar is the reference path built from the shared
@@ -33,13 +34,8 @@ struct CocSettings {
 
 struct DofSettings {
   CocSettings coc;
-  Method method = Method::Circular;
-  int circular_components = 2;  // 1..6
-  int circular_radius = 8;      // taps either side of the centre: 2 * radius + 1 taps
-  int poisson_points = 32;      // 12..64
-  bool poisson_depth_aware = true;
-  int gaussian_taps = 13;       // odd, 3..63
-  float gaussian_sigma = 0.5f;  // in units of the CoC radius
+  std::string method = default_method().name;  // a name from methods()
+  MethodParams params;  // that method's quality parameters; missing ones take their defaults
   Target target = Target::Best;
   int threads = 0;  // 0: one per hardware thread
 };
@@ -50,12 +46,20 @@ std::string validate(const DofSettings& settings);
 // CoC of a point at infinity for the thin lens, full-res pixels, for an image this wide.
 float thin_lens_scale_px(const ThinLens& lens, int image_width);
 
+// The settings with a preset's values applied over their parameters (the method is set too).
+DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset);
+
+// Each pass's time, in the order the passes ran; which passes there are depends on the method.
+struct PassTime {
+  std::string name;
+  double ms = 0;
+};
 struct PassTimes {
-  double coc_ms = 0, downsample_ms = 0, blur_x_ms = 0, blur_y_ms = 0, composite_ms = 0;
-  double total_ms() const { return coc_ms + downsample_ms + blur_x_ms + blur_y_ms + composite_ms; }
+  std::vector<PassTime> passes;
+  double total_ms() const;
+  double ms(std::string_view name) const;  // 0 when no pass has this name
 };
 
-const char* to_string(Method m);
 const char* to_string(Target t);
 // Targets this build compiled and this CPU runs (Scalar always; Best excluded).
 std::vector<Target> available_targets();
@@ -63,7 +67,7 @@ std::vector<Target> available_targets();
 Target best_target();
 
 class ThreadPool;
-struct CircularTemp;
+class MethodChain;
 
 // The whole chain: CoC, quarter-res downsample, blur, composite. Buffers are kept between
 // frames of the same size. Not safe to call from two threads at once.
@@ -86,21 +90,28 @@ class DepthOfField {
   void apply(const ConstRgbView& color, ConstImageView depth, const RgbView& out,
              PassTimes* times = nullptr);
 
-  // The passes one by one, for tests and benchmarks, in this order (the separable blurs'
-  // second pass overwrites the quarter-res colour). Each uses the buffers of the last prepare().
+  // The passes one by one, for tests and benchmarks: "coc", "downsample", the method's own
+  // passes, "composite". Each uses the buffers of the last prepare().
+  struct FrameIo {
+    ConstRgbView color;
+    ConstImageView depth;
+    RgbView out;
+  };
   void prepare(int width, int height);
+  const std::vector<std::string>& pass_names() const { return pass_names_; }
+  void run_pass(std::size_t index, const FrameIo& io);
+  // The shared passes by name, and the method's passes all together.
   void pass_coc(ConstImageView depth);
   void pass_downsample(const ConstRgbView& color);
-  void pass_blur_x();  // Poisson does all its work here
-  void pass_blur_y();  // no-op for Poisson
+  void pass_blur();
   void pass_composite(const ConstRgbView& color, const RgbView& out);
 
   // Intermediates, valid after the passes that fill them.
   ConstImageView coc() const { return coc_.view(); }
   ConstImageView half_coc() const { return half_coc_.view(); }
   ConstRgbView half_color() const { return half_color_.view(); }
-  // The blur's quarter-res output. Gaussian and circular write it over half_color(), which
-  // their first pass has finished with; only Poisson keeps a separate image.
+  // The blur's quarter-res output (some methods write it over half_color(), which their first
+  // pass has finished with).
   ConstRgbView blurred() const;
 
   // Bytes of the buffers this method allocated for the current size (full-res CoC included).
@@ -110,15 +121,13 @@ class DepthOfField {
   DofSettings settings_;
   Target target_;
   std::unique_ptr<ThreadPool> pool_;
-  struct Kernels;
-  std::unique_ptr<Kernels> kernels_;
+  struct Shared;
+  std::unique_ptr<Shared> shared_;
+  std::unique_ptr<MethodChain> chain_;
+  std::vector<std::string> pass_names_;
   int width_ = 0, height_ = 0;
   Plane coc_, half_coc_;
-  RgbImage half_color_, blurred_;
-  RgbImage gauss_tmp_;           // Gaussian x pass
-  std::vector<Plane> circ_tmp_;  // circular x pass: (re, im) x component x channel
-  CircularTemp circular_temp();
-  RgbView blur_output();
+  RgbImage half_color_;
 };
 
 }  // namespace postfx

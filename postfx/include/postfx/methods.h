@@ -1,0 +1,66 @@
+// The registry of depth-of-field methods: what every front end (dof apply, dof eval, the
+// benchmarks, the game) iterates instead of naming a method. Each method lives in its own
+// folder, postfx/methods/<name>/, and appears here through one line of src/registry.cpp.
+#pragma once
+
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace postfx {
+
+// A method's quality parameters, by name; a missing entry takes the parameter's default.
+using MethodParams = std::map<std::string, double, std::less<>>;
+
+enum class ParamKind {
+  Integer,     // whole number in [min, max]
+  OddInteger,  // odd whole number in [min, max]
+  Number,      // real number in (min, max]
+  Switch,      // 0 or 1; front ends offer --no-NAME when the default is 1
+};
+
+struct ParamSpec {
+  std::string name;  // also the command-line flag: --NAME
+  ParamKind kind;
+  double min, max, default_value;
+  std::string help;  // one line, with its unit
+};
+
+// A named assignment of some of a method's parameters. `tier` is "low", "medium" or "high" for
+// the three presets the game's quality setting picks, empty for the others; dof eval runs all.
+struct Preset {
+  std::string name;
+  std::string tier;
+  MethodParams values;
+};
+
+struct MethodInfo {
+  std::string name;     // as typed: --method NAME
+  std::string summary;  // one line for --help
+  std::vector<ParamSpec> params;
+  std::vector<Preset> presets;
+};
+
+// Every method, in a fixed order (the order of --help, the eval report and the M key).
+const std::vector<const MethodInfo*>& methods();
+// nullptr when no method has this name.
+const MethodInfo* find_method(std::string_view name);
+// "poisson, gaussian or circular": for messages.
+std::string method_names();
+// The method a front end starts with.
+const MethodInfo& default_method();
+// The next method after `name` in registry order, wrapping (the game's M key).
+const MethodInfo& next_method(std::string_view name);
+
+const ParamSpec* find_param(const MethodInfo& m, std::string_view name);
+const Preset* find_preset(const MethodInfo& m, std::string_view name);
+// The preset of this tier ("low", "medium", "high"); nullptr when the method has none.
+const Preset* find_tier(const MethodInfo& m, std::string_view tier);
+// A parameter's value in `params`, or its default when absent. Throws std::invalid_argument
+// when the method has no such parameter.
+double param_value(const MethodInfo& m, const MethodParams& params, std::string_view name);
+// "circular (components 2, radius 8)": every parameter with its value.
+std::string describe(const MethodInfo& m, const MethodParams& params);
+
+}  // namespace postfx

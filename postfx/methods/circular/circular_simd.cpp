@@ -1,0 +1,270 @@
+// The circular kernel's two passes as Highway SIMD: the same math as circular_x.glsl and
+// circular_y.glsl through circular.h's reference, vectorised across a row's pixels.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "methods/circular/circular_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+#include <hwy/aligned_allocator.h>
+
+#include "methods/circular/circular.h"
+
+#include "simd/fetch-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace postfx {
+namespace HWY_NAMESPACE {
+
+// Accumulators as nested structs rather than arrays, which the compiler keeps in registers:
+// one per component, part (real, imaginary) and channel, so the FMA chains stay short.
+template <int C>
+struct Acc {
+  V re0, re1, re2, im0, im1, im2;
+  Acc<C - 1> rest;
+};
+template <>
+struct Acc<0> {};
+
+template <int C>
+HWY_INLINE void ZeroAcc(Acc<C>& acc) {
+  if constexpr (C > 0) {
+    const D d;
+    acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
+    ZeroAcc(acc.rest);
+  }
+}
+
+// Weights broadcast once per call into whole vectors, so FMAs take them straight from memory.
+class WeightTable {
+ public:
+  WeightTable(int taps, int columns) : columns_(columns) {
+    const D d;
+    lanes_ = hn::Lanes(d);
+    data_ = hwy::AllocateAligned<float>(static_cast<std::size_t>(taps) * columns * lanes_);
+  }
+  void set(int tap, int column, float w) {
+    const D d;
+    hn::Store(hn::Set(d, w), d, ptr(tap, column));
+  }
+  V get(int tap, int column) const {
+    const D d;
+    return hn::Load(d, ptr(tap, column));
+  }
+
+ private:
+  float* ptr(int tap, int column) const {
+    return data_.get() + (static_cast<std::size_t>(tap) * columns_ + column) * lanes_;
+  }
+  hwy::AlignedFreeUniquePtr<float[]> data_;
+  int columns_;
+  std::size_t lanes_;
+};
+
+// x pass: the three channels' samples of tap i feed every component's two weights.
+template <int C, int K = 0>
+HWY_INLINE void AccumulateX(Acc<C>& acc, const WeightTable& w, int i, V s0, V s1, V s2) {
+  if constexpr (C > 0) {
+    const V wr = w.get(i, 2 * K), wi = w.get(i, 2 * K + 1);
+    acc.re0 = hn::MulAdd(wr, s0, acc.re0);
+    acc.re1 = hn::MulAdd(wr, s1, acc.re1);
+    acc.re2 = hn::MulAdd(wr, s2, acc.re2);
+    acc.im0 = hn::MulAdd(wi, s0, acc.im0);
+    acc.im1 = hn::MulAdd(wi, s1, acc.im1);
+    acc.im2 = hn::MulAdd(wi, s2, acc.im2);
+    AccumulateX<C - 1, K + 1>(acc.rest, w, i, s0, s1, s2);
+  }
+}
+// Stores one block: per component re R, re G, re B, im R, im G, im B, one vector each.
+template <int C, int K = 0>
+HWY_INLINE void StoreX(const Acc<C>& acc, float* block) {
+  if constexpr (C > 0) {
+    const D d;
+    const std::size_t n = hn::Lanes(d);
+    float* b = block + 6 * K * n;
+    hn::Store(acc.re0, d, b);
+    hn::Store(acc.re1, d, b + n);
+    hn::Store(acc.re2, d, b + 2 * n);
+    hn::Store(acc.im0, d, b + 3 * n);
+    hn::Store(acc.im1, d, b + 4 * n);
+    hn::Store(acc.im2, d, b + 5 * n);
+    StoreX<C - 1, K + 1>(acc.rest, block);
+  }
+}
+
+// y pass (Niemitalo's form), one component at a time over the tap plans: two real weights
+// on the x pass's real and imaginary values of each channel, six accumulators. In the fast
+// case the interpolation moves into the weights, w (a + f (b - a)) = (w - w f) a + (w f) b,
+// computed once per tap for all three channels.
+struct YAcc {
+  V re0, re1, re2, im0, im1, im2;
+};
+HWY_INLINE void AccumulateYFast(YAcc& acc, V wr, V wi, const float* const* pl, V f,
+                                std::ptrdiff_t a, std::ptrdiff_t b) {
+  const D d;
+  const V wrb = wr * f, wib = wi * f;
+  const V wra = wr - wrb, wia = wi - wib;
+  acc.re0 =
+      hn::MulAdd(wrb, hn::LoadU(d, pl[0] + b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + a), acc.re0));
+  acc.re1 =
+      hn::MulAdd(wrb, hn::LoadU(d, pl[1] + b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + a), acc.re1));
+  acc.re2 =
+      hn::MulAdd(wrb, hn::LoadU(d, pl[2] + b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + a), acc.re2));
+  acc.im0 =
+      hn::MulAdd(wib, hn::LoadU(d, pl[3] + b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + a), acc.im0));
+  acc.im1 =
+      hn::MulAdd(wib, hn::LoadU(d, pl[4] + b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + a), acc.im1));
+  acc.im2 =
+      hn::MulAdd(wib, hn::LoadU(d, pl[5] + b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + a), acc.im2));
+}
+HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl,
+                                   const ColFetch& f) {
+  acc.re0 = hn::MulAdd(wr, FetchCol(pl[0], f), acc.re0);
+  acc.re1 = hn::MulAdd(wr, FetchCol(pl[1], f), acc.re1);
+  acc.re2 = hn::MulAdd(wr, FetchCol(pl[2], f), acc.re2);
+  acc.im0 = hn::MulAdd(wi, FetchCol(pl[3], f), acc.im0);
+  acc.im1 = hn::MulAdd(wi, FetchCol(pl[4], f), acc.im1);
+  acc.im2 = hn::MulAdd(wi, FetchCol(pl[5], f), acc.im2);
+}
+
+
+// The circular passes run whole vectors up to the padded width: their buffers are ours and
+// their rows padded (Plane), and lanes past the width read clamped samples.
+bool PaddedForVectors(ConstImageView v) {
+  const D d;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(hn::Lanes(d));
+  return (v.width + n - 1) / n * n <= v.stride;
+}
+
+template <int C>
+void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
+                const CircularTemp& out, int y0, int y1) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  HWY_ASSERT(PaddedForVectors(coc) && out.blocked.width >= 6 * C * coc.stride);
+  WeightTable w(p.taps, 2 * C);
+  for (int i = 0; i < p.taps; ++i)
+    for (int c = 0; c < C; ++c) {
+      w.set(i, 2 * c, p.x_re[c][i]);
+      w.set(i, 2 * c + 1, p.x_im[c][i]);
+    }
+  for (int y = y0; y < y1; ++y) {
+    const float* r0 = in.c[0].row(y);
+    const float* r1 = in.c[1].row(y);
+    const float* r2 = in.c[2].row(y);
+    for (int x = 0; x < coc.width; x += n) {
+      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      Acc<C> acc;
+      ZeroAcc(acc);
+      for (int i = 0; i < p.taps; ++i) {
+        const TapPlan t = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, coc.width);
+        AccumulateX(acc, w, i, FetchRowTap(r0, t, x, coc.width), FetchRowTap(r1, t, x, coc.width),
+                    FetchRowTap(r2, t, x, coc.width));
+      }
+      StoreX(acc, out.blocked.row(y) + 6 * C * x);
+    }
+  }
+}
+
+template <int C>
+void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
+                const RgbView& out, int y0, int y1) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  HWY_ASSERT(PaddedForVectors(coc) && PaddedForVectors(out.c[0]) && PaddedForVectors(out.c[1]) &&
+             PaddedForVectors(out.c[2]));
+  const std::ptrdiff_t stride = in.blocked.stride;
+  const int h = coc.height;
+  WeightTable w(p.taps, 2 * C);
+  for (int i = 0; i < p.taps; ++i)
+    for (int c = 0; c < C; ++c) {
+      w.set(i, 2 * c, p.y_re[c][i]);
+      w.set(i, 2 * c + 1, p.y_im[c][i]);
+    }
+  // Tap plans of the current vector, kept as separate arrays and written field by field:
+  // building a TapPlan and copying it stalls on store forwarding.
+  const auto plan_f = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
+  const auto plan_offset = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
+  std::ptrdiff_t plan_a[kMaxTaps], plan_b[kMaxTaps];
+  bool plan_fast[kMaxTaps];
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < coc.width; x += n) {
+      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const int block = 6 * C * x;  // the block's first float within a row
+      for (int i = 0; i < p.taps; ++i) {
+        const V offset = hn::Set(d, p.offsets[i]) * r;
+        const Offsets o = SplitOffsets(offset);
+        hn::Store(o.f, d, plan_f.get() + i * n);
+        hn::Store(offset, d, plan_offset.get() + i * n);
+        plan_a[i] = std::clamp(y + o.kmin, 0, h - 1) * stride + block;
+        plan_b[i] = std::clamp(y + o.kmin + 1, 0, h - 1) * stride + block;
+        plan_fast[i] = o.spread == 0;
+      }
+      V o0 = hn::Zero(d), o1 = hn::Zero(d), o2 = hn::Zero(d);
+      for (int c = 0; c < C; ++c) {
+        // Within a block, component c holds re R, re G, re B, im R, im G, im B.
+        const float* pl[6];
+        for (int k = 0; k < 6; ++k) pl[k] = in.blocked.data + (6 * c + k) * n;
+        YAcc acc;
+        acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
+        for (int i = 0; i < p.taps; ++i) {
+          const V wr = w.get(i, 2 * c), wi = w.get(i, 2 * c + 1);
+          if (HWY_LIKELY(plan_fast[i])) {
+            AccumulateYFast(acc, wr, wi, pl, hn::Load(d, plan_f.get() + i * n), plan_a[i],
+                            plan_b[i]);
+          } else {
+            const ColFetch f = PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride);
+            AccumulateYGeneral(acc, wr, wi, pl, f);
+          }
+        }
+        o0 = o0 + (acc.re0 + acc.im0);
+        o1 = o1 + (acc.re1 + acc.im1);
+        o2 = o2 + (acc.re2 + acc.im2);
+      }
+      hn::StoreU(hn::Max(o0, hn::Zero(d)), d, out.c[0].row(y) + x);
+      hn::StoreU(hn::Max(o1, hn::Zero(d)), d, out.c[1].row(y) + x);
+      hn::StoreU(hn::Max(o2, hn::Zero(d)), d, out.c[2].row(y) + x);
+    }
+  }
+}
+
+void CircXRows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
+               const CircularTemp& out, int y0, int y1) {
+  switch (p.components) {
+    case 1: return CircXRowsT<1>(p, in, coc, out, y0, y1);
+    case 2: return CircXRowsT<2>(p, in, coc, out, y0, y1);
+    case 3: return CircXRowsT<3>(p, in, coc, out, y0, y1);
+    case 4: return CircXRowsT<4>(p, in, coc, out, y0, y1);
+    case 5: return CircXRowsT<5>(p, in, coc, out, y0, y1);
+    default: return CircXRowsT<6>(p, in, coc, out, y0, y1);
+  }
+}
+
+void CircYRows(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
+               const RgbView& out, int y0, int y1) {
+  switch (p.components) {
+    case 1: return CircYRowsT<1>(p, in, coc, out, y0, y1);
+    case 2: return CircYRowsT<2>(p, in, coc, out, y0, y1);
+    case 3: return CircYRowsT<3>(p, in, coc, out, y0, y1);
+    case 4: return CircYRowsT<4>(p, in, coc, out, y0, y1);
+    case 5: return CircYRowsT<5>(p, in, coc, out, y0, y1);
+    default: return CircYRowsT<6>(p, in, coc, out, y0, y1);
+  }
+}
+
+
+const CircularKernels kCircularTable{CircXRows, CircYRows};
+
+}  // namespace HWY_NAMESPACE
+}  // namespace postfx
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "simd/targets.h"
+namespace postfx {
+
+const CircularKernels* circular_simd_kernels(std::int64_t target) {
+  return pick_simd_table<CircularKernels>(target, POSTFX_SIMD_TABLES(kCircularTable));
+}
+
+}  // namespace postfx
+#endif  // HWY_ONCE

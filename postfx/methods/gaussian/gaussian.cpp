@@ -1,0 +1,109 @@
+// The Gaussian method's module: its registry entry, tables, reference rows and CPU chain.
+#include "gaussian.h"
+
+#include <cmath>
+#include <memory>
+
+#include "method.h"
+#include "postfx/kernels.h"
+
+namespace postfx {
+namespace {
+
+void blur_x_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
+                 const RgbView& out, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, true);
+}
+
+void blur_y_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
+                 const RgbView& out, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
+}
+
+MethodInfo info() {
+  MethodInfo m;
+  m.name = "gaussian";
+  m.summary = "separable Gaussian, an x and a y pass (the seed's method 2)";
+  m.params = {
+      {"taps", ParamKind::OddInteger, 3, 63, 13, "taps per pass, odd, 3..63"},
+      {"sigma", ParamKind::Number, 0.05, 4, 0.5, "sigma in CoC radii, (0.05, 4]"},
+  };
+  const char* tiers[] = {"low", "medium", "high"};
+  int i = 0;
+  for (int n : {7, 13, 25}) m.presets.push_back({"gaussian" + std::to_string(n), tiers[i++], {{"taps", n}}});
+  return m;
+}
+
+std::string validate(const MethodParams& params) {
+  const MethodInfo& m = *find_method("gaussian");
+  const double taps = param_value(m, params, "taps");
+  const double sigma = param_value(m, params, "sigma");
+  if (!(taps >= 3 && taps <= 63) || taps != std::floor(taps) || static_cast<int>(taps) % 2 == 0)
+    return "Gaussian taps must be odd, 3..63";
+  if (!std::isfinite(sigma) || sigma <= 0.05 || sigma > 4.0)
+    return "Gaussian sigma must be in (0.05, 4] CoC radii";
+  return {};
+}
+
+class GaussianChain final : public MethodChain {
+ public:
+  GaussianChain(const MethodParams& params, std::int64_t target)
+      : tables_(make_gaussian_tables(params)),
+        kernels_(target == 0 ? &gaussian_reference_kernels() : gaussian_simd_kernels(target)) {
+    p_ = {static_cast<int>(tables_.offsets.size()), tables_.offsets.data(), tables_.weights.data()};
+  }
+  void prepare(const HalfRes& half) override {
+    if (tmp_.width() != half.color.width() || tmp_.height() != half.color.height())
+      tmp_ = RgbImage(half.color.width(), half.color.height());
+    const RgbView tmp = tmp_.view();
+    // The y pass writes over the quarter-res colour, which the x pass has finished with.
+    out_ = half.color;
+    passes_ = {{"blur x", [this, half, tmp](int y0, int y1) {
+                  kernels_->blur_x(p_, half.color, half.coc, tmp, y0, y1);
+                }},
+               {"blur y", [this, half, tmp](int y0, int y1) {
+                  kernels_->blur_y(p_, tmp, half.coc, half.color, y0, y1);
+                }}};
+  }
+  const std::vector<MethodPass>& passes() const override { return passes_; }
+  ConstRgbView blurred() const override { return out_; }
+  std::size_t working_bytes() const override { return tmp_.bytes(); }
+
+ private:
+  GaussianTables tables_;
+  const GaussianKernels* kernels_;
+  GaussParams p_{};
+  RgbImage tmp_;  // the x pass's output
+  RgbView out_;
+  std::vector<MethodPass> passes_;
+};
+
+}  // namespace
+
+GaussianTables make_gaussian_tables(const MethodParams& params) {
+  const MethodInfo& m = *find_method("gaussian");
+  const int taps = static_cast<int>(param_value(m, params, "taps"));
+  const float sigma = static_cast<float>(param_value(m, params, "sigma"));
+  GaussianTables t;
+  const int half = (taps - 1) / 2;
+  for (int i = -half; i <= half; ++i) t.offsets.push_back(static_cast<float>(i) / half);
+  t.weights = gaussian_weights(taps, sigma);
+  return t;
+}
+
+const GaussianKernels& gaussian_reference_kernels() {
+  static const GaussianKernels table{blur_x_rows, blur_y_rows};
+  return table;
+}
+
+const MethodModule& gaussian_module() {
+  static const MethodModule m{info(), {"blur x", "blur y"}, validate,
+                              [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
+                                return std::make_unique<GaussianChain>(p, t);
+                              }};
+  return m;
+}
+
+}  // namespace postfx

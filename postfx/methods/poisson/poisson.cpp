@@ -1,0 +1,98 @@
+// The Poisson method's module: its registry entry, tables, reference rows and CPU chain.
+#include "poisson.h"
+
+#include <cmath>
+#include <memory>
+
+#include "method.h"
+#include "postfx/kernels.h"
+
+namespace postfx {
+namespace {
+
+void gather_rows(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
+                 const RgbView& out, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < coc.width; ++x) ref::poisson(p, in, coc, out, x, y);
+}
+
+MethodInfo info() {
+  MethodInfo m;
+  m.name = "poisson";
+  m.summary = "Poisson-disc gather, one pass (the seed's method 1)";
+  m.params = {
+      {"points", ParamKind::Integer, 12, 64, 32, "samples in the disc, 12..64"},
+      {"halo-fix", ParamKind::Switch, 0, 1, 1,
+       "depth-aware sample weights, so sharp foreground does not bleed onto the blur"},
+  };
+  for (int n : {12, 16, 24, 32, 48, 64}) {
+    const char* tier = n == 16 ? "low" : n == 32 ? "medium" : n == 64 ? "high" : "";
+    m.presets.push_back({"poisson" + std::to_string(n), tier, {{"points", n}}});
+  }
+  m.presets.push_back({"poisson32-no-halo-fix", "", {{"points", 32}, {"halo-fix", 0}}});
+  return m;
+}
+
+std::string validate(const MethodParams& params) {
+  const double n = param_value(*find_method("poisson"), params, "points");
+  if (!(n >= 12 && n <= 64) || n != std::floor(n)) return "Poisson points must be 12..64";
+  return {};
+}
+
+class PoissonChain final : public MethodChain {
+ public:
+  PoissonChain(const MethodParams& params, std::int64_t target)
+      : tables_(make_poisson_tables(params)),
+        kernels_(target == 0 ? &poisson_reference_kernels() : poisson_simd_kernels(target)) {
+    p_ = {static_cast<int>(tables_.x.size()), tables_.x.data(), tables_.y.data(),
+          tables_.length.data(), tables_.depth_aware};
+  }
+  void prepare(const HalfRes& half) override {
+    if (out_.width() != half.color.width() || out_.height() != half.color.height())
+      out_ = RgbImage(half.color.width(), half.color.height());
+    const RgbView out = out_.view();
+    passes_ = {{"gather", [this, half, out](int y0, int y1) {
+                  kernels_->gather(p_, half.color, half.coc, out, y0, y1);
+                }}};
+  }
+  const std::vector<MethodPass>& passes() const override { return passes_; }
+  ConstRgbView blurred() const override { return out_.view(); }
+  std::size_t working_bytes() const override { return out_.bytes(); }
+
+ private:
+  PoissonTables tables_;
+  const PoissonKernels* kernels_;
+  PoissonParams p_{};
+  RgbImage out_;  // a gather reads and writes in one pass, so it needs its own output
+  std::vector<MethodPass> passes_;
+};
+
+}  // namespace
+
+PoissonTables make_poisson_tables(const MethodParams& params) {
+  PoissonTables t;
+  const MethodInfo& m = *find_method("poisson");
+  const int n = static_cast<int>(param_value(m, params, "points"));
+  for (const Point2& p : make_poisson_disc(n).points) {
+    t.x.push_back(p.x);
+    t.y.push_back(p.y);
+    t.length.push_back(std::hypot(p.x, p.y));
+  }
+  t.depth_aware = param_value(m, params, "halo-fix") != 0;
+  return t;
+}
+
+const PoissonKernels& poisson_reference_kernels() {
+  static const PoissonKernels table{gather_rows};
+  return table;
+}
+
+const MethodModule& poisson_module() {
+  static const MethodModule m{info(), {"gather"}, validate,
+                              [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
+                                return std::make_unique<PoissonChain>(p, t);
+                              }};
+  return m;
+}
+
+}  // namespace postfx

@@ -1,0 +1,61 @@
+// Poisson-disc gather (the seed's method 1): one pass, each quarter-res pixel averaging
+// samples of a Poisson disc scaled by its own CoC, weighted by eq. 3.10 made robust.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "passes.h"
+
+namespace postfx {
+
+struct PoissonParams {
+  int count;
+  const float* px;
+  const float* py;
+  const float* length;  // |(px, py)|
+  bool depth_aware;
+};
+
+// The disc's points as plain arrays, which the GL path uploads as they are.
+struct PoissonTables {
+  std::vector<float> x, y, length;
+  bool depth_aware = true;
+};
+PoissonTables make_poisson_tables(const MethodParams& params);
+
+struct PoissonKernels {
+  void (*gather)(const PoissonParams&, const ConstRgbView& in, ConstImageView coc,
+                 const RgbView& out, int y0, int y1);
+};
+const PoissonKernels& poisson_reference_kernels();
+const PoissonKernels* poisson_simd_kernels(std::int64_t hwy_target);
+
+namespace glsl {
+namespace {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+struct PoissonShader {
+  const PoissonParams& params;
+  ConstRgbView in;
+  ConstImageView coc;
+  int u_poissonCount, u_poissonDepthAware;
+  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
+  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  vec2 poissonPoint(int i) const { return vec2(params.px[i], params.py[i]); }
+  float poissonLength(int i) const { return params.length[i]; }
+#include "poisson.glsl"
+};
+#pragma GCC diagnostic pop
+}  // namespace
+}  // namespace glsl
+
+namespace ref {
+inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
+                    const RgbView& out, int x, int y) {
+  glsl::PoissonShader s{p, in, coc, p.count, p.depth_aware ? 1 : 0};
+  glsl::store_rgb(out, {x, y}, s.poissonPixel(glm::ivec2(x, y)));
+}
+}  // namespace ref
+
+}  // namespace postfx

@@ -1,0 +1,60 @@
+// What a depth-of-field method is to the chain: its registry entry, its parameter check, and
+// a factory for its CPU passes on one target. DepthOfField runs the shared passes (CoC,
+// downsample, composite) and, between them, whatever passes the method's chain lists.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "postfx/dof.h"
+#include "postfx/image.h"
+#include "postfx/methods.h"
+
+namespace postfx {
+
+// What the shared passes leave for a method: the quarter-res colour, which a method may
+// overwrite once its first pass has read it, and the quarter-res CoC.
+struct HalfRes {
+  RgbView color;
+  ConstImageView coc;
+};
+
+// One of a method's passes, bound to its buffers: fills quarter-res rows [y0, y1). Rows never
+// depend on each other's results, so the rows of one pass may run on any number of threads.
+struct MethodPass {
+  std::string name;
+  std::function<void(int y0, int y1)> rows;
+};
+
+// A method's CPU passes for one target: its tables (made at construction), its temporaries
+// and its passes (made by prepare()).
+class MethodChain {
+ public:
+  virtual ~MethodChain() = default;
+  // Allocates the temporaries for this quarter-res frame and binds the passes to `half`.
+  virtual void prepare(const HalfRes& half) = 0;
+  virtual const std::vector<MethodPass>& passes() const = 0;
+  // The quarter-res result of the last passes.
+  virtual ConstRgbView blurred() const = 0;
+  virtual std::size_t working_bytes() const = 0;
+};
+
+struct MethodModule {
+  MethodInfo info;
+  // The names of the chain's passes, in order (known before any frame).
+  std::vector<std::string> pass_names;
+  // Empty when these parameters (only names from info.params) are usable, else one sentence.
+  std::string (*validate)(const MethodParams& params);
+  // hwy_target 0 is the scalar reference; otherwise a Highway target bit this build compiled.
+  std::unique_ptr<MethodChain> (*make_chain)(const MethodParams& params, std::int64_t hwy_target);
+};
+
+// The registry (src/registry.cpp): every method's module, in the order of methods().
+const std::vector<const MethodModule*>& method_modules();
+// Throws std::invalid_argument naming the known methods when there is none of this name.
+const MethodModule& method_module(std::string_view name);
+
+}  // namespace postfx
