@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "base/timing.h"
 #include "engine/renderer.h"
 #include "engine/scene.h"
 #include "engine_gl/renderer_gl.h"
@@ -34,9 +35,7 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using base::ms_since;
 
 struct Options {
   int width = 1920, height = 1080, runs = 7, threads = 0;
@@ -133,11 +132,8 @@ int main(int argc, char** argv) {
   rs.height = opt.height;
   engine::Frame frame;
   engine::Renderer(scene, threads).render(camera, rs, frame);
-  const auto plane = [&](int i) {
-    return postfx::ConstImageView(frame.plane(i), opt.width, opt.height, frame.stride());
-  };
-  const postfx::ConstRgbView color({plane(0), plane(1), plane(2)});
-  const postfx::ConstImageView depth = plane(3);
+  const postfx::ConstRgbView color = frame.color();
+  const postfx::ConstImageView depth = frame.depth_view();
   postfx::RgbImage out(opt.width, opt.height);
 
   md << "| method | pass | CPU " << postfx::to_string(postfx::best_target())

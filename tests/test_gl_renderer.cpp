@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "base/srgb.h"
 #include "engine/renderer.h"
 #include "engine/scene.h"
 #include "engine_gl/renderer_gl.h"
@@ -18,7 +19,7 @@ namespace {
 
 double srgb(float linear) {
   const double v = std::clamp(static_cast<double>(linear), 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+  return base::linear_to_srgb(v);
 }
 
 // Pixels within `radius` of a silhouette of the software frame: where sky meets geometry, or
