@@ -48,7 +48,7 @@ target_link_libraries(OpenImageIO::OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OI
 add_subdirectory(postfx)
 add_subdirectory(engine)
 add_subdirectory(assets)
-add_subdirectory(bench/eval)
+add_subdirectory(eval)
 add_subdirectory(cli)
 # GL path begin (issue 5)
 # The optional GL path: glpath (EGL headless or GLFW context, programs, GPU timers), postfx_gl

@@ -13,5 +13,5 @@ add_executable(dof
   truth_cache.cpp
   eval.cpp
 )
-target_link_libraries(dof PRIVATE postfx engine eval_metrics example_scene OpenImageIO::OpenImageIO)
+target_link_libraries(dof PRIVATE postfx engine eval example_scene OpenImageIO::OpenImageIO)
 target_compile_definitions(dof PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")

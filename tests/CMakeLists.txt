@@ -20,7 +20,7 @@ gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The evaluation metrics, on known cases and against the ground truth.
 add_executable(eval_tests test_eval.cpp)
-target_link_libraries(eval_tests PRIVATE eval_metrics engine postfx GTest::gtest_main)
+target_link_libraries(eval_tests PRIVATE eval engine postfx GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The game sample (issue 6): everything but the window, on simulated time.

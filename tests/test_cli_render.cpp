@@ -148,7 +148,7 @@ TEST(CliEval, ScoresEveryPresetAndWritesTheChart) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("best under 10 ms"), std::string::npos) << r.out;
   const std::string csv = clitest::read_text(dir / "eval/eval.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 15) << csv;  // header + 15 presets
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 18) << csv;  // header + 18 presets
   EXPECT_NE(csv.find("teapots,circular2,"), std::string::npos);
   EXPECT_NE(clitest::read_text(dir / "eval/chart_psnr.svg").find("<polyline"), std::string::npos);
   EXPECT_NE(clitest::read_text(dir / "eval/chart_ssim.svg").find("<polyline"), std::string::npos);

@@ -8,14 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
-#include "metrics.h"
+#include "eval/fields.h"
+#include "eval/metrics.h"
+#include "eval/presets.h"
 #include "postfx/dof.h"
+#include "postfx/methods.h"
 
 namespace {
 
@@ -101,30 +105,25 @@ TEST(Metrics, HaloBandScoresTheHaloFix) {
   engine::ThinLensSettings lens{f_mm, 1.4f, 2.0f, 256};
   engine::render_thin_lens(renderer, camera, settings, lens, truth);
 
-  const auto view = [](const engine::Frame& f) {
-    return postfx::ConstRgbView(std::array<postfx::ConstImageView, 3>{
-        postfx::ConstImageView(f.plane(0), f.width(), f.height(), f.stride()),
-        postfx::ConstImageView(f.plane(1), f.width(), f.height(), f.stride()),
-        postfx::ConstImageView(f.plane(2), f.width(), f.height(), f.stride())});
-  };
-  const postfx::ConstImageView depth(sharp.depth(), kW, kH, sharp.stride());
-  const auto run = [&](postfx::Method method, bool depth_aware, eval::Mask* band) {
+  const postfx::ConstImageView depth = sharp.depth_view();
+  const auto run = [&](const std::string& method, const postfx::MethodParams& params,
+                       eval::Mask* band) {
     postfx::DofSettings s;
     s.coc.lens = {f_mm, 1.4f, 2.0f, sensor};
     s.method = method;
-    s.poisson_depth_aware = depth_aware;
+    s.params = params;
     s.threads = 1;
     postfx::DepthOfField dof(s);
     postfx::RgbImage out(kW, kH);
-    dof.apply(view(sharp), depth, out.view());
+    dof.apply(sharp.color(), depth, out.view());
     if (band) *band = eval::halo_band(depth, dof.coc(), 8);
-    return eval::psnr_linear(out.view(), view(truth), *band);
+    return eval::psnr_linear(out.view(), truth.color(), *band);
   };
   eval::Mask band;
-  const double poisson = run(postfx::Method::Poisson, true, &band);
+  const double poisson = run("poisson", {}, &band);
   ASSERT_GT(band.count(), 500u);  // the band exists: background around the square
-  const double poisson_plain = run(postfx::Method::Poisson, false, &band);
-  const double gaussian = run(postfx::Method::Gaussian, false, &band);
+  const double poisson_plain = run("poisson", {{"halo-fix", 0}}, &band);
+  const double gaussian = run("gaussian", {}, &band);
   RecordProperty("halo_band_psnr_poisson_depth_aware", std::to_string(poisson));
   RecordProperty("halo_band_psnr_poisson_plain", std::to_string(poisson_plain));
   RecordProperty("halo_band_psnr_gaussian", std::to_string(gaussian));
@@ -157,31 +156,20 @@ engine::Material emissive(glm::vec3 e) {
   return m;
 }
 
-postfx::ConstRgbView view_of(const engine::Frame& f) {
-  return postfx::ConstRgbView(std::array<postfx::ConstImageView, 3>{
-      postfx::ConstImageView(f.plane(0), f.width(), f.height(), f.stride()),
-      postfx::ConstImageView(f.plane(1), f.width(), f.height(), f.stride()),
-      postfx::ConstImageView(f.plane(2), f.width(), f.height(), f.stride())});
-}
-postfx::ConstImageView depth_of(const engine::Frame& f) {
-  return postfx::ConstImageView(f.plane(3), f.width(), f.height(), f.stride());
-}
-
 struct Lens {
   float f_mm, f_number, focus_m;
 };
 
-postfx::RgbImage apply_dof(const engine::Frame& sharp, const Lens& lens, postfx::Method method,
-                           int quality, postfx::Plane* coc = nullptr) {
+postfx::RgbImage apply_dof(const engine::Frame& sharp, const Lens& lens, const std::string& method,
+                           const postfx::MethodParams& params, postfx::Plane* coc = nullptr) {
   postfx::DofSettings s;
   s.coc.lens = {lens.f_mm, lens.f_number, lens.focus_m, 36.0f};
   s.method = method;
-  if (method == postfx::Method::Poisson) s.poisson_points = quality;
-  if (method == postfx::Method::Circular) s.circular_components = quality;
+  s.params = params;
   s.threads = 1;
   postfx::DepthOfField dof(s);
   postfx::RgbImage out(sharp.width(), sharp.height());
-  dof.apply(view_of(sharp), depth_of(sharp), out.view());
+  dof.apply(sharp.color(), sharp.depth_view(), out.view());
   if (coc) {
     *coc = postfx::Plane(sharp.width(), sharp.height());
     for (int y = 0; y < sharp.height(); ++y)
@@ -220,27 +208,26 @@ TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
   scene.meshes.push_back(quad_at({-0.03f, -0.03f}, {0.03f, 0.03f}, -20.0f, 1));
   const auto [sharp, truth] = render_sharp_and_truth(scene, kW, kH, lens, 1024);
   postfx::Plane coc;
-  const postfx::RgbImage circular3 = apply_dof(sharp, lens, postfx::Method::Circular, 3, &coc);
-  const std::vector<eval::Highlight> lights = eval::find_highlights(view_of(sharp), coc.view());
+  const postfx::RgbImage circular3 = apply_dof(sharp, lens, "circular", {{"components", 3}}, &coc);
+  const std::vector<eval::Highlight> lights = eval::find_highlights(sharp.color(), coc.view());
   ASSERT_EQ(lights.size(), 1u);
   const eval::Highlight& light = lights[0];
   EXPECT_NEAR(light.x, kW / 2.0f, 1.0f);
   EXPECT_NEAR(light.diameter_px, 24.0f, 3.0f);
 
-  const std::vector<double> truth_profile = eval::radial_profile(view_of(truth), light);
+  const std::vector<double> truth_profile = eval::radial_profile(truth.color(), light);
   const auto shape_of = [&](const postfx::ConstRgbView& img) {
     return eval::bokeh_shape(img, light, truth_profile);
   };
-  const eval::BokehShape ideal = shape_of(view_of(truth));
+  const eval::BokehShape ideal = shape_of(truth.color());
   const eval::BokehShape circ3 = shape_of(circular3.view());
   const eval::BokehShape circ1 =
-      shape_of(apply_dof(sharp, lens, postfx::Method::Circular, 1).view());
+      shape_of(apply_dof(sharp, lens, "circular", {{"components", 1}}).view());
   const eval::BokehShape poisson12 =
-      shape_of(apply_dof(sharp, lens, postfx::Method::Poisson, 12).view());
+      shape_of(apply_dof(sharp, lens, "poisson", {{"points", 12}}).view());
   const eval::BokehShape poisson64 =
-      shape_of(apply_dof(sharp, lens, postfx::Method::Poisson, 64).view());
-  const eval::BokehShape gauss =
-      shape_of(apply_dof(sharp, lens, postfx::Method::Gaussian, 0).view());
+      shape_of(apply_dof(sharp, lens, "poisson", {{"points", 64}}).view());
+  const eval::BokehShape gauss = shape_of(apply_dof(sharp, lens, "gaussian", {}).view());
   for (const auto& [name, s] :
        std::vector<std::pair<std::string, eval::BokehShape>>{{"truth", ideal},
                                                              {"circular3", circ3},
@@ -285,14 +272,14 @@ TEST(Metrics, NearEdgeBandCatchesHardNearEdges) {
   scene.meshes.push_back(quad_at({-0.05f, -0.05f}, {0.05f, 0.05f}, -1.0f, 2));
   const auto [sharp, truth] = render_sharp_and_truth(scene, kW, kH, lens, 256);
   postfx::Plane coc;
-  const postfx::RgbImage seed = apply_dof(sharp, lens, postfx::Method::Circular, 2, &coc);
-  const eval::Mask band = eval::near_edge_band(depth_of(sharp), coc.view());
+  const postfx::RgbImage seed = apply_dof(sharp, lens, "circular", {{"components", 2}}, &coc);
+  const eval::Mask band = eval::near_edge_band(sharp.depth_view(), coc.view());
   ASSERT_GT(band.count(), 300u);
   // Nothing of the band lies on the square itself.
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x)
       if (band.at(x, y)) {
-        ASSERT_GT(depth_of(sharp).at(x, y), 3.0f);
+        ASSERT_GT(sharp.depth_view().at(x, y), 3.0f);
       }
 
   // The near layer scattered as discs of its own CoC (as a gather), laid over the result.
@@ -308,17 +295,17 @@ TEST(Metrics, NearEdgeBandCatchesHardNearEdges) {
             if (r < 1.5f || float((qx - x) * (qx - x) + (qy - y) * (qy - y)) > r * r) continue;
             const float weight = 1.0f / (3.14159265f * r * r);
             cover += weight;
-            for (int c = 0; c < 3; ++c) near[c] += weight * view_of(sharp).c[c].at(qx, qy);
+            for (int c = 0; c < 3; ++c) near[c] += weight * sharp.color().c[c].at(qx, qy);
           }
       cover = std::min(cover, 1.0f);
       for (int c = 0; c < 3; ++c)
         fixed.c[c].at(x, y) = near[c] + (1.0f - cover) * seed.c[c].at(x, y);
     }
   const eval::Mask all = eval::everything(kW, kH);
-  const double band_seed = eval::psnr_srgb(seed.view(), view_of(truth), band);
-  const double band_fixed = eval::psnr_srgb(fixed.view(), view_of(truth), band);
-  const double all_seed = eval::psnr_srgb(seed.view(), view_of(truth), all);
-  const double all_fixed = eval::psnr_srgb(fixed.view(), view_of(truth), all);
+  const double band_seed = eval::psnr_srgb(seed.view(), truth.color(), band);
+  const double band_fixed = eval::psnr_srgb(fixed.view(), truth.color(), band);
+  const double all_seed = eval::psnr_srgb(seed.view(), truth.color(), all);
+  const double all_fixed = eval::psnr_srgb(fixed.view(), truth.color(), all);
   RecordProperty("near_band_psnr_seed", std::to_string(band_seed));
   RecordProperty("near_band_psnr_near_layer", std::to_string(band_fixed));
   std::printf("near-edge band: seed %.2f dB, near layer %.2f dB; whole image %.2f / %.2f dB\n",
@@ -357,7 +344,7 @@ TEST(Metrics, FlickerCatchesQuarterResShimmer) {
     engine::render_thin_lens(renderer, camera, settings,
                              {lens.f_mm, lens.f_number, lens.focus_m, 1024}, truth[t]);
     postfx::Plane coc;
-    quarter.push_back(apply_dof(sharp, lens, postfx::Method::Circular, 2, &coc));
+    quarter.push_back(apply_dof(sharp, lens, "circular", {{"components", 2}}, &coc));
     postfx::RgbImage disc(kW, kH);  // full-res gather of each pixel's own CoC disc
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
@@ -369,7 +356,7 @@ TEST(Metrics, FlickerCatchesQuarterResShimmer) {
           for (int dx = -ir; dx <= ir; ++dx) {
             if (float(dx * dx + dy * dy) > r * r) continue;
             const int qx = std::clamp(x + dx, 0, kW - 1), qy = std::clamp(y + dy, 0, kH - 1);
-            for (int c = 0; c < 3; ++c) sum[c] += view_of(sharp).c[c].at(qx, qy);
+            for (int c = 0; c < 3; ++c) sum[c] += sharp.color().c[c].at(qx, qy);
             n += 1;
           }
         for (int c = 0; c < 3; ++c) disc.c[c].at(x, y) = sum[c] / n;
@@ -378,7 +365,7 @@ TEST(Metrics, FlickerCatchesQuarterResShimmer) {
   }
   std::vector<postfx::ConstRgbView> t_views, q_views, f_views;
   for (int t = 0; t < kFrames; ++t) {
-    t_views.push_back(view_of(truth[t]));
+    t_views.push_back(truth[t].color());
     q_views.push_back(quarter[t].view());
     f_views.push_back(full[t].view());
   }
@@ -390,6 +377,65 @@ TEST(Metrics, FlickerCatchesQuarterResShimmer) {
               full_flicker);
   EXPECT_EQ(eval::flicker(t_views, t_views), 0.0);
   EXPECT_GT(quarter_flicker, 1.5 * full_flicker);
+}
+
+// dof eval's rows come from the registry: every preset of every method, in its order.
+TEST(Metrics, EvalPresetsAreTheRegistrysPresets) {
+  const std::vector<eval::EvalPreset> presets = eval::eval_presets();
+  std::size_t n = 0;
+  for (const postfx::MethodInfo* m : postfx::methods()) n += m->presets.size();
+  ASSERT_EQ(presets.size(), n);
+  EXPECT_EQ(presets.front().name, postfx::methods().front()->presets.front().name);
+  for (const eval::EvalPreset& p : presets) {
+    EXPECT_EQ(p.settings.method, p.method->name);
+    EXPECT_EQ(postfx::methods()[p.method_index], p.method);
+  }
+  // The gallery's crops: each method's medium tier, and the preset that turns a switch off.
+  EXPECT_EQ(
+      eval::crop_presets(presets),
+      (std::vector<std::string>{"poisson32", "poisson32-no-halo-fix", "gaussian13", "circular2"}));
+}
+
+// One field table writes the CSV and the JSON: a pass one row lacks is an empty cell and no
+// key, an unmeasured score an empty cell and null, and grouped fields one JSON object.
+TEST(Metrics, FieldTableWritesCsvAndJsonAlike) {
+  eval::Row a, b;
+  a.scene = b.scene = "s";
+  a.preset = "a1";
+  a.method = "a";
+  a.passes.passes = {{"coc", 1.0}, {"blur x", 2.0}, {"composite", 3.0}};
+  a.ms = 6.0;
+  a.bokeh_iou = 0.5;
+  b.preset = "b1";
+  b.method = "b";
+  b.passes.passes = {{"coc", 1.5}, {"gather", 4.0}, {"composite", 3.5}};
+  b.ms = 9.0;
+  b.working_bytes = 42;
+  const std::vector<eval::Row> rows = {a, b};
+  const std::vector<eval::Field> table = eval::fields(rows);
+  std::ostringstream csv, json;
+  eval::write_csv(csv, table, rows);
+  eval::write_json(json, {{"width", eval::Value(std::size_t{64})}}, table, rows);
+  const std::string c = csv.str(), j = json.str();
+  // gather, which only b has, goes before composite, which both have.
+  EXPECT_EQ(c.find("scene,preset,method,ms,coc_ms,blur_x_ms,gather_ms,composite_ms,working_bytes,"
+                   "psnr_linear_db,"),
+            0u)
+      << c;
+  EXPECT_NE(c.find("\ns,a1,a,6.0000,1.0000,2.0000,,3.0000,0,,"), std::string::npos) << c;
+  EXPECT_NE(c.find("\ns,b1,b,9.0000,1.5000,,4.0000,3.5000,42,,"), std::string::npos) << c;
+  EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 3);
+  EXPECT_EQ(j.find("{\"width\": 64, \"rows\": [\n"), 0u) << j;
+  EXPECT_NE(j.find("\"passes_ms\": {\"coc\": 1.000000, \"blur_x\": 2.000000, \"composite\": "
+                   "3.000000}, \"working_bytes\": 0, \"psnr_linear_db\": null"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(j.find("\"passes_ms\": {\"coc\": 1.500000, \"gather\": 4.000000, \"composite\": "
+                   "3.500000}"),
+            std::string::npos)
+      << j;
+  EXPECT_NE(j.find("\"bokeh\": {\"iou\": 0.500000, \"asymmetry\": null"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"psnr_srgb_2k_db\": null}\n]}\n"), std::string::npos) << j;
 }
 
 }  // namespace

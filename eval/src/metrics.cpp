@@ -1,4 +1,4 @@
-#include "metrics.h"
+#include "eval/metrics.h"
 
 #include <algorithm>
 #include <array>
@@ -6,12 +6,14 @@
 #include <limits>
 #include <utility>
 
+#include "base/srgb.h"
+
 namespace eval {
 namespace {
 
 float srgb_encode(float v) {
   v = std::clamp(std::isnan(v) ? 0.0f : v, 0.0f, 1.0f);
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+  return base::linear_to_srgb(v);
 }
 
 double psnr_from(double sum_sq, std::size_t n, double peak) {

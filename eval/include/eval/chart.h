@@ -2,6 +2,7 @@
 // Pareto front (no other preset both faster and better) drawn as a line; as SVG and as PNG.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,9 @@ namespace eval {
 
 struct ChartPoint {
   std::string label;
-  double ms = 0;     // x, drawn on a log scale
-  double value = 0;  // y, higher is better
+  double ms = 0;          // x, drawn on a log scale
+  double value = 0;       // y, higher is better
+  std::size_t group = 0;  // the dot's colour: the method's index in postfx::methods()
 };
 
 struct ChartSpec {

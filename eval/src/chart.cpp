@@ -1,4 +1,4 @@
-#include "chart.h"
+#include "eval/chart.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -67,11 +67,18 @@ std::string format(double v) {
   return s.str();
 }
 
-// Poisson blue, Gaussian green, circular purple.
-std::array<float, 3> colour_of(const std::string& label) {
-  if (label.rfind("poisson", 0) == 0) return {0.12f, 0.47f, 0.71f};
-  if (label.rfind("gaussian", 0) == 0) return {0.17f, 0.63f, 0.17f};
-  return {0.58f, 0.40f, 0.74f};
+// One colour per method, by its index in the registry (the first three as before: blue, green,
+// purple), so the chart never needs a method's name; more methods take the rest in turn.
+std::array<float, 3> colour_of(std::size_t group) {
+  constexpr std::array<std::array<float, 3>, 8> kPalette = {{{0.12f, 0.47f, 0.71f},
+                                                             {0.17f, 0.63f, 0.17f},
+                                                             {0.58f, 0.40f, 0.74f},
+                                                             {1.00f, 0.50f, 0.05f},
+                                                             {0.55f, 0.34f, 0.29f},
+                                                             {0.89f, 0.47f, 0.76f},
+                                                             {0.74f, 0.74f, 0.13f},
+                                                             {0.09f, 0.75f, 0.81f}}};
+  return kPalette[group % kPalette.size()];
 }
 
 }  // namespace
@@ -110,7 +117,7 @@ std::string chart_svg(const std::vector<ChartPoint>& points, const ChartSpec& sp
   const auto labels = label_positions(points, l);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const ChartPoint& p = points[i];
-    const auto c = colour_of(p.label);
+    const auto c = colour_of(p.group);
     s << "<circle cx='" << l.sx(p.ms) << "' cy='" << l.sy(p.value) << "' r='4' fill='rgb("
       << int(c[0] * 255) << "," << int(c[1] * 255) << "," << int(c[2] * 255) << ")'/>\n<text x='"
       << labels[i][0] << "' y='" << labels[i][1] << "'>" << p.label << "</text>\n";
@@ -139,7 +146,7 @@ std::string write_chart_png(const std::string& path, const std::vector<ChartPoin
       ib::render_line(img, I(l.sx(front[i - 1].ms)), I(l.sy(front[i - 1].value)) + t,
                       I(l.sx(front[i].ms)), I(l.sy(front[i].value)) + t, red);
   for (const ChartPoint& p : points) {
-    const auto c = colour_of(p.label);
+    const auto c = colour_of(p.group);
     const int cx = I(l.sx(p.ms)), cy = I(l.sy(p.value));
     for (int dy = -4; dy <= 4; ++dy)
       for (int dx = -4; dx <= 4; ++dx)
