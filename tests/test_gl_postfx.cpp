@@ -22,7 +22,6 @@ namespace {
 using postfx::ConstImageView;
 using postfx::ConstRgbView;
 using postfx::DofSettings;
-using postfx::Method;
 using postfx::Plane;
 using postfx::RgbImage;
 
@@ -110,27 +109,12 @@ std::vector<Preset> every_method() {
     edit(s);
     out.push_back({std::move(name), s});
   };
-  for (int points : {12, 32, 64})
-    add("poisson" + std::to_string(points), [&](DofSettings& s) {
-      s.method = Method::Poisson;
-      s.poisson_points = points;
-    });
-  add("poisson32_no_halo_fix", [](DofSettings& s) {
-    s.method = Method::Poisson;
-    s.poisson_depth_aware = false;
-  });
-  for (int taps : {7, 13, 25})
-    add("gaussian" + std::to_string(taps), [&](DofSettings& s) {
-      s.method = Method::Gaussian;
-      s.gaussian_taps = taps;
-    });
-  for (int c = 1; c <= 6; ++c)
-    add("circular" + std::to_string(c), [&](DofSettings& s) {
-      s.method = Method::Circular;
-      s.circular_components = c;
-    });
+  // Every registered preset of every method, so a new method is compared without a new line.
+  for (const postfx::MethodInfo* m : postfx::methods())
+    for (const postfx::Preset& p : m->presets)
+      add(p.name, [&](DofSettings& s) { s = postfx::with_preset(s, *m, p); });
   add("circular2_focal_range", [](DofSettings& s) {
-    s.method = Method::Circular;
+    s.method = "circular";
     s.coc.model = postfx::CocModelKind::FocalRange;
     s.coc.focal_range_m = 3.0f;
     s.coc.max_coc_px = 24.0f;
@@ -169,6 +153,8 @@ Compared compare_paths(const DofSettings& settings, const ConstRgbView& color,
     c.blurred =
         std::max(c.blurred, max_relative_diff(cpu.blurred().c[ch], gl_blurred.c[ch].view()));
   EXPECT_GE(times.total_ms(), 0.0);
+  EXPECT_EQ(times.passes.size(), cpu.pass_names().size());
+  EXPECT_EQ(gl.pass_names(), cpu.pass_names());
   return c;
 }
 

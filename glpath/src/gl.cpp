@@ -110,6 +110,14 @@ Buffer buffer(const void* data, std::size_t bytes) {
   return b;
 }
 
+Buffer dynamic_buffer(std::size_t bytes) {
+  GLuint id = 0;
+  glCreateBuffers(1, &id);
+  Buffer b(id);
+  glNamedBufferStorage(id, static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  return b;
+}
+
 void set_uniform(GLuint program, const char* name, int v) {
   glProgramUniform1i(program, glGetUniformLocation(program, name), v);
 }

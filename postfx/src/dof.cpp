@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "base/timing.h"
 #include "method.h"
 #include "passes.h"
 #include "thread_pool.h"
@@ -33,8 +34,8 @@ std::string validate(const DofSettings& s) {
   if (c.model == CocModelKind::ThinLens) {
     if (!finite_positive(c.lens.focal_length_mm))
       e << "focal length must be > 0 mm";
-    else if (!finite_positive(c.lens.f_number))
-      e << "f-number must be > 0";
+    else if (!finite_positive(c.lens.f_number) && !c.lens.is_pinhole())
+      e << "f-number must be > 0";  // +inf (a pinhole) included
     else if (!finite_positive(c.lens.sensor_width_mm))
       e << "sensor width must be > 0 mm";
     else if (!std::isfinite(c.lens.focus_m) || c.lens.focus_m * 1000.0f <= c.lens.focal_length_mm)
@@ -75,9 +76,7 @@ std::string validate(const DofSettings& s) {
 }
 
 float thin_lens_scale_px(const ThinLens& lens, int image_width) {
-  const double f = lens.focal_length_mm * 1e-3, aperture = f / lens.f_number, s1 = lens.focus_m;
-  const double coc_at_infinity_m = aperture * f / (s1 - f);
-  return static_cast<float>(coc_at_infinity_m / (lens.sensor_width_mm * 1e-3) * image_width);
+  return static_cast<float>(lens.coc_at_infinity_px(image_width));
 }
 
 DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset) {
@@ -100,8 +99,8 @@ double PassTimes::ms(std::string_view name) const {
 }
 
 CocParams make_coc_params(const CocSettings& c, int image_width) {
-  return {c.model, thin_lens_scale_px(c.lens, image_width), c.lens.focus_m, c.focal_range_m,
-          c.max_coc_px};
+  return {c.model == CocModelKind::ThinLens ? 0 : 1, thin_lens_scale_px(c.lens, image_width),
+          c.lens.focus_m, c.focal_range_m, c.max_coc_px};
 }
 
 const char* to_string(Target t) {
@@ -134,9 +133,7 @@ bool target_available(Target t) {
   return bit != 0 && simd_shared_kernels(bit) != nullptr && (simd_supported_targets() & bit) != 0;
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
+using base::ms_since;
 
 }  // namespace
 

@@ -15,10 +15,11 @@
 
 namespace postfx {
 
+// The CoC pass's parameters: the GL uniform block's members (shaders/coc_params.glsl).
 struct CocParams {
-  CocModelKind model;
-  float scale_px, focus_m, focal_range_m, max_coc_px;
+#include "../shaders/coc_params.glsl"
 };
+static_assert(sizeof(CocParams) == 5 * 4, "CocParams must match its std140 block");
 
 // The CoC pass's parameters for a frame this wide.
 CocParams make_coc_params(const CocSettings& coc, int image_width);
@@ -54,9 +55,7 @@ inline void store_rgb(const RgbView& v, ivec2 p, vec3 value) {
   for (int ch = 0; ch < 3; ++ch) v.c[ch].at(p.x, p.y) = value[ch];
 }
 
-struct CocShader {
-  int u_cocModel;
-  float u_scalePx, u_focusM, u_focalRangeM, u_maxCocPx;
+struct CocShader : CocParams {
 #include "../shaders/coc.glsl"
 };
 
@@ -88,8 +87,7 @@ struct CompositeShader {
 namespace ref {
 
 inline float coc(const CocParams& p, float depth) {
-  glsl::CocShader s{p.model == CocModelKind::ThinLens ? 0 : 1, p.scale_px, p.focus_m,
-                    p.focal_range_m, p.max_coc_px};
+  glsl::CocShader s{p};
   return s.cocPixel(depth);
 }
 

@@ -36,8 +36,8 @@ const MethodInfo& default_method() {
 const MethodModule& method_module(std::string_view name) {
   for (const MethodModule* m : method_modules())
     if (m->info.name == name) return *m;
-  throw std::invalid_argument("unknown method '" + std::string(name) + "' (use " +
-                              method_names() + ")");
+  throw std::invalid_argument("unknown method '" + std::string(name) + "' (use " + method_names() +
+                              ")");
 }
 
 const MethodInfo* find_method(std::string_view name) {
@@ -83,8 +83,7 @@ const Preset* find_tier(const MethodInfo& m, std::string_view tier) {
 
 double param_value(const MethodInfo& m, const MethodParams& params, std::string_view name) {
   const ParamSpec* spec = find_param(m, name);
-  if (!spec)
-    throw std::invalid_argument(m.name + " has no parameter '" + std::string(name) + "'");
+  if (!spec) throw std::invalid_argument(m.name + " has no parameter '" + std::string(name) + "'");
   const auto it = params.find(name);
   return it == params.end() ? spec->default_value : it->second;
 }

@@ -19,21 +19,16 @@ namespace HWY_NAMESPACE {
 void CocRows(const CocParams& p, ConstImageView depth, ImageView coc, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const V one = hn::Set(d, 1.0f), focus = hn::Set(d, p.focus_m), maxc = hn::Set(d, p.max_coc_px);
+  const V scale = hn::Set(d, p.u_scalePx), focus = hn::Set(d, p.u_focusM),
+          range = hn::Set(d, p.u_focalRangeM), maxc = hn::Set(d, p.u_maxCocPx);
   for (int y = y0; y < y1; ++y) {
     const float* in = depth.row(y);
     float* out = coc.row(y);
     int x = 0;
     for (; x + n <= coc.width; x += n) {
       const V z = hn::LoadU(d, in + x);
-      V c;
-      if (p.model == CocModelKind::ThinLens) {
-        c = hn::Set(d, p.scale_px) * (one - focus / z);
-        c = hn::Min(hn::Max(c, hn::Neg(maxc)), maxc);
-      } else {
-        const V blur = hn::Min(hn::Abs(z - focus) / hn::Set(d, p.focal_range_m), one);
-        c = hn::IfThenElse(hn::Lt(z, focus), hn::Neg(blur), blur) * maxc;
-      }
+      const V c = p.u_cocModel == 0 ? CocThinLensPx(z, scale, focus, maxc)
+                                    : CocFocalRangePx(z, focus, range, maxc);
       hn::StoreU(c, d, out + x);
     }
     for (; x < coc.width; ++x) out[x] = ref::coc(p, in[x]);
@@ -71,7 +66,6 @@ void DownsampleRows(const ConstRgbView& color, ConstImageView coc, const RgbView
     for (; x < half_coc.width; ++x) ref::downsample(color, coc, half, half_coc, x, y);
   }
 }
-
 
 // The composite's upsampling is bilinear with fixed weights: a full-res row lies 0.25 or
 // 0.75 of the way between two quarter-res rows, and full x = 2i takes 0.75 of h[i] and 0.25
@@ -116,7 +110,7 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
   const std::size_t up_size = static_cast<std::size_t>((hw + n - 1) / n) * n * 2;
   std::vector<float> padded, up[3] = {std::vector<float>(up_size), std::vector<float>(up_size),
                                       std::vector<float>(up_size)};
-  const V one = hn::Set(d, 1.0f), half = hn::Set(d, 0.5f);
+  const V one = hn::Set(d, 1.0f);
   for (int y = y0; y < y1; ++y) {
     // Quarter-res rows above and below this full-res row's centre, and the weight between.
     const int ky = (y & 1) ? 0 : -1;
@@ -128,8 +122,7 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
     }
     int x = 0;
     for (; x + n <= coc.width; x += n) {
-      const V a =
-          hn::Min(hn::Max((hn::Abs(hn::LoadU(d, coc.row(y) + x)) - one) * half, hn::Zero(d)), one);
+      const V a = DofBlendFactor(hn::LoadU(d, coc.row(y) + x));
       const V keep = one - a;
       for (int ch = 0; ch < 3; ++ch) {
         const V sharp = hn::LoadU(d, color.c[ch].row(y) + x);
@@ -143,7 +136,6 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
             glsl::mix(color.c[ch].at(x, y), up[ch][x], glsl::dofBlendFactor(coc.at(x, y)));
   }
 }
-
 
 const SharedKernels kSharedTable{CocRows, DownsampleRows, CompositeRows};
 

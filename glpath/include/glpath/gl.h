@@ -55,6 +55,8 @@ Texture texture_2d(GLenum internal_format, int width, int height);
 Texture texture_2d_array(GLenum internal_format, int width, int height, int layers);
 // An immutable buffer holding these bytes (SSBO, vertex or index data).
 Buffer buffer(const void* data, std::size_t bytes);
+// A buffer of this size whose bytes glNamedBufferSubData may rewrite (a uniform block).
+Buffer dynamic_buffer(std::size_t bytes);
 template <class T>
 Buffer buffer(const std::vector<T>& v) {
   return buffer(v.data(), v.size() * sizeof(T));

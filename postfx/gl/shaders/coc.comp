@@ -1,14 +1,13 @@
-// GL path, CoC pass: postfx/shaders/coc.glsl per full-res pixel.
+// GL path, CoC pass: postfx/shaders/coc.glsl per full-res pixel. The parameters are one
+// std140 block whose members are declared once, in coc_params.glsl, for the C++ side too.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0) uniform sampler2D u_depth;
 layout(binding = 0, r32f) uniform writeonly image2D u_out;
-uniform int u_cocModel;
-uniform float u_scalePx;
-uniform float u_focusM;
-uniform float u_focalRangeM;
-uniform float u_maxCocPx;
+layout(std140, binding = 0) uniform CocParams {
+#include "coc_params.glsl"
+};
 #include "common.glsl"
 #include "coc.glsl"
 

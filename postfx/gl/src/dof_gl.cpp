@@ -1,42 +1,21 @@
 #include "postfx_gl/dof_gl.h"
 
-#include <glm/vec2.hpp>
-#include <glm/vec4.hpp>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "circular_x.comp.h"
-#include "circular_y.comp.h"
 #include "coc.comp.h"
 #include "composite.comp.h"
 #include "downsample.comp.h"
-#include "gaussian.comp.h"
+#include "gl_method.h"
 #include "glpath/context.h"
 #include "glpath/gl.h"
-#include "pass_tables.h"
-#include "poisson.comp.h"
+#include "passes.h"
 
 namespace postfx_gl {
 
-using glpath::set_uniform;
-
 namespace {
-
-constexpr int kGroup = 8;  // the shaders' local_size_x and local_size_y
-
-enum Pass { kCoc, kDownsample, kBlurX, kBlurY, kComposite, kPassCount };
-
-void dispatch(int width, int height) {
-  glDispatchCompute(static_cast<GLuint>((width + kGroup - 1) / kGroup),
-                    static_cast<GLuint>((height + kGroup - 1) / kGroup), 1);
-  // The next pass reads this one's image through samplers.
-  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-}
-
-void bind_output(GLuint texture, GLenum format, bool layered = false) {
-  glBindImageTexture(0, texture, 0, layered ? GL_TRUE : GL_FALSE, 0, GL_WRITE_ONLY, format);
-}
 
 // Reads an RGBA32F texture into planes: rgb, and a into `alpha` when given.
 void read_rgba(GLuint texture, int w, int h, std::vector<float>& staging,
@@ -65,12 +44,13 @@ void check_size(const postfx::RgbView& v, int w, int h, const char* what) {
 }  // namespace
 
 struct GlDepthOfField::State {
-  postfx::PassTables tables;
-  glpath::Program coc, downsample, blur_x, blur_y, composite;
-  glpath::Buffer table0, table1;  // the method's SSBOs (bindings 0 and 1)
-  glpath::PassTimers timers{kPassCount};
+  glpath::Program coc, downsample, composite;
+  std::unique_ptr<GlMethodChain> method;
+  std::vector<std::string> pass_names;
+  std::unique_ptr<glpath::PassTimers> timers;
+  glpath::Buffer coc_params;  // the std140 block of coc.comp (shaders/coc_params.glsl)
   int width = 0, height = 0, half_w = 0, half_h = 0;
-  glpath::Texture color, depth, coc_full, half, tmp, circ_x, blurred, out;
+  glpath::Texture color, depth, coc_full, half, blurred, out;
   std::vector<float> staging;
 };
 
@@ -78,68 +58,38 @@ GlDepthOfField::GlDepthOfField(const postfx::DofSettings& settings) : settings_(
   if (std::string err = postfx::validate(settings); !err.empty()) throw std::invalid_argument(err);
   state_ = std::make_unique<State>();
   State& s = *state_;
-  s.tables = postfx::make_pass_tables(settings);
   s.coc = glpath::compute_program("coc.comp", kPostfxGlsl_coc_comp);
   s.downsample = glpath::compute_program("downsample.comp", kPostfxGlsl_downsample_comp);
   s.composite = glpath::compute_program("composite.comp", kPostfxGlsl_composite_comp);
-  const postfx::PassTables& t = s.tables;
-  switch (settings.method) {
-    case postfx::Method::Poisson: {
-      s.blur_x = glpath::compute_program("poisson.comp", kPostfxGlsl_poisson_comp);
-      std::vector<glm::vec4> points;
-      for (std::size_t i = 0; i < t.poisson_x.size(); ++i)
-        points.emplace_back(t.poisson_x[i], t.poisson_y[i], t.poisson_length[i], 0.0f);
-      s.table0 = glpath::buffer(points);
-      set_uniform(s.blur_x.get(), "u_poissonCount", static_cast<int>(points.size()));
-      set_uniform(s.blur_x.get(), "u_poissonDepthAware", settings.poisson_depth_aware ? 1 : 0);
-      break;
-    }
-    case postfx::Method::Gaussian: {
-      s.blur_x = glpath::compute_program("gaussian.comp", kPostfxGlsl_gaussian_comp);
-      std::vector<glm::vec2> taps;
-      for (std::size_t i = 0; i < t.gauss_offsets.size(); ++i)
-        taps.emplace_back(t.gauss_offsets[i], t.gauss_weights[i]);
-      s.table0 = glpath::buffer(taps);
-      set_uniform(s.blur_x.get(), "u_gaussTaps", static_cast<int>(taps.size()));
-      break;
-    }
-    case postfx::Method::Circular: {
-      s.blur_x = glpath::compute_program("circular_x.comp", kPostfxGlsl_circular_x_comp);
-      s.blur_y = glpath::compute_program("circular_y.comp", kPostfxGlsl_circular_y_comp);
-      const int taps = static_cast<int>(t.circ_offsets.size());
-      std::vector<glm::vec4> weights;
-      for (int c = 0; c < t.circ_components; ++c)
-        for (int i = 0; i < taps; ++i)
-          weights.emplace_back(t.circ_x_re[c][i], t.circ_x_im[c][i], t.circ_y_re[c][i],
-                               t.circ_y_im[c][i]);
-      s.table0 = glpath::buffer(t.circ_offsets);
-      s.table1 = glpath::buffer(weights);
-      for (GLuint p : {s.blur_x.get(), s.blur_y.get()}) {
-        set_uniform(p, "u_circComponents", t.circ_components);
-        set_uniform(p, "u_circTaps", taps);
-      }
-      break;
-    }
-  }
+  s.method = gl_method_module(settings.method).make(settings.params);
+  s.pass_names = {"coc", "downsample"};
+  for (const GlPass& p : s.method->passes()) s.pass_names.push_back(p.name);
+  s.pass_names.push_back("composite");
+  s.timers = std::make_unique<glpath::PassTimers>(static_cast<int>(s.pass_names.size()));
+  s.coc_params = glpath::dynamic_buffer(sizeof(postfx::CocParams));
   set_coc(settings.coc);
   glpath::check_errors("building the post-FX programs");
 }
 
 GlDepthOfField::~GlDepthOfField() = default;
 
+const std::vector<std::string>& GlDepthOfField::pass_names() const {
+  return state_->pass_names;
+}
+
 void GlDepthOfField::set_coc(const postfx::CocSettings& coc) {
   postfx::DofSettings next = settings_;
   next.coc = coc;
   if (std::string err = postfx::validate(next); !err.empty()) throw std::invalid_argument(err);
   settings_.coc = coc;
-  // The scale depends on the width; the rest is set here and the scale in upload().
-  const GLuint p = state_->coc.get();
-  set_uniform(p, "u_cocModel", coc.model == postfx::CocModelKind::ThinLens ? 0 : 1);
-  set_uniform(p, "u_focusM", coc.lens.focus_m);
-  set_uniform(p, "u_focalRangeM", coc.focal_range_m);
-  set_uniform(p, "u_maxCocPx", coc.max_coc_px);
-  if (state_->width > 0)
-    set_uniform(p, "u_scalePx", postfx::make_coc_params(coc, state_->width).scale_px);
+  upload_coc_params();
+}
+
+// The scale depends on the width, so the block is written again when the size changes.
+void GlDepthOfField::upload_coc_params() {
+  State& s = *state_;
+  const postfx::CocParams p = postfx::make_coc_params(settings_.coc, std::max(s.width, 1));
+  glNamedBufferSubData(s.coc_params.get(), 0, sizeof p, &p);
 }
 
 void GlDepthOfField::upload(const postfx::ConstRgbView& color, postfx::ConstImageView depth) {
@@ -162,14 +112,8 @@ void GlDepthOfField::upload(const postfx::ConstRgbView& color, postfx::ConstImag
     s.out = glpath::texture_2d(GL_RGBA32F, w, h);
     s.half = glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h);
     s.blurred = glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h);
-    s.tmp = settings_.method == postfx::Method::Gaussian
-                ? glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h)
-                : glpath::Texture();
-    s.circ_x =
-        settings_.method == postfx::Method::Circular
-            ? glpath::texture_2d_array(GL_RGBA32F, s.half_w, s.half_h, 2 * s.tables.circ_components)
-            : glpath::Texture();
-    set_uniform(s.coc.get(), "u_scalePx", postfx::make_coc_params(settings_.coc, w).scale_px);
+    s.method->resize(s.half_w, s.half_h);
+    upload_coc_params();
   }
   s.staging.resize(static_cast<std::size_t>(w) * h * 4);
   for (int y = 0; y < h; ++y) {
@@ -194,78 +138,47 @@ void GlDepthOfField::upload(const postfx::ConstRgbView& color, postfx::ConstImag
 void GlDepthOfField::run_passes(postfx::PassTimes* gpu_times) {
   State& s = *state_;
   if (s.width == 0) throw std::logic_error("GlDepthOfField::run_passes before upload");
+  int pass = 0;
 
-  s.timers.begin(kCoc);
+  s.timers->begin(pass++);
   glUseProgram(s.coc.get());
+  glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.coc_params.get());
   glBindTextureUnit(0, s.depth.get());
   bind_output(s.coc_full.get(), GL_R32F);
   dispatch(s.width, s.height);
-  s.timers.end();
+  s.timers->end();
 
-  s.timers.begin(kDownsample);
+  s.timers->begin(pass++);
   glUseProgram(s.downsample.get());
   glBindTextureUnit(0, s.color.get());
   glBindTextureUnit(1, s.coc_full.get());
   bind_output(s.half.get(), GL_RGBA32F);
   dispatch(s.half_w, s.half_h);
-  s.timers.end();
+  s.timers->end();
 
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, s.table0.get());
-  if (s.table1.get()) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, s.table1.get());
-  switch (settings_.method) {
-    case postfx::Method::Poisson:
-      s.timers.begin(kBlurX);
-      glUseProgram(s.blur_x.get());
-      glBindTextureUnit(0, s.half.get());
-      bind_output(s.blurred.get(), GL_RGBA32F);
-      dispatch(s.half_w, s.half_h);
-      s.timers.end();
-      break;
-    case postfx::Method::Gaussian:
-      glUseProgram(s.blur_x.get());
-      glBindTextureUnit(1, s.half.get());
-      s.timers.begin(kBlurX);
-      set_uniform(s.blur_x.get(), "u_alongX", 1);
-      glBindTextureUnit(0, s.half.get());
-      bind_output(s.tmp.get(), GL_RGBA32F);
-      dispatch(s.half_w, s.half_h);
-      s.timers.end();
-      s.timers.begin(kBlurY);
-      set_uniform(s.blur_x.get(), "u_alongX", 0);
-      glBindTextureUnit(0, s.tmp.get());
-      bind_output(s.blurred.get(), GL_RGBA32F);
-      dispatch(s.half_w, s.half_h);
-      s.timers.end();
-      break;
-    case postfx::Method::Circular:
-      s.timers.begin(kBlurX);
-      glUseProgram(s.blur_x.get());
-      glBindTextureUnit(0, s.half.get());
-      bind_output(s.circ_x.get(), GL_RGBA32F, true);
-      dispatch(s.half_w, s.half_h);
-      s.timers.end();
-      s.timers.begin(kBlurY);
-      glUseProgram(s.blur_y.get());
-      glBindTextureUnit(0, s.circ_x.get());
-      glBindTextureUnit(1, s.half.get());
-      bind_output(s.blurred.get(), GL_RGBA32F);
-      dispatch(s.half_w, s.half_h);
-      s.timers.end();
-      break;
+  const GlHalfRes half{s.half.get(), s.blurred.get(), s.half_w, s.half_h};
+  for (const GlPass& p : s.method->passes()) {
+    s.timers->begin(pass++);
+    p.run(half);
+    s.timers->end();
   }
 
-  s.timers.begin(kComposite);
+  s.timers->begin(pass++);
   glUseProgram(s.composite.get());
   glBindTextureUnit(0, s.color.get());
   glBindTextureUnit(1, s.coc_full.get());
   glBindTextureUnit(2, s.blurred.get());
   bind_output(s.out.get(), GL_RGBA32F);
   dispatch(s.width, s.height);
-  s.timers.end();
+  s.timers->end();
   glpath::check_errors("running the post-FX passes");
 
-  const std::vector<double> ms = s.timers.results_ms();  // waits for the GPU
-  if (gpu_times) *gpu_times = {ms[kCoc], ms[kDownsample], ms[kBlurX], ms[kBlurY], ms[kComposite]};
+  const std::vector<double> ms = s.timers->results_ms();  // waits for the GPU
+  if (gpu_times) {
+    gpu_times->passes.clear();
+    for (std::size_t i = 0; i < s.pass_names.size(); ++i)
+      gpu_times->passes.push_back({s.pass_names[i], ms[i]});
+  }
 }
 
 void GlDepthOfField::download(const postfx::RgbView& out) {

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/lens.h"
 #include "postfx/image.h"
 #include "postfx/methods.h"
 
@@ -18,12 +19,7 @@ enum class CocModelKind { ThinLens, FocalRange };
 // fallback).
 enum class Target { Best, Scalar, HwyScalar, Sse4, Avx2, Avx512 };
 
-struct ThinLens {
-  float focal_length_mm = 50.0f;
-  float f_number = 2.0f;
-  float focus_m = 5.0f;
-  float sensor_width_mm = 36.0f;  // Blender's default (full frame)
-};
+using base::ThinLens;  // the lens the ground truth and the evaluation use too
 
 struct CocSettings {
   CocModelKind model = CocModelKind::ThinLens;
@@ -43,7 +39,8 @@ struct DofSettings {
 // Empty when the settings are usable, else one sentence saying what is wrong.
 std::string validate(const DofSettings& settings);
 
-// CoC of a point at infinity for the thin lens, full-res pixels, for an image this wide.
+// CoC of a point at infinity for the thin lens, full-res pixels, for an image this wide
+// (ThinLens::coc_at_infinity_px as a float: the CoC pass's scale).
 float thin_lens_scale_px(const ThinLens& lens, int image_width);
 
 // The settings with a preset's values applied over their parameters (the method is set too).

@@ -32,7 +32,8 @@ MethodInfo info() {
        "taps either side of the centre, 1..64 (2N+1 taps per pass)"},
   };
   for (int c = 1; c <= 6; ++c)
-    m.presets.push_back({"circular" + std::to_string(c), c == 2 ? "medium" : "", {{"components", c}}});
+    m.presets.push_back(
+        {"circular" + std::to_string(c), c == 2 ? "medium" : "", {{"components", c}}});
   m.presets.push_back({"circular2-r5", "low", {{"components", 2}, {"radius", 5}}});
   m.presets.push_back({"circular2-r12", "high", {{"components", 2}, {"radius", 12}}});
   return m;
@@ -43,7 +44,8 @@ std::string validate(const MethodParams& params) {
   const double c = param_value(m, params, "components");
   const double r = param_value(m, params, "radius");
   if (!(c >= 1 && c <= 6) || c != std::floor(c)) return "components must be 1..6";
-  if (!(r >= 1 && r <= (kMaxTaps - 1) / 2) || r != std::floor(r)) return "radius must be 1..64 taps";
+  if (!(r >= 1 && r <= (kMaxTaps - 1) / 2) || r != std::floor(r))
+    return "radius must be 1..64 taps";
   return {};
 }
 
@@ -85,7 +87,8 @@ class CircularChain final : public MethodChain {
     }
     // The y pass writes over the quarter-res colour, which the x pass has finished with.
     out_ = half.color;
-    passes_ = {{"blur x", [this, half](int y0, int y1) {
+    passes_ = {{"blur x",
+                [this, half](int y0, int y1) {
                   kernels_->blur_x(p_, half.color, half.coc, temp_, y0, y1);
                 }},
                {"blur y", [this, half](int y0, int y1) {
@@ -140,10 +143,13 @@ const CircularKernels& circular_reference_kernels() {
 }
 
 const MethodModule& circular_module() {
-  static const MethodModule m{info(), {"blur x", "blur y"}, validate,
-                              [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
-                                return std::make_unique<CircularChain>(p, t);
-                              }};
+  static const MethodModule m{
+      info(),
+      {"blur x", "blur y"},
+      validate,
+      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
+        return std::make_unique<CircularChain>(p, t);
+      }};
   return m;
 }
 

@@ -4,8 +4,8 @@
 #define HWY_TARGET_INCLUDE "methods/circular/circular_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
-#include <hwy/highway.h>
 #include <hwy/aligned_allocator.h>
+#include <hwy/highway.h>
 
 #include "methods/circular/circular.h"
 
@@ -126,7 +126,6 @@ HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl
   acc.im2 = hn::MulAdd(wi, FetchCol(pl[5], f), acc.im2);
 }
 
-
 // The circular passes run whole vectors up to the padded width: their buffers are ours and
 // their rows padded (Plane), and lanes past the width read clamped samples.
 bool PaddedForVectors(ConstImageView v) {
@@ -152,7 +151,7 @@ void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView 
     const float* r1 = in.c[1].row(y);
     const float* r2 = in.c[2].row(y);
     for (int x = 0; x < coc.width; x += n) {
-      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       Acc<C> acc;
       ZeroAcc(acc);
       for (int i = 0; i < p.taps; ++i) {
@@ -188,7 +187,7 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
   bool plan_fast[kMaxTaps];
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < coc.width; x += n) {
-      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       const int block = 6 * C * x;  // the block's first float within a row
       for (int i = 0; i < p.taps; ++i) {
         const V offset = hn::Set(d, p.offsets[i]) * r;
@@ -250,7 +249,6 @@ void CircYRows(const CircularParams& p, const CircularTemp& in, ConstImageView c
     default: return CircYRowsT<6>(p, in, coc, out, y0, y1);
   }
 }
-
 
 const CircularKernels kCircularTable{CircXRows, CircYRows};
 

@@ -32,7 +32,8 @@ MethodInfo info() {
   };
   const char* tiers[] = {"low", "medium", "high"};
   int i = 0;
-  for (int n : {7, 13, 25}) m.presets.push_back({"gaussian" + std::to_string(n), tiers[i++], {{"taps", n}}});
+  for (int n : {7, 13, 25})
+    m.presets.push_back({"gaussian" + std::to_string(n), tiers[i++], {{"taps", n}}});
   return m;
 }
 
@@ -60,7 +61,8 @@ class GaussianChain final : public MethodChain {
     const RgbView tmp = tmp_.view();
     // The y pass writes over the quarter-res colour, which the x pass has finished with.
     out_ = half.color;
-    passes_ = {{"blur x", [this, half, tmp](int y0, int y1) {
+    passes_ = {{"blur x",
+                [this, half, tmp](int y0, int y1) {
                   kernels_->blur_x(p_, half.color, half.coc, tmp, y0, y1);
                 }},
                {"blur y", [this, half, tmp](int y0, int y1) {
@@ -99,10 +101,13 @@ const GaussianKernels& gaussian_reference_kernels() {
 }
 
 const MethodModule& gaussian_module() {
-  static const MethodModule m{info(), {"blur x", "blur y"}, validate,
-                              [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
-                                return std::make_unique<GaussianChain>(p, t);
-                              }};
+  static const MethodModule m{
+      info(),
+      {"blur x", "blur y"},
+      validate,
+      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
+        return std::make_unique<GaussianChain>(p, t);
+      }};
   return m;
 }
 

@@ -22,10 +22,10 @@ struct GaussianTables {
 GaussianTables make_gaussian_tables(const MethodParams& params);
 
 struct GaussianKernels {
-  void (*blur_x)(const GaussParams&, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1);
-  void (*blur_y)(const GaussParams&, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1);
+  void (*blur_x)(const GaussParams&, const ConstRgbView& in, ConstImageView coc, const RgbView& out,
+                 int y0, int y1);
+  void (*blur_y)(const GaussParams&, const ConstRgbView& in, ConstImageView coc, const RgbView& out,
+                 int y0, int y1);
 };
 const GaussianKernels& gaussian_reference_kernels();
 const GaussianKernels* gaussian_simd_kernels(std::int64_t hwy_target);

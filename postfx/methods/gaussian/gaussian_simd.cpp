@@ -44,7 +44,7 @@ void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
     const float* r2 = in.c[2].row(y);
     int x = 0;
     for (; x + n <= w; x += n) {
-      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       Rgb acc[2] = {ZeroRgb(), ZeroRgb()};
       for (int i = 0; i < p.taps; ++i) {
         Rgb& a = acc[i & 1];
@@ -80,7 +80,7 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
   const int vec_end = simd ? coc.width / n * n : 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < vec_end; x += n) {
-      const V r = RadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       Rgb acc[2] = {ZeroRgb(), ZeroRgb()};
       for (int i = 0; i < p.taps; ++i) {
         Rgb& a = acc[i & 1];
@@ -104,7 +104,6 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
     for (int x = vec_end; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
   }
 }
-
 
 const GaussianKernels kGaussianTable{GaussXRows, GaussYRows};
 

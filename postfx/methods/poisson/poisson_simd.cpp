@@ -78,15 +78,15 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < vec_end; x += n) {
       const V centre = hn::LoadU(d, coc.row(y) + x);
-      const V r = RadiusQuarterRes(centre);
+      const V r = CocRadiusQuarterRes(centre);
       V sum0 = hn::Zero(d), sum1 = hn::Zero(d), sum2 = hn::Zero(d), wsum = hn::Zero(d);
       for (int i = 0; i < p.count; ++i) {
         const Bilinear b = PlanBilinear(hn::Set(d, p.px[i]) * r, hn::Set(d, p.py[i]) * r, x, y,
                                         coc.width, coc.height, coc.stride);
         V w = one;
-        if (p.depth_aware) {
+        if (p.depth_aware) {  // mirrors common.glsl's poissonSampleWeight
           const V s_coc = SampleBilinear(coc.data, b);
-          const V radius = RadiusQuarterRes(s_coc);
+          const V radius = CocRadiusQuarterRes(s_coc);
           const V full = hn::Max(radius, one);
           const V dist = hn::Set(d, p.length[i]) * r;
           const V reach = hn::Min(hn::Max(radius - dist + hn::Set(d, 0.5f), hn::Zero(d)), one);
@@ -108,7 +108,6 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
     for (int x = vec_end; x < coc.width; ++x) ref::poisson(p, in, coc, out, x, y);
   }
 }
-
 
 const PoissonKernels kPoissonTable{PoissonRows};
 

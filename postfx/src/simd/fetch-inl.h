@@ -18,24 +18,14 @@
 #include <cstddef>
 
 #include "postfx/image.h"
+#include "simd/common-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace postfx {
 namespace HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
-
-using D = hn::ScalableTag<float>;
-using DI = hn::RebindToSigned<D>;
-using V = hn::Vec<D>;
-using VI = hn::Vec<DI>;
 
 // Largest spread of integer offsets across a vector still fetched with loads and selects.
 constexpr int kMaxSpread = 3;
-
-HWY_INLINE V RadiusQuarterRes(V coc) {
-  const D d;
-  return hn::Abs(coc) * hn::Set(d, 0.25f);
-}
 
 HWY_INLINE VI ClampIndex(VI i, int n) {
   const DI di;
@@ -161,7 +151,6 @@ HWY_INLINE V FetchCol(const float* plane, const ColFetch& c) {
 HWY_INLINE bool SameLayout(ConstImageView a, ConstImageView b) {
   return a.width == b.width && a.height == b.height && a.stride == b.stride;
 }
-
 
 // How the 1-D passes fetch one tap for one vector, shared by every plane the tap reads. The
 // fast case (all lanes share the integer offset and stay inside the image) keeps two flat

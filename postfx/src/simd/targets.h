@@ -45,8 +45,8 @@ const Table* pick_simd_table(std::int64_t target, const std::array<const Table*,
 #else
 #define POSTFX_SIMD_TABLE_AVX3(name) nullptr
 #endif
-#define POSTFX_SIMD_TABLES(name)                                                  \
-  {                                                                               \
-    POSTFX_SIMD_TABLE_SCALAR(name), POSTFX_SIMD_TABLE_SSE4(name),                 \
-        POSTFX_SIMD_TABLE_AVX2(name), POSTFX_SIMD_TABLE_AVX3(name)                \
+#define POSTFX_SIMD_TABLES(name)                                                                \
+  {                                                                                             \
+    POSTFX_SIMD_TABLE_SCALAR(name), POSTFX_SIMD_TABLE_SSE4(name), POSTFX_SIMD_TABLE_AVX2(name), \
+        POSTFX_SIMD_TABLE_AVX3(name)                                                            \
   }

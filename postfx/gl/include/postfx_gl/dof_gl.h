@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "postfx/dof.h"
 #include "postfx/image.h"
@@ -20,10 +22,13 @@ class GlDepthOfField {
   GlDepthOfField& operator=(const GlDepthOfField&) = delete;
 
   const postfx::DofSettings& settings() const { return settings_; }
+  // The passes in order, as DepthOfField names them: "coc", "downsample", the method's,
+  // "composite".
+  const std::vector<std::string>& pass_names() const;
   void set_coc(const postfx::CocSettings& coc);
 
-  // upload(), run_passes(), download(). gpu_times: each pass's GPU time (timer queries), in
-  // PassTimes's layout (Poisson's blur_y is 0: it has no second pass).
+  // upload(), run_passes(), download(). gpu_times: each pass's GPU time (timer queries), by
+  // the names of pass_names().
   void apply(const postfx::ConstRgbView& color, postfx::ConstImageView depth,
              const postfx::RgbView& out, postfx::PassTimes* gpu_times = nullptr);
 
@@ -39,6 +44,7 @@ class GlDepthOfField {
   void read_blurred(const postfx::RgbView& out);
 
  private:
+  void upload_coc_params();
   postfx::DofSettings settings_;
   struct State;
   std::unique_ptr<State> state_;
