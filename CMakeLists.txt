@@ -45,50 +45,24 @@ add_library(OpenImageIO::OpenImageIO INTERFACE IMPORTED)
 target_include_directories(OpenImageIO::OpenImageIO INTERFACE "${OIIO_INCLUDE_DIR}")
 target_link_libraries(OpenImageIO::OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OIIO_UTIL_LIBRARY}")
 
+# Sets BOKEH_HAVE_GL, which every folder below reads.
+include(glpath/cmake/find_gl.cmake)
+
+add_subdirectory(base)
 add_subdirectory(postfx)
 add_subdirectory(engine)
 add_subdirectory(assets)
 add_subdirectory(eval)
 add_subdirectory(cli)
-# GL path begin (issue 5)
 # The optional GL path: glpath (EGL headless or GLFW context, programs, GPU timers), postfx_gl
 # (the post-FX passes as compute shaders from the shared GLSL), engine_gl (the renderer's
-# G-buffer and light pass), and the dof subcommands that use them. Off, or without the
-# packages, the CPU path builds and runs exactly as before.
-set(BOKEH_HAVE_GL OFF)
-if(BOKEH_GL)
-  find_package(PkgConfig)
-  if(PkgConfig_FOUND)
-    pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
-  endif()
-  find_package(glfw3 CONFIG QUIET)
-  find_program(GLSLANG_VALIDATOR glslangValidator)
-  if(EPOXY_FOUND AND glfw3_FOUND AND GLSLANG_VALIDATOR)
-    set(BOKEH_HAVE_GL ON)
-    add_subdirectory(glpath)
-    add_subdirectory(postfx/gl)
-    add_subdirectory(engine/gl)
-  else()
-    message(WARNING "GL path not built: needs libepoxy-dev, libglfw3-dev and glslang-tools "
-                    "(scripts/deps.sh); the CPU path is unaffected")
-  endif()
-endif()
-target_sources(dof PRIVATE cli/gl_commands.cpp)
+# G-buffer and light pass); cli, game, tests and bench add their GL parts when it is found.
 if(BOKEH_HAVE_GL)
-  target_link_libraries(dof PRIVATE postfx_gl engine_gl glpath)
-  target_compile_definitions(dof PRIVATE BOKEH_HAVE_GL=1)
-  if(BOKEH_BUILD_BENCH)
-    # CPU SIMD against GL, pass by pass, on the same frame in one run (README, "The GL path").
-    add_executable(gl_bench bench/gl_bench.cpp)
-    target_link_libraries(gl_bench PRIVATE postfx_gl engine_gl glpath postfx engine)
-    target_compile_definitions(gl_bench PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")
-    add_dependencies(gl_bench scenes)
-  endif()
+  add_subdirectory(glpath)
+  add_subdirectory(postfx/gl)
+  add_subdirectory(engine/gl)
 endif()
-# GL path end
-# game sample begin (issue 6)
 add_subdirectory(game)
-# game sample end
 
 if(BOKEH_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -12,3 +12,12 @@ target_compile_definitions(postfx_bench PRIVATE
 add_executable(engine_bench engine_bench.cpp)
 target_link_libraries(engine_bench PRIVATE engine benchmark::benchmark)
 target_compile_definitions(engine_bench PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")
+
+# gl_bench: CPU SIMD against GL, pass by pass, on the same frame in one run (README, "The GL
+# path").
+if(BOKEH_HAVE_GL)
+  add_executable(gl_bench gl_bench.cpp)
+  target_link_libraries(gl_bench PRIVATE postfx_gl engine_gl glpath postfx engine)
+  target_compile_definitions(gl_bench PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")
+  add_dependencies(gl_bench scenes)
+endif()

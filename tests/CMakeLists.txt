@@ -23,7 +23,7 @@ add_executable(eval_tests test_eval.cpp)
 target_link_libraries(eval_tests PRIVATE eval engine postfx GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# The game sample (issue 6): everything but the window, on simulated time.
+# The game sample: everything but the window, on simulated time.
 add_executable(game_tests test_game.cpp)
 target_link_libraries(game_tests PRIVATE game_core GTest::gtest_main)
 target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
@@ -43,7 +43,7 @@ if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
   gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 
-# GL path tests (issue 5). The light pass's shared-source reference needs no GL.
+# GL path tests. The light pass's shared-source reference needs no GL.
 add_executable(light_reference_tests test_gl_light_reference.cpp)
 target_include_directories(light_reference_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
 target_link_libraries(light_reference_tests PRIVATE engine GTest::gtest_main)
