@@ -8,7 +8,8 @@ add_library(game_core STATIC
   src/player.cpp
   src/focus.cpp
   src/script.cpp
-  src/game.cpp
+  src/simulation.cpp
+  src/frame_path.cpp
   src/headless.cpp
 )
 target_include_directories(game_core PUBLIC include)

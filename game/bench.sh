@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The game sample's fps benchmark (README, "The game sample"): every scene at 1280x720 and
 # 1920x1080, headless, the scripted walk and aim of assets/game/bench.txt (8 s at 30 fps,
-# 240 frames, simulated time, so every run draws the same frames), circular 2 components.
+# 240 frames, simulated time, so every run draws the same frames), dofgame's default
+# method at medium quality (dofgame --help lists the methods).
 # Prints a Markdown table: medians per frame of the whole frame path (render + depth of field
 # + tone map) and its parts, the fps that median allows, and the process's peak memory.
 #
-#   bash game/bench.sh [BUILD_DIR] [extra dofgame flags, e.g. --path gl --method gaussian]
+#   bash game/bench.sh [BUILD_DIR] [extra dofgame flags, e.g. --path gl --method NAME --quality low]
 #   SCENES="atrium fence" bash game/bench.sh build    (a subset)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

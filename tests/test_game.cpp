@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/scene.h"
@@ -387,6 +388,31 @@ TEST(Script, EventsReachTheInputInTheirStep) {
 }
 
 // --- the lens changes every frame ------------------------------------------------------
+
+// The game's quality is the registry's tier presets; a method switch keeps the tier.
+TEST(DofChoice, QualityPicksTheMethodsTierPreset) {
+  game::DofChoice c = game::make_choice("gaussian", "low");
+  EXPECT_EQ(c.params.at("taps"), 7);
+  game::set_quality(c, "high");
+  EXPECT_EQ(c.quality, "high");
+  EXPECT_EQ(c.params.at("taps"), 25);
+  c.params["sigma"] = 1.5;
+  game::set_quality(c, "medium");  // the tier sets taps only: sigma stays
+  EXPECT_EQ(c.params.at("taps"), 13);
+  EXPECT_EQ(c.params.at("sigma"), 1.5);
+  const game::DofChoice p = game::make_choice("poisson", "high");
+  EXPECT_EQ(p.params.at("points"), 64);
+  // Parameters the method does not have stay out of its settings.
+  game::DofChoice mixed = game::make_choice("circular", "high");
+  mixed.params["taps"] = 7;
+  const postfx::DofSettings s = game::dof_settings(mixed, {});
+  EXPECT_EQ(s.method, "circular");
+  EXPECT_EQ(s.params.count("taps"), 0u);
+  EXPECT_EQ(s.params.at("radius"), 12);
+  EXPECT_EQ(postfx::validate(s), "");
+  EXPECT_THROW(game::make_choice("hexagonal"), std::invalid_argument);
+  EXPECT_EQ(game::DofChoice{}.method, postfx::default_method().name);
+}
 
 TEST(DofSetCoc, MatchesAFreshChainWithThatLens) {
   const int w = 64, h = 40;

@@ -19,6 +19,7 @@
 #include "game/game.h"
 #include "game/headless.h"
 #include "gl_stage.h"
+#include "postfx/methods.h"
 #include "window.h"
 
 namespace {
@@ -50,9 +51,9 @@ const char* kUsage =
     "                       shaders; headless through EGL); G switches while playing (cpu)\n"
     "\n"
     "Lens and depth of field:\n"
-    "  --method circular|gaussian|poisson   (circular)\n"
-    "  --components N       circular components 1..6 (2)\n"
-    "  --quality low|medium|high            taps, points or radius (medium)\n"
+    "  --method NAME        the blur, one of those below (default: the first)\n"
+    "  --quality low|medium|high  the method's preset of that tier (medium)\n"
+    "  --PARAMETER VALUE    a parameter of the method, over the tier's (those below)\n"
     "  --fov DEG            vertical field of view from the hip (60)\n"
     "  --zoom X             aiming narrows tan(fov/2) by this (2)\n"
     "  --f-number N         aperture from the hip (8); --aim-f-number N aiming (1.4)\n"
@@ -64,6 +65,39 @@ const char* kUsage =
     "fly, right mouse aim down sights, wheel focus (not aiming), M method, V debug view\n"
     "(final, CoC, depth, sharp), G CPU or GL path, F1 hide the UI, F12 screenshot, Esc free the\n"
     "mouse for the UI (click the scene to look again).\n";
+
+// The methods and their parameters from the postfx registry, for --help.
+std::string method_help() {
+  std::string out = "\nMethods (--method) and their parameters:\n";
+  for (const postfx::MethodInfo* m : postfx::methods()) {
+    out += "  " + m->name + ": " + m->summary + "\n";
+    for (const postfx::ParamSpec& p : m->params) {
+      const bool sw = p.kind == postfx::ParamKind::Switch;
+      std::string flag = "    --" + std::string(sw && p.default_value != 0 ? "no-" : "") + p.name +
+                         (sw                                    ? ""
+                          : p.kind == postfx::ParamKind::Number ? " X"
+                                                                : " N");
+      flag.resize(std::max<std::size_t>(flag.size() + 1, 25), ' ');
+      char def[32];
+      std::snprintf(def, sizeof def, "%g", p.default_value);
+      out += flag +
+             (sw ? (p.default_value != 0 ? "turn off: " : "turn on: ") + p.help
+                 : p.help + " (" + def + ")") +
+             "\n";
+    }
+    std::string tiers;
+    for (const char* tier : {"low", "medium", "high"})
+      if (const postfx::Preset* t = postfx::find_tier(*m, tier))
+        tiers += std::string(tiers.empty() ? "" : ", ") + tier + " " + t->name;
+    if (!tiers.empty()) out += "    quality: " + tiers + "\n";
+  }
+  return out;
+}
+
+// A method parameter's flag: a switch on by default is offered as --no-NAME.
+std::string param_flag(const postfx::ParamSpec& p) {
+  return p.kind == postfx::ParamKind::Switch && p.default_value != 0 ? "no-" + p.name : p.name;
+}
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr, "dofgame: error: %s (dofgame --help lists the flags)\n", what.c_str());
@@ -94,11 +128,14 @@ struct Flags {
 };
 
 Flags parse_flags(int argc, char** argv) {
-  static const char* kValued[] = {
-      "scene",       "script",       "width",  "height",     "threads", "out", "format",
-      "frame-every", "screenshot",   "method", "components", "quality", "fov", "zoom",
-      "f-number",    "aim-f-number", "focus",  "pull-time",  "path"};
-  static const char* kSwitches[] = {"headless", "vsync", "no-vsync", "help"};
+  std::vector<std::string> kValued = {
+      "scene",  "script",      "width",        "height", "threads",   "out",
+      "format", "frame-every", "screenshot",   "method", "quality",   "fov",
+      "zoom",   "f-number",    "aim-f-number", "focus",  "pull-time", "path"};
+  std::vector<std::string> kSwitches = {"headless", "vsync", "no-vsync", "help"};
+  for (const postfx::MethodInfo* m : postfx::methods())
+    for (const postfx::ParamSpec& p : m->params)
+      (p.kind == postfx::ParamKind::Switch ? kSwitches : kValued).push_back(param_flag(p));
   Flags f;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -111,10 +148,8 @@ Flags parse_flags(int argc, char** argv) {
       value = name.substr(eq + 1);
       name.resize(eq);
     }
-    const bool valued = std::find_if(std::begin(kValued), std::end(kValued),
-                                     [&](const char* k) { return name == k; }) != std::end(kValued);
-    const bool sw = std::find_if(std::begin(kSwitches), std::end(kSwitches),
-                                 [&](const char* k) { return name == k; }) != std::end(kSwitches);
+    const bool valued = std::find(kValued.begin(), kValued.end(), name) != kValued.end();
+    const bool sw = std::find(kSwitches.begin(), kSwitches.end(), name) != kSwitches.end();
     if (!valued && !sw) usage_error("unknown flag '--" + name + "'");
     if (valued && !inline_value) {
       if (i + 1 >= argc) usage_error("--" + name + " needs a value");
@@ -143,25 +178,40 @@ game::GameSettings settings_from(const Flags& f) {
   s.width = static_cast<int>(f.number("width", 1280, 16, 8192));
   s.height = static_cast<int>(f.number("height", 720, 16, 8192));
   s.threads = static_cast<int>(f.number("threads", 0, 0, 256));
-  const std::string method = f.text("method", "circular");
-  if (method == "circular")
-    s.dof.method = postfx::Method::Circular;
-  else if (method == "gaussian")
-    s.dof.method = postfx::Method::Gaussian;
-  else if (method == "poisson")
-    s.dof.method = postfx::Method::Poisson;
-  else
-    usage_error("--method must be circular, gaussian or poisson, not '" + method + "'");
-  s.dof.components = static_cast<int>(f.number("components", 2, 1, 6));
+  const postfx::MethodInfo* method = postfx::find_method(f.text("method", s.dof.method));
+  if (!method)
+    usage_error("--method must be " + postfx::method_names() + ", not '" + f.text("method", "") +
+                "'");
   const std::string quality = f.text("quality", "medium");
-  if (quality == "low")
-    s.dof.quality = game::Quality::Low;
-  else if (quality == "medium")
-    s.dof.quality = game::Quality::Medium;
-  else if (quality == "high")
-    s.dof.quality = game::Quality::High;
-  else
+  if (quality != "low" && quality != "medium" && quality != "high")
     usage_error("--quality must be low, medium or high, not '" + quality + "'");
+  s.dof = game::make_choice(method->name, quality);
+  // The method's own flags over its tier preset; another method's flag is a mistake.
+  for (const postfx::MethodInfo* m : postfx::methods())
+    for (const postfx::ParamSpec& p : m->params)
+      if (m != method && f.has(param_flag(p)) && !postfx::find_param(*method, p.name))
+        usage_error("--" + param_flag(p) + " is a flag of " + m->name + ", not of " + method->name +
+                    " (give --method " + m->name + ")");
+  for (const postfx::ParamSpec& p : method->params) {
+    const std::string flag = param_flag(p);
+    if (!f.has(flag)) continue;
+    if (p.kind == postfx::ParamKind::Switch) {
+      s.dof.params[p.name] = p.default_value != 0 ? 0 : 1;
+      continue;
+    }
+    const double v = f.number(flag, p.default_value, p.min, p.max);
+    const bool whole = p.kind != postfx::ParamKind::Number;
+    if ((whole && v != std::floor(v)) ||
+        (p.kind == postfx::ParamKind::OddInteger && std::fmod(v, 2) == 0) ||
+        (p.kind == postfx::ParamKind::Number && v == p.min))
+      usage_error("--" + flag + ": '" + f.text(flag, "") + "' is not " +
+                  (p.kind == postfx::ParamKind::OddInteger ? "an odd whole number"
+                   : whole                                 ? "a whole number"
+                                                           : "above the minimum"));
+    s.dof.params[p.name] = v;
+  }
+  if (const std::string err = postfx::validate(game::dof_settings(s.dof, {})); !err.empty())
+    usage_error(err);
   s.aim.hip_fov_y_deg = static_cast<float>(f.number("fov", 60, 5, 150));
   s.aim.zoom = static_cast<float>(f.number("zoom", 2, 1, 10));
   s.aim.hip_f_number = static_cast<float>(f.number("f-number", 8, 0.5, 64));
@@ -225,6 +275,7 @@ int main(int argc, char** argv) {
   const Flags flags = parse_flags(argc, argv);
   if (flags.has("help")) {
     std::fputs(kUsage, stdout);
+    std::fputs(method_help().c_str(), stdout);
     return 0;
   }
   if (flags.has("vsync") && flags.has("no-vsync")) usage_error("give --vsync or --no-vsync");

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -190,6 +191,68 @@ bool combo(const char* label, E& value, std::initializer_list<std::pair<E, const
   return changed;
 }
 
+// The same choice on another method: its tier preset at the current quality.
+game::DofChoice method_choice(const game::DofChoice& from, const std::string& method) {
+  game::DofChoice c = game::make_choice(method, from.quality);
+  c.target = from.target;
+  c.threads = from.threads;
+  return c;
+}
+
+// The method combo from the registry, one widget per parameter of the current method (int
+// slider, checkbox or float slider, in the parameter's range), and the quality tier.
+void method_widgets(game::DofChoice& choice) {
+  if (ImGui::BeginCombo("method (M)", choice.method.c_str())) {
+    for (const postfx::MethodInfo* m : postfx::methods())
+      if (ImGui::Selectable(m->name.c_str(), m->name == choice.method))
+        choice = method_choice(choice, m->name);
+    ImGui::EndCombo();
+  }
+  const postfx::MethodInfo* m = postfx::find_method(choice.method);
+  if (!m) return;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m->summary.c_str());
+  for (const postfx::ParamSpec& p : m->params) {
+    const double v = postfx::param_value(*m, choice.params, p.name);
+    switch (p.kind) {
+      case postfx::ParamKind::Integer:
+      case postfx::ParamKind::OddInteger: {
+        int i = static_cast<int>(v);
+        const int lo = static_cast<int>(p.min), hi = static_cast<int>(p.max);
+        if (ImGui::SliderInt(p.name.c_str(), &i, lo, hi)) {
+          if (p.kind == postfx::ParamKind::OddInteger && i % 2 == 0)
+            i = i + 1 <= hi ? i + 1 : i - 1;
+          choice.params[p.name] = i;
+        }
+        break;
+      }
+      case postfx::ParamKind::Switch: {
+        bool on = v != 0;
+        if (ImGui::Checkbox(p.name.c_str(), &on)) choice.params[p.name] = on ? 1 : 0;
+        break;
+      }
+      case postfx::ParamKind::Number: {
+        // The range is (min, max]: the slider starts a hair above min.
+        float f = static_cast<float>(v);
+        const float lo = std::nextafter(static_cast<float>(p.min), static_cast<float>(p.max));
+        if (ImGui::SliderFloat(p.name.c_str(), &f, lo, static_cast<float>(p.max), "%.3f"))
+          choice.params[p.name] = f;
+        break;
+      }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.help.c_str());
+  }
+  if (ImGui::BeginCombo("quality", choice.quality.c_str())) {
+    for (const char* tier : {"low", "medium", "high"}) {
+      const postfx::Preset* preset = postfx::find_tier(*m, tier);
+      ImGui::BeginDisabled(!preset);
+      if (ImGui::Selectable(tier, choice.quality == tier)) game::set_quality(choice, tier);
+      ImGui::EndDisabled();
+      if (preset && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", preset->name.c_str());
+    }
+    ImGui::EndCombo();
+  }
+}
+
 }  // namespace
 
 bool display_available(std::string& why) {
@@ -276,8 +339,8 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   bool ui_visible = true;
   int screenshot_count = 0;
   std::string message;
-  Smoothed fps_dt, path_ms, render_ms, setup_ms, raster_ms, light_ms, coc_ms, down_ms, bx_ms, by_ms,
-      comp_ms, disp_ms, upload_ms;
+  Smoothed fps_dt, path_ms, render_ms, setup_ms, raster_ms, light_ms, disp_ms, upload_ms;
+  std::map<std::string, Smoothed> pass_ms;  // by pass name: whatever passes the method has
   using Clock = std::chrono::steady_clock;
   auto last = Clock::now(), first_frame = last;
   long frames = 0;
@@ -296,10 +359,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
     game::GameSettings& s = game.settings();
     if (req.toggle_ui) ui_visible = !ui_visible;
     if (req.release_cursor) app.capture(false);
-    if (req.next_method)
-      s.dof.method = s.dof.method == postfx::Method::Circular   ? postfx::Method::Gaussian
-                     : s.dof.method == postfx::Method::Gaussian ? postfx::Method::Poisson
-                                                                : postfx::Method::Circular;
+    if (req.next_method) s.dof = method_choice(s.dof, postfx::next_method(s.dof.method).name);
     if (req.next_view) s.view = static_cast<game::DebugView>((static_cast<int>(s.view) + 1) % 4);
     if (req.toggle_path) {
       if (cpu.has(game::FramePathKind::Gl))
@@ -337,11 +397,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
     setup_ms.add(t.setup_ms);
     raster_ms.add(t.raster_ms);
     light_ms.add(t.light_ms);
-    coc_ms.add(t.dof.coc_ms);
-    down_ms.add(t.dof.downsample_ms);
-    bx_ms.add(t.dof.blur_x_ms);
-    by_ms.add(t.dof.blur_y_ms);
-    comp_ms.add(t.dof.composite_ms);
+    for (const postfx::PassTime& p : t.dof.passes) pass_ms[p.name].add(p.ms);
     disp_ms.add(t.display_ms);
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -363,11 +419,8 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       if (ImGui::CollapsingHeader("Time per pass", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::Text("render      %6.2f ms (set-up %.2f, raster %.2f, light %.2f)", render_ms.value,
                     setup_ms.value, raster_ms.value, light_ms.value);
-        ImGui::Text("CoC         %6.2f ms", coc_ms.value);
-        ImGui::Text("downsample  %6.2f ms", down_ms.value);
-        ImGui::Text("blur x      %6.2f ms", bx_ms.value);
-        ImGui::Text("blur y      %6.2f ms", by_ms.value);
-        ImGui::Text("composite   %6.2f ms", comp_ms.value);
+        for (const postfx::PassTime& p : t.dof.passes)
+          ImGui::Text("%-11s %6.2f ms", p.name.c_str(), pass_ms[p.name].value);
         ImGui::Text("tone map    %6.2f ms, upload %.2f ms", disp_ms.value, upload_ms.value);
       }
       const glm::vec3 p = game.player().eye(), d = game.player().forward();
@@ -380,16 +433,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
 
       ImGui::Separator();
       ImGui::TextUnformatted("Method");
-      combo("method (M)", s.dof.method,
-            {{postfx::Method::Poisson, "Poisson"},
-             {postfx::Method::Gaussian, "Gaussian"},
-             {postfx::Method::Circular, "circular"}});
-      if (s.dof.method == postfx::Method::Circular)
-        ImGui::SliderInt("components", &s.dof.components, 1, 6);
-      combo("quality", s.dof.quality,
-            {{game::Quality::Low, "low"},
-             {game::Quality::Medium, "medium"},
-             {game::Quality::High, "high"}});
+      method_widgets(s.dof);
       combo("view (V)", s.view,
             {{game::DebugView::Final, "final"},
              {game::DebugView::Coc, "CoC"},

@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace game {
 namespace {
@@ -25,6 +27,32 @@ void draw_progress(int done, int total, double ms_per_frame) {
   std::fflush(stderr);
 }
 
+// The passes every method runs; the rest are the method's own (its blur).
+constexpr const char* kSharedPasses[] = {"coc", "downsample", "composite"};
+
+bool shared_pass(const std::string& name) {
+  for (const char* s : kSharedPasses)
+    if (name == s) return true;
+  return false;
+}
+
+// timing.csv's columns: the same first columns for every method (blur_ms is all of the
+// method's own passes together), then one pass_<name>_ms column per pass of the method's own,
+// in the order they ran (spaces in a name become _). A headless run keeps one method, so the
+// header holds for the whole file.
+std::string csv_header(const std::vector<postfx::PassTime>& method_passes) {
+  std::string h =
+      "frame,sim_time_s,eye_x,eye_y,eye_z,yaw_deg,pitch_deg,aiming,aim_blend,crosshair_m,"
+      "target_focus_m,focus_m,focal_length_mm,f_number,render_ms,setup_ms,raster_ms,light_ms,"
+      "coc_ms,downsample_ms,blur_ms,composite_ms,dof_ms,display_ms,frame_ms";
+  for (const postfx::PassTime& p : method_passes) {
+    std::string name = p.name;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    h += ",pass_" + name + "_ms";
+  }
+  return h + "\n";
+}
+
 }  // namespace
 
 std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& script,
@@ -39,10 +67,6 @@ std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& 
     const std::string csv_path = options.out_dir + "/timing.csv";
     csv.open(csv_path);
     if (!csv) throw std::runtime_error(csv_path + ": cannot write");
-    csv << "frame,sim_time_s,eye_x,eye_y,eye_z,yaw_deg,pitch_deg,aiming,aim_blend,crosshair_m,"
-           "target_focus_m,focus_m,focal_length_mm,f_number,render_ms,setup_ms,raster_ms,"
-           "light_ms,coc_ms,downsample_ms,blur_x_ms,blur_y_ms,composite_ms,dof_ms,display_ms,"
-           "frame_ms\n";
   }
   Game game(scene, settings);
   FramePath path(scene, settings.threads);
@@ -56,6 +80,7 @@ std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& 
   std::vector<FrameRecord> records;
   records.reserve(static_cast<std::size_t>(frames));
   double total_ms = 0;
+  std::vector<postfx::PassTime> method_passes;  // the CSV's per-pass columns
   for (int i = 0; i < frames; ++i) {
     game.advance(1.0 / script.fps, input, &player);
     game.take_requests();  // UI requests mean nothing here; screenshots: every frame is one
@@ -81,16 +106,29 @@ std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& 
 
     if (write) {
       const FrameTimes& t = r.times;
+      if (i == 0) {
+        for (const postfx::PassTime& p : t.dof.passes)
+          if (!shared_pass(p.name)) method_passes.push_back(p);
+        csv << csv_header(method_passes);
+      }
+      double blur_ms = 0;
+      for (const postfx::PassTime& p : t.dof.passes)
+        if (!shared_pass(p.name)) blur_ms += p.ms;
       char line[1024];
       std::snprintf(line, sizeof line,
                     "%d,%.6f,%.4f,%.4f,%.4f,%.3f,%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,"
-                    "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n",
+                    "%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f",
                     r.frame, r.sim_time_s, r.eye.x, r.eye.y, r.eye.z, r.yaw_deg, r.pitch_deg,
                     r.aiming ? 1 : 0, r.aim_blend, r.crosshair_m, r.target_focus_m, r.focus_m,
                     r.focal_length_mm, r.f_number, t.render_ms, t.setup_ms, t.raster_ms, t.light_ms,
-                    t.dof.coc_ms, t.dof.downsample_ms, t.dof.blur_x_ms, t.dof.blur_y_ms,
-                    t.dof.composite_ms, t.dof.total_ms(), t.display_ms, t.total_ms);
+                    t.dof.ms("coc"), t.dof.ms("downsample"), blur_ms, t.dof.ms("composite"),
+                    t.dof.total_ms(), t.display_ms, t.total_ms);
       csv << line;
+      for (const postfx::PassTime& p : method_passes) {
+        std::snprintf(line, sizeof line, ",%.3f", t.dof.ms(p.name));
+        csv << line;
+      }
+      csv << "\n";
       if (i % std::max(1, options.frame_every) == 0) {
         char name[64];
         std::snprintf(name, sizeof name, "/frame_%05d.%s", i, options.format.c_str());

@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -25,24 +27,28 @@
 
 namespace game {
 
-enum class Quality { Low, Medium, High };
 enum class DebugView { Final, Coc, Depth, Sharp };
 enum class FramePathKind { Cpu, Gl };
 
-const char* to_string(Quality q);
 const char* to_string(DebugView v);
 const char* to_string(FramePathKind p);
 
+// The depth of field the player chose: a method of the postfx registry, its quality tier
+// ("low", "medium", "high": the method's tier preset) and any parameters set over it.
 struct DofChoice {
-  postfx::Method method = postfx::Method::Circular;
-  int components = 2;  // circular, 1..6
-  Quality quality = Quality::Medium;
+  std::string method = postfx::default_method().name;
+  std::string quality = "medium";
+  postfx::MethodParams params;  // the tier preset's values, then the player's; missing: default
   postfx::Target target = postfx::Target::Best;
   int threads = 0;
   bool operator==(const DofChoice&) const = default;
 };
-// The post-FX settings of a choice: quality picks Poisson 16/32/64 points, Gaussian 7/13/25
-// taps, circular radius 5/8/12.
+// A fresh choice of this method at this tier (params from the tier preset, if it has one).
+// Throws std::invalid_argument on an unknown method.
+DofChoice make_choice(std::string_view method, std::string_view quality = "medium");
+// Moves to the tier preset of this quality, keeping the parameters it does not set.
+void set_quality(DofChoice& choice, std::string_view quality);
+// The post-FX settings of a choice (parameters the method does not have are left out).
 postfx::DofSettings dof_settings(const DofChoice& choice, const postfx::CocSettings& coc);
 
 struct GameSettings {
@@ -131,7 +137,7 @@ class PostFxStage {
     return false;
   }
   // Builds the chain for these settings when they differ from the last (method, quality,
-  // components), else only changes the lens.
+  // parameters), else only changes the lens.
   virtual void configure(const DofChoice& choice, const postfx::CocSettings& coc) = 0;
   // times: each pass (wall clock on the CPU, GPU timer queries on GL).
   virtual void apply(const postfx::ConstRgbView& color, postfx::ConstImageView depth,

@@ -1,21 +1,24 @@
-#include "game/game.h"
-
+// The frame path: the software renderer (or the GL stage), then the depth of field of the
+// player's choice, then the tone map to 8-bit for display; and writing frames to files.
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include <OpenImageIO/imageio.h>
+
+#include "base/srgb.h"
+#include "base/timing.h"
+#include "game/game.h"
 
 namespace game {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using base::ms_since;
 
 // Linear [0, 1] -> 8-bit sRGB through a table: a pow per channel would cost more than the
 // whole composite pass. 4096 steps keep the darkest codes within one level.
@@ -25,7 +28,7 @@ const std::array<std::uint8_t, kLutSize + 1>& srgb_lut() {
     std::array<std::uint8_t, kLutSize + 1> t{};
     for (int i = 0; i <= kLutSize; ++i) {
       const double v = static_cast<double>(i) / kLutSize;
-      const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+      const double s = base::linear_to_srgb(v);
       t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(s * 255.0));
     }
     return t;
@@ -41,167 +44,33 @@ inline std::uint8_t to_srgb8(const std::uint8_t* lut, float v, float scale) {
 
 }  // namespace
 
-const char* to_string(Quality q) {
-  switch (q) {
-    case Quality::Low: return "low";
-    case Quality::Medium: return "medium";
-    case Quality::High: return "high";
-  }
-  return "?";
+DofChoice make_choice(std::string_view method, std::string_view quality) {
+  if (!postfx::find_method(method))
+    throw std::invalid_argument("unknown method '" + std::string(method) + "' (use " +
+                                postfx::method_names() + ")");
+  DofChoice c;
+  c.method = std::string(method);
+  set_quality(c, quality);
+  return c;
 }
 
-const char* to_string(DebugView v) {
-  switch (v) {
-    case DebugView::Final: return "final";
-    case DebugView::Coc: return "coc";
-    case DebugView::Depth: return "depth";
-    case DebugView::Sharp: return "sharp";
-  }
-  return "?";
-}
-
-const char* to_string(FramePathKind p) {
-  return p == FramePathKind::Cpu ? "cpu" : "gl";
+void set_quality(DofChoice& c, std::string_view quality) {
+  c.quality = std::string(quality);
+  const postfx::MethodInfo* m = postfx::find_method(c.method);
+  if (const postfx::Preset* p = m ? postfx::find_tier(*m, quality) : nullptr)
+    for (const auto& [name, value] : p->values) c.params[name] = value;
 }
 
 postfx::DofSettings dof_settings(const DofChoice& c, const postfx::CocSettings& coc) {
   postfx::DofSettings s;
   s.coc = coc;
   s.method = c.method;
+  if (const postfx::MethodInfo* m = postfx::find_method(c.method))
+    for (const auto& [name, value] : c.params)
+      if (postfx::find_param(*m, name)) s.params[name] = value;
   s.target = c.target;
   s.threads = c.threads;
-  const int q = static_cast<int>(c.quality);
-  s.poisson_points = std::array{16, 32, 64}[static_cast<std::size_t>(q)];
-  s.gaussian_taps = std::array{7, 13, 25}[static_cast<std::size_t>(q)];
-  s.circular_radius = std::array{5, 8, 12}[static_cast<std::size_t>(q)];
-  s.circular_components = std::clamp(c.components, 1, 6);
   return s;
-}
-
-void apply_script_settings(const Script& script, GameSettings& s) {
-  for (const auto& [name, value] : script.settings) {
-    auto positive = [&](float& field) {
-      if (!(value > 0)) throw ScriptError(script.name + ": set " + name + " must be > 0");
-      field = value;
-    };
-    if (name == "pull_time")
-      positive(s.pull_time_s);
-    else if (name == "zoom")
-      positive(s.aim.zoom);
-    else if (name == "hip_f_number")
-      positive(s.aim.hip_f_number);
-    else if (name == "aim_f_number")
-      positive(s.aim.aim_f_number);
-    else if (name == "transition")
-      positive(s.aim.transition_s);
-    else if (name == "manual_focus")
-      positive(s.manual_focus_m);
-    else if (name == "fov") {
-      if (!(value > 1 && value < 170))
-        throw ScriptError(script.name + ": set fov must be 1..170 degrees");
-      s.aim.hip_fov_y_deg = value;
-    } else {
-      throw ScriptError(script.name + ": unknown setting '" + name +
-                        "' (pull_time, zoom, hip_f_number, aim_f_number, transition, "
-                        "manual_focus, fov)");
-    }
-  }
-}
-
-Game::Game(const engine::Scene& scene, const GameSettings& settings)
-    : settings_(settings),
-      world_(scene),
-      ads_(settings.aim, settings.pull_time_s, settings.manual_focus_m),
-      clock_(1.0 / settings.sim_hz),
-      crosshair_m_(settings.manual_focus_m) {
-  if (scene.camera) {
-    player_ = Player(scene.camera->position, scene.camera->forward);
-  } else {
-    player_ = Player(glm::vec3(0, 1.65f, 0), glm::vec3(0, 0, -1));
-  }
-  // Walking needs ground: with nothing within 10 m under the camera, fly instead of falling;
-  // a camera lower than a standing eye (a tabletop shot) becomes one standing under it.
-  const float r = player_.tuning().radius, eye_height = player_.tuning().eye_height;
-  const glm::vec3 eye = player_.eye();
-  const float drop = world_.drop_distance(eye, r, 10.0f);
-  if (drop >= 10.0f) {
-    player_.set_flying(true);
-  } else if (drop + r < eye_height) {
-    const float ground = eye.y - drop - r;
-    player_.set_pose({eye.x, ground + eye_height, eye.z}, player_.yaw_deg(), player_.pitch_deg());
-  }
-}
-
-void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
-  if (script) {  // the path's pose now, so a frame drawn before any step sees it too
-    ScriptPose pose;
-    if (script_pose_at(script->script(), clock_.sim_time_s(), pose))
-      player_.set_pose(pose.eye, pose.yaw_deg, pose.pitch_deg);
-  }
-  const int steps = clock_.advance(elapsed_s);
-  for (int i = 0; i < steps; ++i) {
-    const double step_end = clock_.sim_time_s() - (steps - i - 1) * clock_.step_s();
-    if (script) requests_.screenshots += script->feed(step_end, input);
-    step(map_input(input, settings_.bindings));
-    input.consume();
-    if (script) {
-      // The path owns the camera while it lasts; events (aim, scroll, keys) still apply.
-      ScriptPose pose;
-      if (script_pose_at(script->script(), step_end, pose))
-        player_.set_pose(pose.eye, pose.yaw_deg, pose.pitch_deg);
-    }
-  }
-}
-
-void Game::step(const Actions& a) {
-  const float dt = static_cast<float>(clock_.step_s());
-  player_.step(a, dt, world_, ads_.look_scale());
-  // The panel edits settings_ while playing; the window's size may change too.
-  ads_.tuning() = settings_.aim;
-  ads_.pull().set_pull_time(settings_.pull_time_s);
-  // The probe's square covers about 2 % of the image height, whatever the resolution.
-  ads_.probe().radius_px = std::clamp(settings_.height / 100, 2, 16);
-  ads_.step(a.aim, crosshair_m_, a.focus_notches, dt);
-  if (a.screenshot) ++requests_.screenshots;
-  requests_.toggle_ui |= a.toggle_ui;
-  requests_.toggle_path |= a.toggle_path;
-  requests_.next_method |= a.next_method;
-  requests_.next_view |= a.next_view;
-  requests_.release_cursor |= a.release_cursor;
-}
-
-Requests Game::take_requests() {
-  Requests r = requests_;
-  requests_ = {};
-  return r;
-}
-
-engine::Camera Game::camera() const {
-  engine::Camera c;
-  c.position = player_.eye();
-  c.forward = player_.forward();
-  c.up = player_.up();
-  c.yfov = ads_.fov_y_rad();
-  c.aspect = static_cast<float>(settings_.width) / static_cast<float>(settings_.height);
-  c.znear = 0.05f;
-  return c;
-}
-
-float Game::focal_length_mm() const {
-  return game::focal_length_mm(ads_.fov_y_rad(), settings_.sensor_width_mm,
-                               static_cast<float>(settings_.width) / settings_.height);
-}
-
-postfx::CocSettings Game::coc() const {
-  postfx::CocSettings c;
-  c.model = postfx::CocModelKind::ThinLens;
-  c.lens.focal_length_mm = focal_length_mm();
-  c.lens.f_number = ads_.f_number();
-  c.lens.sensor_width_mm = settings_.sensor_width_mm;
-  // The thin lens needs the focus beyond the focal length; a few cm more is always true here.
-  c.lens.focus_m = std::max(ads_.focus_m(), c.lens.focal_length_mm * 1e-3f + 0.05f);
-  c.max_coc_px = settings_.max_coc_px;
-  return c;
 }
 
 void SimdPostFx::configure(const DofChoice& choice_in, const postfx::CocSettings& coc) {
@@ -298,12 +167,9 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
   stage.configure(s.dof, coc);
   const int w = frame_.width(), h = frame_.height();
   if (out_.width() != w || out_.height() != h) out_ = postfx::RgbImage(w, h);
-  const postfx::ConstImageView depth(frame_.depth(), w, h, frame_.stride());
-  const postfx::ConstRgbView color(std::array<postfx::ConstImageView, 3>{
-      postfx::ConstImageView(frame_.red(), w, h, frame_.stride()),
-      postfx::ConstImageView(frame_.green(), w, h, frame_.stride()),
-      postfx::ConstImageView(frame_.blue(), w, h, frame_.stride())});
-  times_.dof = {};
+  const postfx::ConstImageView depth = frame_.depth_view();
+  const postfx::ConstRgbView color = frame_.color();
+  times_.dof.passes.clear();  // keeps its capacity: no allocation per frame
   const bool need_dof = s.view == DebugView::Final || s.view == DebugView::Coc;
   if (need_dof) stage.apply(color, depth, out_.view(), &times_.dof);
   if (s.view == DebugView::Coc) {
