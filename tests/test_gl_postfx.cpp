@@ -12,6 +12,7 @@
 #include "base/srgb.h"
 #include "engine/renderer.h"
 #include "engine/scene.h"
+#include "engine_gl/renderer_gl.h"
 #include "gl_test_context.h"
 #include "glpath/context.h"
 #include "postfx/dof.h"
@@ -207,20 +208,20 @@ TEST(GlPostfx, EveryMethodMatchesTheSimdPathOnTheScenes) {
   REQUIRE_GL_CONTEXT();
   struct SceneLens {
     const char* name;
-    float focal_length_mm, f_number, focus_m;
+    base::ThinLens lens;  // on the default 36 mm sensor
   };
-  const SceneLens scenes[] = {{"teapots", 35.0f, 1.4f, 4.0f},
-                              {"bokeh", 80.0f, 1.8f, 2.35f},
-                              {"atrium", 24.0f, 1.4f, 3.0f},
-                              {"fence", 35.0f, 1.4f, 5.0f}};
+  const SceneLens scenes[] = {{"teapots", {35.0f, 1.4f, 4.0f}},
+                              {"bokeh", {80.0f, 1.8f, 2.35f}},
+                              {"atrium", {24.0f, 1.4f, 3.0f}},
+                              {"fence", {35.0f, 1.4f, 5.0f}}};
   const int w = 320, h = 180;
   for (const SceneLens& sl : scenes) {
     const engine::Scene scene =
         engine::load_gltf(std::string(BOKEH_SCENE_DIR) + "/" + sl.name + ".glb");
     ASSERT_TRUE(scene.camera.has_value());
     engine::Camera camera = *scene.camera;
-    camera.yfov =
-        2.0f * std::atan(36.0f / (static_cast<float>(w) / h) / (2.0f * sl.focal_length_mm));
+    camera.yfov = 2.0f * std::atan(sl.lens.sensor_width_mm / (static_cast<float>(w) / h) /
+                                   (2.0f * sl.lens.focal_length_mm));
     engine::RenderSettings rs;
     rs.width = w;
     rs.height = h;
@@ -230,11 +231,52 @@ TEST(GlPostfx, EveryMethodMatchesTheSimdPathOnTheScenes) {
     const ConstRgbView color = frame.color();
     for (Preset p : every_method()) {
       if (p.settings.coc.model != postfx::CocModelKind::ThinLens) continue;
-      p.settings.coc.lens = {sl.focal_length_mm, sl.f_number, sl.focus_m, 36.0f};
+      p.settings.coc.lens = sl.lens;
       expect_agreement(std::string(sl.name) + "/" + p.name,
                        compare_paths(p.settings, color, frame.depth_view()));
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The GL renderer's textures go into the GL depth of field without a read-back: the output
+// must equal the read-back path's (the same floats reach the passes either way), and the
+// depth read alone must equal the whole frame's depth plane.
+TEST(GlPostfx, TheRenderersTexturesChainIntoTheDepthOfFieldWithoutARoundTrip) {
+  REQUIRE_GL_CONTEXT();
+  const engine::Scene scene = engine::load_gltf(std::string(BOKEH_SCENE_DIR) + "/teapots.glb");
+  ASSERT_TRUE(scene.camera.has_value());
+  engine::RenderSettings rs;
+  rs.width = 240;
+  rs.height = 136;
+  engine_gl::GlRenderer renderer(scene);
+  DofSettings s;
+  s.coc.lens = {35.0f, 1.4f, 4.0f, 36.0f};
+  postfx_gl::GlDepthOfField dof(s);
+
+  engine::Frame frame;
+  renderer.render(*scene.camera, rs, frame);
+  RgbImage round_trip(rs.width, rs.height), chained(rs.width, rs.height);
+  dof.apply(frame.color(), frame.depth_view(), round_trip.view());
+
+  renderer.render_to_textures(*scene.camera, rs);
+  dof.use_textures(renderer.color_texture(), renderer.depth_texture(), rs.width, rs.height);
+  dof.run_passes();
+  dof.download(chained.view());
+  engine::Frame depth_only;
+  renderer.read_depth(depth_only);
+
+  std::size_t differ = 0, depth_differ = 0;
+  for (int y = 0; y < rs.height; ++y)
+    for (int x = 0; x < rs.width; ++x) {
+      for (int ch = 0; ch < 3; ++ch) differ += round_trip.c[ch].at(x, y) != chained.c[ch].at(x, y);
+      depth_differ += frame.depth_view().at(x, y) != depth_only.depth_view().at(x, y);
+    }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(depth_differ, 0u);
 }
 
 }  // namespace

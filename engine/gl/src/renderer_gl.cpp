@@ -155,6 +155,51 @@ GlRenderer::~GlRenderer() = default;
 
 void GlRenderer::render(const engine::Camera& camera, const engine::RenderSettings& settings,
                         engine::Frame& frame, GlRenderTimes* times) {
+  render_to_textures(camera, settings, times);
+  read_frame(frame);
+}
+
+unsigned GlRenderer::color_texture() const {
+  return impl_->out.get();
+}
+
+unsigned GlRenderer::depth_texture() const {
+  return impl_->linear_depth.get();
+}
+
+void GlRenderer::read_frame(engine::Frame& frame) {
+  Impl& m = *impl_;
+  const int w = m.width, h = m.height;
+  if (w == 0) throw std::logic_error("GlRenderer::read_frame before a render");
+  // Colour in rgb and the linear depth in a, in the Frame's planes.
+  m.staging.resize(static_cast<std::size_t>(w) * h * 4);
+  glGetTextureImage(m.out.get(), 0, GL_RGBA, GL_FLOAT,
+                    static_cast<GLsizei>(m.staging.size() * sizeof(float)), m.staging.data());
+  glpath::check_errors("reading the frame back");
+  if (frame.width() != w || frame.height() != h) frame = engine::Frame(w, h);
+  for (int y = 0; y < h; ++y) {
+    const float* src = m.staging.data() + static_cast<std::size_t>(y) * w * 4;
+    const std::ptrdiff_t o = y * frame.stride();
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 4; ++c) frame.plane(c)[o + x] = src[4 * x + c];
+  }
+}
+
+void GlRenderer::read_depth(engine::Frame& frame) {
+  Impl& m = *impl_;
+  const int w = m.width, h = m.height;
+  if (w == 0) throw std::logic_error("GlRenderer::read_depth before a render");
+  if (frame.width() != w || frame.height() != h) frame = engine::Frame(w, h);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, static_cast<GLint>(frame.stride()));
+  glGetTextureImage(m.linear_depth.get(), 0, GL_RED, GL_FLOAT,
+                    static_cast<GLsizei>(frame.stride() * h * sizeof(float)), frame.plane(3));
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glpath::check_errors("reading the depth back");
+}
+
+void GlRenderer::render_to_textures(const engine::Camera& camera,
+                                    const engine::RenderSettings& settings, GlRenderTimes* times) {
   if (settings.lens_offset != glm::vec2(0.0f) || settings.focus_distance != 0.0f ||
       settings.jitter != glm::vec2(0.0f))
     throw std::invalid_argument("the GL renderer draws pinhole cameras only");
@@ -271,22 +316,11 @@ void GlRenderer::render(const engine::Camera& camera, const engine::RenderSettin
   glBindImageTexture(0, m.out.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glDispatchCompute(static_cast<GLuint>((w + kGroup - 1) / kGroup),
                     static_cast<GLuint>((h + kGroup - 1) / kGroup), 1);
-  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
+  // Read back (texture update) or sampled by the next GL pass (texture fetch).
+  glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   m.timers.end();
   glpath::check_errors("rendering the scene");
 
-  // Colour in rgb and the linear depth in a, in the Frame's planes.
-  m.staging.resize(static_cast<std::size_t>(w) * h * 4);
-  glGetTextureImage(m.out.get(), 0, GL_RGBA, GL_FLOAT,
-                    static_cast<GLsizei>(m.staging.size() * sizeof(float)), m.staging.data());
-  glpath::check_errors("reading the frame back");
-  if (frame.width() != w || frame.height() != h) frame = engine::Frame(w, h);
-  for (int y = 0; y < h; ++y) {
-    const float* src = m.staging.data() + static_cast<std::size_t>(y) * w * 4;
-    const std::ptrdiff_t o = y * frame.stride();
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 4; ++c) frame.plane(c)[o + x] = src[4 * x + c];
-  }
   const std::vector<double> ms = m.timers.results_ms();
   if (times) *times = {ms[0], ms[1]};
 }

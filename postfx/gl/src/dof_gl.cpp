@@ -51,6 +51,7 @@ struct GlDepthOfField::State {
   glpath::Buffer coc_params;  // the std140 block of coc.comp (shaders/coc_params.glsl)
   int width = 0, height = 0, half_w = 0, half_h = 0;
   glpath::Texture color, depth, coc_full, half, blurred, out;
+  GLuint in_color = 0, in_depth = 0;  // what the passes read: ours (upload) or the caller's
   std::vector<float> staging;
 };
 
@@ -92,29 +93,46 @@ void GlDepthOfField::upload_coc_params() {
   glNamedBufferSubData(s.coc_params.get(), 0, sizeof p, &p);
 }
 
+void GlDepthOfField::resize(int w, int h) {
+  State& s = *state_;
+  if (w <= 0 || h <= 0) throw std::invalid_argument("image size must be positive");
+  if (w == s.width && h == s.height) return;
+  s.width = w;
+  s.height = h;
+  s.half_w = (w + 1) / 2;
+  s.half_h = (h + 1) / 2;
+  s.color = glpath::Texture();  // made by upload() when used
+  s.depth = glpath::Texture();
+  s.coc_full = glpath::texture_2d(GL_R32F, w, h);
+  s.out = glpath::texture_2d(GL_RGBA32F, w, h);
+  s.half = glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h);
+  s.blurred = glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h);
+  s.method->resize(s.half_w, s.half_h);
+  upload_coc_params();
+}
+
+void GlDepthOfField::use_textures(unsigned color_texture, unsigned depth_texture, int width,
+                                  int height) {
+  resize(width, height);
+  state_->in_color = color_texture;
+  state_->in_depth = depth_texture;
+}
+
 void GlDepthOfField::upload(const postfx::ConstRgbView& color, postfx::ConstImageView depth) {
   State& s = *state_;
   const int w = color.width(), h = color.height();
-  if (w <= 0 || h <= 0) throw std::invalid_argument("image size must be positive");
   for (int ch = 0; ch < 3; ++ch)
     if (color.c[ch].width != w || color.c[ch].height != h)
       throw std::invalid_argument("colour planes must all be the same size");
   if (depth.width != w || depth.height != h)
     throw std::invalid_argument("depth must be the size of the colour image");
-  if (w != s.width || h != s.height) {
-    s.width = w;
-    s.height = h;
-    s.half_w = (w + 1) / 2;
-    s.half_h = (h + 1) / 2;
+  resize(w, h);
+  if (!s.color.get()) {
     s.color = glpath::texture_2d(GL_RGBA32F, w, h);
     s.depth = glpath::texture_2d(GL_R32F, w, h);
-    s.coc_full = glpath::texture_2d(GL_R32F, w, h);
-    s.out = glpath::texture_2d(GL_RGBA32F, w, h);
-    s.half = glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h);
-    s.blurred = glpath::texture_2d(GL_RGBA32F, s.half_w, s.half_h);
-    s.method->resize(s.half_w, s.half_h);
-    upload_coc_params();
   }
+  s.in_color = s.color.get();
+  s.in_depth = s.depth.get();
   s.staging.resize(static_cast<std::size_t>(w) * h * 4);
   for (int y = 0; y < h; ++y) {
     float* dst = s.staging.data() + static_cast<std::size_t>(y) * w * 4;
@@ -137,20 +155,20 @@ void GlDepthOfField::upload(const postfx::ConstRgbView& color, postfx::ConstImag
 
 void GlDepthOfField::run_passes(postfx::PassTimes* gpu_times) {
   State& s = *state_;
-  if (s.width == 0) throw std::logic_error("GlDepthOfField::run_passes before upload");
+  if (s.in_color == 0) throw std::logic_error("GlDepthOfField::run_passes before its input");
   int pass = 0;
 
   s.timers->begin(pass++);
   glUseProgram(s.coc.get());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, s.coc_params.get());
-  glBindTextureUnit(0, s.depth.get());
+  glBindTextureUnit(0, s.in_depth);
   bind_output(s.coc_full.get(), GL_R32F);
   dispatch(s.width, s.height);
   s.timers->end();
 
   s.timers->begin(pass++);
   glUseProgram(s.downsample.get());
-  glBindTextureUnit(0, s.color.get());
+  glBindTextureUnit(0, s.in_color);
   glBindTextureUnit(1, s.coc_full.get());
   bind_output(s.half.get(), GL_RGBA32F);
   dispatch(s.half_w, s.half_h);
@@ -165,7 +183,7 @@ void GlDepthOfField::run_passes(postfx::PassTimes* gpu_times) {
 
   s.timers->begin(pass++);
   glUseProgram(s.composite.get());
-  glBindTextureUnit(0, s.color.get());
+  glBindTextureUnit(0, s.in_color);
   glBindTextureUnit(1, s.coc_full.get());
   glBindTextureUnit(2, s.blurred.get());
   bind_output(s.out.get(), GL_RGBA32F);

@@ -30,6 +30,18 @@ class GlRenderer {
   void render(const engine::Camera& camera, const engine::RenderSettings& settings,
               engine::Frame& frame, GlRenderTimes* times = nullptr);
 
+  // Renders into textures that stay on the GPU, for a GL pass to read directly (the GL depth
+  // of field: no read-back and upload between them).
+  void render_to_textures(const engine::Camera& camera, const engine::RenderSettings& settings,
+                          GlRenderTimes* times = nullptr);
+  // The last render's textures: linear HDR colour in rgb (RGBA32F), depth in metres (R32F,
+  // +inf for sky). Owned by the renderer; valid until the next render of another size.
+  unsigned color_texture() const;  // GL texture names (GLuint)
+  unsigned depth_texture() const;
+  // The last render read back, whole or only its depth plane (frame is resized to match).
+  void read_frame(engine::Frame& frame);
+  void read_depth(engine::Frame& frame);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -34,6 +34,10 @@ class GlDepthOfField {
 
   // The steps of apply, apart, so a benchmark can time the passes alone.
   void upload(const postfx::ConstRgbView& color, postfx::ConstImageView depth);
+  // Instead of upload(): read the frame from textures already on the GPU (a GL renderer's
+  // output), with no copy. color: linear HDR in rgb, sampled; depth: metres in r (R32F). They
+  // must stay alive and unchanged until run_passes() has returned.
+  void use_textures(unsigned color_texture, unsigned depth_texture, int width, int height);
   void run_passes(postfx::PassTimes* gpu_times = nullptr);
   void download(const postfx::RgbView& out);
 
@@ -45,6 +49,7 @@ class GlDepthOfField {
 
  private:
   void upload_coc_params();
+  void resize(int width, int height);
   postfx::DofSettings settings_;
   struct State;
   std::unique_ptr<State> state_;
