@@ -155,9 +155,8 @@ void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView 
       Acc<C> acc;
       ZeroAcc(acc);
       for (int i = 0; i < p.taps; ++i) {
-        const TapPlan t = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, coc.width);
-        AccumulateX(acc, w, i, FetchRowTap(r0, t, x, coc.width), FetchRowTap(r1, t, x, coc.width),
-                    FetchRowTap(r2, t, x, coc.width));
+        const RowFetch t = PlanRow(hn::Set(d, p.offsets[i]) * r, x, coc.width);
+        AccumulateX(acc, w, i, FetchRow(r0, t), FetchRow(r1, t), FetchRow(r2, t));
       }
       StoreX(acc, out.blocked.row(y) + 6 * C * x);
     }
@@ -180,7 +179,7 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
       w.set(i, 2 * c + 1, p.y_im[c][i]);
     }
   // Tap plans of the current vector, kept as separate arrays and written field by field:
-  // building a TapPlan and copying it stalls on store forwarding.
+  // building a ColFetch per tap and copying it stalls on store forwarding.
   const auto plan_f = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
   const auto plan_offset = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
   std::ptrdiff_t plan_a[kMaxTaps], plan_b[kMaxTaps];

@@ -49,11 +49,10 @@ void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
       for (int i = 0; i < p.taps; ++i) {
         Rgb& a = acc[i & 1];
         const V wt = hn::Set(d, p.weights[i]);
-        const TapPlan t = PlanRowTap(hn::Set(d, p.offsets[i]) * r, x, w);
-        if (HWY_LIKELY(t.fast)) {
-          AccumulateSplit(a, wt, t.f, r0, r1, r2, t.a, t.b);
+        const RowFetch f = PlanRow(hn::Set(d, p.offsets[i]) * r, x, w);
+        if (HWY_LIKELY(f.fast)) {
+          AccumulateSplit(a, wt, f.o.f, r0, r1, r2, f.a, f.b);
         } else {
-          const RowFetch f = PlanRow(t.offset, x, w);
           a.c0 = hn::MulAdd(wt, FetchRow(r0, f), a.c0);
           a.c1 = hn::MulAdd(wt, FetchRow(r1, f), a.c1);
           a.c2 = hn::MulAdd(wt, FetchRow(r2, f), a.c2);
@@ -85,11 +84,10 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
       for (int i = 0; i < p.taps; ++i) {
         Rgb& a = acc[i & 1];
         const V wt = hn::Set(d, p.weights[i]);
-        const TapPlan t = PlanColTap(hn::Set(d, p.offsets[i]) * r, x, y, h, stride);
-        if (HWY_LIKELY(t.fast)) {
-          AccumulateSplit(a, wt, t.f, p0, p1, p2, t.a, t.b);
+        const ColFetch f = PlanCol(hn::Set(d, p.offsets[i]) * r, x, y, h, stride);
+        if (HWY_LIKELY(f.fast)) {
+          AccumulateSplit(a, wt, f.o.f, p0, p1, p2, f.rows[0], f.rows[1]);
         } else {
-          const ColFetch f = PlanCol(t.offset, x, y, h, stride);
           a.c0 = hn::MulAdd(wt, FetchCol(p0, f), a.c0);
           a.c1 = hn::MulAdd(wt, FetchCol(p1, f), a.c1);
           a.c2 = hn::MulAdd(wt, FetchCol(p2, f), a.c2);

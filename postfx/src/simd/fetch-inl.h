@@ -76,73 +76,81 @@ HWY_INLINE V SelectAndLerp(const Offsets& o, const Load& load) {
   return hn::MulAdd(o.f, b - a, a);
 }
 
-// Fetching along a row: lane l reads row[x + l + k_l] and the sample after it.
-struct RowFetch {
+// One tap's fetch plan along a row or a column, shared by every plane the tap reads. Planning
+// is cheap: the offsets, and where loads can serve, where they start. `fast` is the common case
+// (every lane the same integer offset, inside the image): two plain loads, whose flat indices
+// a and b a pass may use directly (the Gaussian folds the interpolation into its weights).
+// Otherwise the fetch selects among a few loads, or gathers, working its clamped indices out
+// only then, per plane: that path is rare, and keeping the plan small keeps it in registers.
+struct RowFetch {  // lane l reads row[x + l + k_l] and the sample after it
   Offsets o;
-  bool loads;
-  int start;
-  VI i0, i1;  // clamped indices, when gathering
+  bool loads, fast;
+  std::ptrdiff_t a, b;  // flat indices of the two loads (a = x + kmin), when loading
+  int x, width;
 };
 HWY_INLINE RowFetch PlanRow(V offset, int x, int width) {
   const D d;
-  const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
   RowFetch r;
   r.o = SplitOffsets(offset);
-  r.start = x + r.o.kmin;
-  r.loads = r.o.spread <= kMaxSpread && r.start >= 0 && r.start + r.o.spread + 1 + n <= width;
-  if (!r.loads) {
-    const VI i = hn::Iota(di, x) + r.o.k;
-    r.i0 = ClampIndex(i, width);
-    r.i1 = ClampIndex(i + hn::Set(di, 1), width);
-  }
+  r.a = x + r.o.kmin;
+  r.b = r.a + 1;
+  r.loads = r.o.spread <= kMaxSpread && r.a >= 0 && r.a + r.o.spread + 1 + n <= width;
+  r.fast = r.loads && r.o.spread == 0;
+  r.x = x;
+  r.width = width;
   return r;
 }
 HWY_INLINE V FetchRow(const float* row, const RowFetch& r) {
   const D d;
-  if (HWY_LIKELY(r.loads && r.o.spread == 0)) {
-    const V a = hn::LoadU(d, row + r.start), b = hn::LoadU(d, row + r.start + 1);
+  if (HWY_LIKELY(r.fast)) {
+    const V a = hn::LoadU(d, row + r.a), b = hn::LoadU(d, row + r.b);
     return hn::MulAdd(r.o.f, b - a, a);
   }
   if (!r.loads) {
-    const V a = hn::GatherIndex(d, row, r.i0), b = hn::GatherIndex(d, row, r.i1);
+    const DI di;
+    const VI i = hn::Iota(di, r.x) + r.o.k;
+    const V a = hn::GatherIndex(d, row, ClampIndex(i, r.width));
+    const V b = hn::GatherIndex(d, row, ClampIndex(i + hn::Set(di, 1), r.width));
     return hn::MulAdd(r.o.f, b - a, a);
   }
-  const float* p = row + r.start;
+  const float* p = row + r.a;
   return SelectAndLerp(r.o, [&](int j) { return hn::LoadU(d, p + j); });
 }
 
-// Fetching along a column: lane l reads plane(x + l, y + k_l) and the row after it.
-struct ColFetch {
+struct ColFetch {  // lane l reads plane(x + l, y + k_l) and the row after it
   Offsets o;
-  bool loads;
+  bool loads, fast;
   std::ptrdiff_t rows[kMaxSpread + 2];  // flat index of (x, clamped y + kmin + j), when loading
-  VI i0, i1;                            // clamped flat indices, when gathering
+  int x, y, height;
+  std::ptrdiff_t stride;
 };
 HWY_INLINE ColFetch PlanCol(V offset, int x, int y, int height, std::ptrdiff_t stride) {
-  const DI di;
   ColFetch c;
   c.o = SplitOffsets(offset);
   c.loads = c.o.spread <= kMaxSpread;
-  if (c.loads) {
+  c.fast = c.o.spread == 0;
+  if (c.loads)
     for (int j = 0; j <= c.o.spread + 1; ++j)
       c.rows[j] = std::clamp(y + c.o.kmin + j, 0, height - 1) * stride + x;
-  } else {
-    const VI r = hn::Set(di, y) + c.o.k;
-    const VI s = hn::Set(di, static_cast<int>(stride)), col = hn::Iota(di, x);
-    c.i0 = ClampIndex(r, height) * s + col;
-    c.i1 = ClampIndex(r + hn::Set(di, 1), height) * s + col;
-  }
+  c.x = x;
+  c.y = y;
+  c.height = height;
+  c.stride = stride;
   return c;
 }
 HWY_INLINE V FetchCol(const float* plane, const ColFetch& c) {
   const D d;
-  if (HWY_LIKELY(c.loads && c.o.spread == 0)) {
+  if (HWY_LIKELY(c.fast)) {
     const V a = hn::LoadU(d, plane + c.rows[0]), b = hn::LoadU(d, plane + c.rows[1]);
     return hn::MulAdd(c.o.f, b - a, a);
   }
   if (!c.loads) {
-    const V a = hn::GatherIndex(d, plane, c.i0), b = hn::GatherIndex(d, plane, c.i1);
+    const DI di;
+    const VI r = hn::Set(di, c.y) + c.o.k;
+    const VI s = hn::Set(di, static_cast<int>(c.stride)), col = hn::Iota(di, c.x);
+    const V a = hn::GatherIndex(d, plane, ClampIndex(r, c.height) * s + col);
+    const V b = hn::GatherIndex(d, plane, ClampIndex(r + hn::Set(di, 1), c.height) * s + col);
     return hn::MulAdd(c.o.f, b - a, a);
   }
   return SelectAndLerp(c.o, [&](int j) { return hn::LoadU(d, plane + c.rows[j]); });
@@ -152,46 +160,6 @@ HWY_INLINE bool SameLayout(ConstImageView a, ConstImageView b) {
   return a.width == b.width && a.height == b.height && a.stride == b.stride;
 }
 
-// How the 1-D passes fetch one tap for one vector, shared by every plane the tap reads. The
-// fast case (all lanes share the integer offset and stay inside the image) keeps two flat
-// indices; any other keeps the offsets and re-plans in full (PlanRow / PlanCol).
-struct TapPlan {
-  V f, offset;
-  std::ptrdiff_t a, b;
-  bool fast;
-};
-
-HWY_INLINE TapPlan PlanRowTap(V offset, int x, int width) {
-  const D d;
-  const int n = static_cast<int>(hn::Lanes(d));
-  const Offsets o = SplitOffsets(offset);
-  TapPlan t;
-  t.f = o.f;
-  t.offset = offset;
-  t.a = x + o.kmin;
-  t.b = t.a + 1;
-  t.fast = o.spread == 0 && t.a >= 0 && t.a + 1 + n <= width;
-  return t;
-}
-HWY_INLINE V FetchRowTap(const float* row, const TapPlan& t, int x, int width) {
-  const D d;
-  if (HWY_LIKELY(t.fast)) {
-    const V a = hn::LoadU(d, row + t.a), b = hn::LoadU(d, row + t.b);
-    return hn::MulAdd(t.f, b - a, a);
-  }
-  return FetchRow(row, PlanRow(t.offset, x, width));
-}
-
-HWY_INLINE TapPlan PlanColTap(V offset, int x, int y, int height, std::ptrdiff_t stride) {
-  const Offsets o = SplitOffsets(offset);
-  TapPlan t;
-  t.f = o.f;
-  t.offset = offset;
-  t.a = std::clamp(y + o.kmin, 0, height - 1) * stride + x;
-  t.b = std::clamp(y + o.kmin + 1, 0, height - 1) * stride + x;
-  t.fast = o.spread == 0;
-  return t;
-}
 }  // namespace HWY_NAMESPACE
 }  // namespace postfx
 HWY_AFTER_NAMESPACE();
