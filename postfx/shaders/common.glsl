@@ -36,18 +36,6 @@ float cocRadiusQuarterRes(float cocPx) {
   return abs(cocPx) * 0.25f;
 }
 
-// Seed eq. 3.10, made robust: a sample weighs its own CoC radius (at least 1), except a
-// sample in front of the centre (smaller signed CoC, since the signed CoC grows with depth)
-// whose own blur does not reach the centre, `distance` quarter-res pixels away: that one
-// weighs 1, so sharp foreground bleeds little onto the blurred background behind it. A
-// blurred sample in front (a far highlight before the sky) keeps its full weight.
-float poissonSampleWeight(float sampleCocPx, float centreCocPx, float distance) {
-  float radius = cocRadiusQuarterRes(sampleCocPx);
-  float full = max(radius, 1.0f);
-  float reach = clamp(radius - distance + 0.5f, 0.0f, 1.0f);
-  return sampleCocPx < centreCocPx ? mix(1.0f, full, reach) : full;
-}
-
 // One component of Niemitalo's circular kernel at normalised radius x (1 at the disc edge):
 // exp(-a x^2) (cos(b x^2) + i sin(b x^2)), as (real, imaginary).
 vec2 circularComponent(float x, float a, float b) {

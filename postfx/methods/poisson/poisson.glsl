@@ -2,6 +2,19 @@
 // radius, each bilinearly sampled and weighed by poissonSampleWeight (depth-aware) or 1.
 // Expects: halfSize(), halfTexel(ivec2) (rgb colour, w CoC), u_poissonCount,
 // u_poissonDepthAware (0 or 1), poissonPoint(int) (unit disc), poissonLength(int).
+
+// Seed eq. 3.10, made robust: a sample weighs its own CoC radius (at least 1), except a
+// sample in front of the centre (smaller signed CoC, since the signed CoC grows with depth)
+// whose own blur does not reach the centre, `distance` quarter-res pixels away: that one
+// weighs 1, so sharp foreground bleeds little onto the blurred background behind it. A
+// blurred sample in front (a far highlight before the sky) keeps its full weight.
+float poissonSampleWeight(float sampleCocPx, float centreCocPx, float distance) {
+  float radius = cocRadiusQuarterRes(sampleCocPx);
+  float full = max(radius, 1.0f);
+  float reach = clamp(radius - distance + 0.5f, 0.0f, 1.0f);
+  return sampleCocPx < centreCocPx ? mix(1.0f, full, reach) : full;
+}
+
 vec4 bilinearHalf(ivec2 p, vec2 offset) {
   BilinearTaps t = bilinearTaps(p, offset, halfSize());
   return bilinearBlend(halfTexel(t.lo), halfTexel(ivec2(t.hi.x, t.lo.y)),

@@ -84,7 +84,7 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
         const Bilinear b = PlanBilinear(hn::Set(d, p.px[i]) * r, hn::Set(d, p.py[i]) * r, x, y,
                                         coc.width, coc.height, coc.stride);
         V w = one;
-        if (p.depth_aware) {  // mirrors common.glsl's poissonSampleWeight
+        if (p.depth_aware) {  // mirrors poisson.glsl's poissonSampleWeight
           const V s_coc = SampleBilinear(coc.data, b);
           const V radius = CocRadiusQuarterRes(s_coc);
           const V full = hn::Max(radius, one);
