@@ -75,11 +75,8 @@ int run_truth(std::span<const std::string> argv_in) {
   if (!(f_number > 0.0f)) throw UsageError("--f-number must be > 0");
   check_output_path(out, "out", {scene_path});
   SceneView view = load_scene_view(args, scene_path, "dof truth");
-  engine::ThinLensSettings lens;
-  lens.focal_length_mm = lens_focal_length_mm(args, view);
-  lens.f_number = f_number;
-  lens.focus_m = focus;
-  lens.samples = samples;
+  const base::ThinLens lens{lens_focal_length_mm(args, view), f_number, focus,
+                            args.number("sensor-width")};
   if (!(focus > lens.focal_length_mm * 1e-3f))
     throw UsageError("--focus must be beyond the focal length (" +
                      format_number(lens.focal_length_mm) + " mm)");
@@ -90,7 +87,7 @@ int run_truth(std::span<const std::string> argv_in) {
   settings.shading = shading_name == "lit" ? engine::Shading::Lit : engine::Shading::Unlit;
   settings.environment.exposure = std::exp2(args.number("exposure"));
 
-  const TruthRequest request{scene_file_hash(scene_path), view.camera, settings, lens};
+  const TruthRequest request{scene_file_hash(scene_path), view.camera, settings, {lens, samples}};
   const bool use_cache = !args.has("no-cache");
   const fs::path cache_dir =
       args.has("cache-dir") ? fs::path(args.text("cache-dir")) : default_truth_cache_dir();
@@ -117,7 +114,7 @@ int run_truth(std::span<const std::string> argv_in) {
     copy_atomically(cached, out);
   else
     write_rgbz_exr(out, frame.color(), frame.depth_view(), false);
-  const int rendered = static_cast<int>(engine::thin_lens_samples(lens).size());
+  const int rendered = static_cast<int>(engine::thin_lens_samples(request.lens).size());
   std::printf("%d lens samples (%.1f mm f/%s, focus %s m) in %.1f s; wrote %s\n", rendered,
               lens.focal_length_mm, format_number(lens.f_number).c_str(),
               format_number(lens.focus_m).c_str(), seconds, out.c_str());

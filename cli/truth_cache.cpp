@@ -64,14 +64,15 @@ fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
   // Every setting that changes a pixel, and the scene's bytes.
   const engine::Camera& c = r.camera;
   const engine::RenderSettings& s = r.settings;
+  const base::ThinLens& l = r.lens.lens;  // its sensor width is left out: yfov frames
   std::ostringstream key;
   key.precision(9);
   key << "truth-v1 " << s.width << "x" << s.height << " "
       << (s.shading == engine::Shading::Lit ? "lit" : "unlit") << " " << s.environment.exposure
       << " " << c.position.x << "," << c.position.y << "," << c.position.z << " " << c.forward.x
       << "," << c.forward.y << "," << c.forward.z << " " << c.up.x << "," << c.up.y << "," << c.up.z
-      << " " << c.yfov << " " << c.znear << " " << c.zfar << " " << r.lens.focal_length_mm << " "
-      << r.lens.f_number << " " << r.lens.focus_m << " " << r.lens.samples;
+      << " " << c.yfov << " " << c.znear << " " << c.zfar << " " << l.focal_length_mm << " "
+      << l.f_number << " " << l.focus_m << " " << r.lens.samples;
   char name[32];
   std::snprintf(name, sizeof name, "%016llx.exr",
                 static_cast<unsigned long long>(fnv1a(key.str(), r.scene_hash)));

@@ -102,7 +102,7 @@ TEST(Metrics, HaloBandScoresTheHaloFix) {
   engine::Renderer renderer(scene, 2);
   engine::Frame sharp, truth;
   renderer.render(camera, settings, sharp);
-  engine::ThinLensSettings lens{f_mm, 1.4f, 2.0f, 256};
+  const engine::ThinLensSettings lens{{f_mm, 1.4f, 2.0f, sensor}, 256};
   engine::render_thin_lens(renderer, camera, settings, lens, truth);
 
   const postfx::ConstImageView depth = sharp.depth_view();
@@ -193,7 +193,7 @@ SharpAndTruth render_sharp_and_truth(const engine::Scene& scene, int w, int h, c
   SharpAndTruth out;
   renderer.render(camera, settings, out.sharp);
   engine::render_thin_lens(renderer, camera, settings,
-                           {lens.f_mm, lens.f_number, lens.focus_m, samples}, out.truth);
+                           {{lens.f_mm, lens.f_number, lens.focus_m}, samples}, out.truth);
   return out;
 }
 
@@ -339,10 +339,10 @@ TEST(Metrics, FlickerCatchesQuarterResShimmer) {
     engine::Camera camera = pinhole(kW, kH, lens.f_mm);
     camera.position.x = 0.25f * t * metres_per_px_at_6m;
     engine::Frame sharp;
-    engine::render_thin_lens(renderer, camera, settings, {lens.f_mm, 1e6f, lens.focus_m, 256},
-                             sharp);
     engine::render_thin_lens(renderer, camera, settings,
-                             {lens.f_mm, lens.f_number, lens.focus_m, 1024}, truth[t]);
+                             {base::ThinLens::pinhole(lens.f_mm, lens.focus_m), 256}, sharp);
+    engine::render_thin_lens(renderer, camera, settings,
+                             {{lens.f_mm, lens.f_number, lens.focus_m}, 1024}, truth[t]);
     postfx::Plane coc;
     quarter.push_back(apply_dof(sharp, lens, "circular", {{"components", 2}}, &coc));
     postfx::RgbImage disc(kW, kH);  // full-res gather of each pixel's own CoC disc

@@ -76,6 +76,23 @@ TEST(Coc, PassIsSignedClampedAndHandlesSky) {
   EXPECT_EQ(dof.coc().at(3, 0), std::min(scale, 20.0f));
 }
 
+// A pinhole (f-number +inf) is a valid lens with no blur at any depth, sky included.
+TEST(Coc, PinholeIsValidAndBlursNothing) {
+  DofSettings s = settings_for("gaussian", Target::Scalar);
+  s.coc.lens = ThinLens::pinhole(50, 2.0f);
+  ASSERT_TRUE(s.coc.lens.is_pinhole());
+  EXPECT_EQ(validate(s), "");
+  EXPECT_EQ(thin_lens_scale_px(s.coc.lens, 1920), 0.0f);
+  DepthOfField dof(s);
+  Plane depth(3, 1);
+  depth.at(0, 0) = 0.5f;
+  depth.at(1, 0) = 40.0f;
+  depth.at(2, 0) = std::numeric_limits<float>::infinity();
+  dof.prepare(3, 1);
+  dof.pass_coc(depth.view());
+  for (int x = 0; x < 3; ++x) EXPECT_EQ(dof.coc().at(x, 0), 0.0f) << "x = " << x;
+}
+
 TEST(Coc, FocalRangeModelIsLinearAndSaturates) {
   DofSettings s = settings_for("gaussian", Target::Scalar);
   s.coc.model = CocModelKind::FocalRange;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
@@ -35,11 +36,7 @@ TEST(ThinLens, PointLightDiscHasTheThinLensDiameter) {
   engine::RenderSettings settings;
   settings.width = settings.height = kSize;
   settings.shading = engine::Shading::Unlit;
-  engine::ThinLensSettings lens;
-  lens.focal_length_mm = kF;
-  lens.f_number = kN;
-  lens.focus_m = kFocus;
-  lens.samples = 1024;
+  const engine::ThinLensSettings lens{{kF, kN, kFocus, kSensor}, 1024};
 
   engine::Renderer renderer(scene, 2);
   engine::Frame frame;
@@ -66,6 +63,21 @@ TEST(ThinLens, PointLightDiscHasTheThinLensDiameter) {
   EXPECT_NEAR(diameter, expected, 0.5) << "expected " << expected << " px";
   RecordProperty("disc_diameter_px", std::to_string(diameter));
   RecordProperty("thin_lens_coc_px", std::to_string(expected));
+}
+
+// A pinhole's samples sit at the lens centre, keeping the lens's jitters: jittered pinhole
+// renders, anti-aliasing only.
+TEST(ThinLens, PinholeSamplesSitAtTheLensCentre) {
+  const engine::ThinLensSettings lens{{35.0f, 1.4f, 4.0f}, 64};
+  const engine::ThinLensSettings pinhole{base::ThinLens::pinhole(35.0f, 4.0f), 64};
+  const std::vector<engine::LensSample> a = engine::thin_lens_samples(lens);
+  const std::vector<engine::LensSample> b = engine::thin_lens_samples(pinhole);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    EXPECT_EQ(b[i].offset, glm::vec2(0.0f)) << i;
+    EXPECT_EQ(b[i].jitter, a[i].jitter) << i;
+  }
+  EXPECT_EQ(pinhole.lens.coc_at_infinity_px(1920), 0.0);
 }
 
 }  // namespace

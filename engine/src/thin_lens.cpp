@@ -34,11 +34,14 @@ glm::vec2 concentric_disc(float u, float v) {
 
 }  // namespace
 
-std::vector<LensSample> thin_lens_samples(const ThinLensSettings& lens) {
+std::vector<LensSample> thin_lens_samples(const ThinLensSettings& settings) {
+  const base::ThinLens& lens = settings.lens;
   const int side =
-      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(lens.samples)))));
+      std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(settings.samples)))));
   const float f = lens.focal_length_mm * 1e-3f;
-  const float aperture_radius = 0.5f * f / lens.f_number * lens.focus_m / (lens.focus_m - f);
+  // In float, as the ground truth has always been computed; a pinhole's aperture is 0 exactly.
+  const float aperture_radius =
+      lens.is_pinhole() ? 0.0f : 0.5f * f / lens.f_number * lens.focus_m / (lens.focus_m - f);
   SplitMix64 rng{0x5EEDu};
   std::vector<LensSample> samples;
   samples.reserve(static_cast<std::size_t>(side) * side);
@@ -59,7 +62,7 @@ void render_thin_lens(Renderer& renderer, const Camera& camera, const RenderSett
                       const std::function<void(int, int)>& progress) {
   const std::vector<LensSample> samples = thin_lens_samples(lens);
   RenderSettings s = settings;
-  s.focus_distance = lens.focus_m;
+  s.focus_distance = lens.lens.focus_m;
   // The pinhole render first: its depth is the frame's depth.
   s.lens_offset = glm::vec2(0.0f);
   s.jitter = glm::vec2(0.0f);

@@ -190,8 +190,7 @@ void run(const Options& o, const Services& services) {
     renderer.render(camera, settings, sharp);
     const std::string label = o.who + ": " + scene_name + " [" + std::to_string(si + 1) + "/" +
                               std::to_string(o.scenes.size()) + "]";
-    const engine::ThinLensSettings thin_lens{lens.focal_length_mm, lens.f_number, lens.focus_m,
-                                             o.samples};
+    const engine::ThinLensSettings thin_lens{lens, o.samples};
     const engine::Frame truth =
         services.truth(renderer, path, camera, settings, thin_lens, label + " truth");
     SceneSummary summary;
@@ -216,13 +215,12 @@ void run(const Options& o, const Services& services) {
       moved.position += right * (step_m * static_cast<float>(t));
       const std::string frame_label =
           label + " pan frame " + std::to_string(t + 1) + "/" + std::to_string(o.temporal_frames);
-      pan_input.push_back(services.truth(renderer, path, moved, settings,
-                                         {lens.focal_length_mm, 1e6f, lens.focus_m, 16},
-                                         frame_label + " input"));
-      pan_truth.push_back(
-          services.truth(renderer, path, moved, settings,
-                         {lens.focal_length_mm, lens.f_number, lens.focus_m, o.temporal_samples},
-                         frame_label + " truth"));
+      pan_input.push_back(services.truth(
+          renderer, path, moved, settings,
+          {base::ThinLens::pinhole(lens.focal_length_mm, lens.focus_m, lens.sensor_width_mm), 16},
+          frame_label + " input"));
+      pan_truth.push_back(services.truth(renderer, path, moved, settings,
+                                         {lens, o.temporal_samples}, frame_label + " truth"));
     }
     std::vector<postfx::ConstRgbView> pan_truth_views;
     for (const engine::Frame& f : pan_truth) pan_truth_views.push_back(f.color());

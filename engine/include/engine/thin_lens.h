@@ -6,21 +6,22 @@
 #include <functional>
 #include <vector>
 
+#include "base/lens.h"
 #include "engine/renderer.h"
 
 namespace engine {
 
 struct ThinLensSettings {
-  float focal_length_mm = 50.0f;
-  float f_number = 2.0f;
-  float focus_m = 5.0f;  // must be beyond the focal length
-  int samples = 256;     // rounded up to a square number (a stratified grid)
+  // The lens postfx and the evaluation use. Its sensor_width_mm is not read: the camera's
+  // yfov frames the image. A pinhole gives jittered pinhole renders (anti-aliasing only).
+  base::ThinLens lens;
+  int samples = 256;  // rounded up to a square number (a stratified grid)
 };
 
 // The lens offsets (metres, camera right/up) and pixel jitters of the samples, in order.
 // The aperture radius is scaled by focus / (focus - f) so that a point's disc has exactly
-// the thin-lens CoC diameter A f |S2 - S1| / (S2 (S1 - f)) at a pinhole camera's framing
-// (the one dof render and dof apply use).
+// the thin-lens CoC diameter A f |S2 - S1| / (S2 (S1 - f)) (base/lens.h) at a pinhole
+// camera's framing (the one dof render and dof apply use).
 struct LensSample {
   glm::vec2 offset, jitter;
 };

@@ -6,13 +6,13 @@
 #include <string>
 #include <string_view>
 
-#include "postfx/dof.h"
+#include "base/lens.h"
 
 namespace eval {
 
 struct SceneLens {
   std::string_view name;  // the scene is NAME.glb in the scene folder
-  postfx::ThinLens lens;
+  base::ThinLens lens;
 };
 
 // teapots, bokeh, atrium, fence: the default order of --scenes.
