@@ -16,15 +16,50 @@ namespace {
 constexpr postfx::Target kAllTargets[] = {postfx::Target::Best,      postfx::Target::Scalar,
                                           postfx::Target::HwyScalar, postfx::Target::Sse4,
                                           postfx::Target::Avx2,      postfx::Target::Avx512};
-constexpr postfx::Method kAllMethods[] = {postfx::Method::Poisson, postfx::Method::Gaussian,
-                                          postfx::Method::Circular};
+
+// A switch that is on by default is offered as --no-NAME (so --no-halo-fix turns the fix off).
+std::string flag_name(const postfx::ParamSpec& p) {
+  return p.kind == postfx::ParamKind::Switch && p.default_value != 0 ? "no-" + p.name : p.name;
+}
+
+// Which methods take a flag: a flag's name may be shared by several methods' parameters.
+std::vector<const postfx::MethodInfo*> methods_with_flag(const std::string& flag) {
+  std::vector<const postfx::MethodInfo*> out;
+  for (const postfx::MethodInfo* m : postfx::methods())
+    for (const postfx::ParamSpec& p : m->params)
+      if (flag_name(p) == flag) out.push_back(m);
+  return out;
+}
+
+// One flag per method parameter, under a heading per method, generated from the registry.
+void add_method_flags(std::vector<Flag>& flags) {
+  for (const postfx::MethodInfo* m : postfx::methods())
+    for (const postfx::ParamSpec& p : m->params) {
+      const std::string name = flag_name(p);
+      if (methods_with_flag(name).front() != m) continue;  // declared under its first method
+      std::string help = p.help;  // the registry's line says the range and unit
+      if (p.kind == postfx::ParamKind::Switch)
+        help = (p.default_value != 0 ? "turn off: " : "turn on: ") + help;
+      std::string others;
+      for (const postfx::MethodInfo* o : methods_with_flag(name))
+        if (o != m) others += (others.empty() ? "" : ", ") + o->name;
+      if (!others.empty()) help += "; also " + others;
+      const bool is_switch = p.kind == postfx::ParamKind::Switch;
+      flags.push_back({name,
+                       is_switch                             ? ""
+                       : p.kind == postfx::ParamKind::Number ? "X"
+                                                             : "N",
+                       is_switch ? "off" : format_number(p.default_value), help,
+                       "Flags of --method " + m->name});
+    }
+}
 
 std::vector<Flag> apply_flags() {
   const postfx::DofSettings d;
   const auto n = [](double v) { return format_number(v); };
   const std::string io = "Input and output", lens = "Lens (thin-lens model unless --focal-range)",
                     blur = "Blur", run = "Execution";
-  return {
+  std::vector<Flag> flags = {
       {"color", "FILE", "",
        "colour image, any format OpenImageIO reads; R, G, B by name, else the first three "
        "channels; one channel is grey (required)",
@@ -58,17 +93,10 @@ std::vector<Flag> apply_flags() {
        lens},
       {"max-coc", "PX", n(d.coc.max_coc_px), "clamp on the CoC diameter, full-res pixels (0..256)",
        lens},
-      {"method", "NAME", postfx::to_string(d.method), "blur: poisson, gaussian or circular", blur},
-      {"components", "N", n(d.circular_components), "circular: kernel components, 1..6", blur},
-      {"radius", "N", n(d.circular_radius),
-       "circular: taps either side of the centre, 1..64 (2N+1 taps per pass)", blur},
-      {"points", "N", n(d.poisson_points), "poisson: samples in the disc, 12..64", blur},
-      {"no-halo-fix", "", "off",
-       "poisson: plain average instead of the depth-aware weights that stop sharp foreground "
-       "bleeding onto the background",
-       blur},
-      {"taps", "N", n(d.gaussian_taps), "gaussian: taps per pass, odd, 3..63", blur},
-      {"sigma", "S", n(d.gaussian_sigma), "gaussian: sigma in CoC radii, (0.05, 4]", blur},
+      {"method", "NAME", d.method,
+       "blur: " + postfx::method_names() + " (each with its flags below)", blur},
+      {"preset", "NAME", "",
+       "a named set of the method's parameters (below); flags given as well override it", blur},
       {"threads", "N", n(d.threads), "worker threads, 0..256; 0 = one per hardware thread", run},
       {"target", "NAME", postfx::to_string(d.target),
        "implementation: best, scalar, hwy-scalar, sse4, avx2 or avx512", run},
@@ -77,12 +105,59 @@ std::vector<Flag> apply_flags() {
        "EGL; pass times from GPU timer queries)",
        run},
   };
+  add_method_flags(flags);
+  return flags;
 }
 
-postfx::Method parse_method(const std::string& s) {
-  for (postfx::Method m : kAllMethods)
-    if (s == postfx::to_string(m)) return m;
-  throw UsageError("unknown method '" + s + "' (use poisson, gaussian or circular)");
+const postfx::MethodInfo& parse_method(const std::string& s) {
+  if (const postfx::MethodInfo* m = postfx::find_method(s)) return *m;
+  throw UsageError("unknown method '" + s + "' (use " + postfx::method_names() + ")");
+}
+
+std::string preset_names(const postfx::MethodInfo& m) {
+  std::string out;
+  for (const postfx::Preset& p : m.presets) out += (out.empty() ? "" : ", ") + p.name;
+  return out.empty() ? "none" : out;
+}
+
+// --preset, then the method's own flags over it; another method's flag is a usage error.
+postfx::MethodParams parse_params(const Args& args, const postfx::MethodInfo& m,
+                                  bool method_given) {
+  postfx::MethodParams params;
+  if (args.has("preset")) {
+    const std::string name = args.text("preset");
+    const postfx::Preset* preset = postfx::find_preset(m, name);
+    if (!preset) {
+      std::string hint;
+      for (const postfx::MethodInfo* o : postfx::methods())
+        if (o != &m && postfx::find_preset(*o, name))
+          hint = method_given ? "" : "; it is " + o->name + "'s: add --method " + o->name;
+      throw UsageError("unknown preset '" + name + "' for " + m.name + " (use " + preset_names(m) +
+                       ")" + hint);
+    }
+    params = preset->values;
+  }
+  for (const postfx::MethodInfo* o : postfx::methods())
+    for (const postfx::ParamSpec& p : o->params) {
+      const std::string flag = flag_name(p);
+      if (o == &m || !args.has(flag) || postfx::find_param(m, p.name)) continue;
+      throw UsageError("--" + flag + " is a flag of " + o->name + ", not of " + m.name +
+                       " (give --method " + o->name + ")");
+    }
+  for (const postfx::ParamSpec& p : m.params) {
+    const std::string flag = flag_name(p);
+    if (!args.has(flag)) continue;
+    switch (p.kind) {
+      case postfx::ParamKind::Integer:
+      case postfx::ParamKind::OddInteger: params[p.name] = args.integer(flag); break;
+      case postfx::ParamKind::Number:
+        args.number(flag);  // its check and message; the value as a double, not rounded to float
+        params[p.name] = std::stod(args.text(flag));
+        break;
+      case postfx::ParamKind::Switch: params[p.name] = p.default_value != 0 ? 0 : 1; break;
+    }
+  }
+  return params;
 }
 
 postfx::Target parse_target(const std::string& s) {
@@ -92,19 +167,18 @@ postfx::Target parse_target(const std::string& s) {
                    "' (use best, scalar, hwy-scalar, sse4, avx2 or avx512)");
 }
 
-std::string method_summary(const postfx::DofSettings& s) {
-  switch (s.method) {
-    case postfx::Method::Circular:
-      return "circular (" + std::to_string(s.circular_components) + " components, radius " +
-             std::to_string(s.circular_radius) + ")";
-    case postfx::Method::Gaussian:
-      return "gaussian (" + std::to_string(s.gaussian_taps) + " taps, sigma " +
-             format_number(s.gaussian_sigma) + ")";
-    case postfx::Method::Poisson:
-      return "poisson (" + std::to_string(s.poisson_points) + " points, " +
-             (s.poisson_depth_aware ? "depth-aware" : "no halo fix") + ")";
+// "  NAME      summary" per method, for --help.
+std::string method_list() {
+  std::string out;
+  for (const postfx::MethodInfo* m : postfx::methods()) {
+    std::string line = "  " + m->name;
+    line.resize(std::max<std::size_t>(line.size() + 2, 12), ' ');
+    out += line + m->summary + "\n";
+    if (!m->presets.empty())
+      out += std::string(line.size(), ' ') + "presets (--preset): " + preset_names(*m) + "\n";
   }
-  return "?";
+  if (!out.empty()) out.pop_back();  // help() ends the description with its own newline
+  return out;
 }
 
 std::string coc_summary(const postfx::CocSettings& c) {
@@ -128,7 +202,9 @@ int run_apply(std::span<const std::string> argv) {
                          "target and the thread count.\nExit status: 0 done, 1 runtime failure "
                          "(files, data), 2 usage error; on failure no output file is\nwritten "
                          "(the image goes to a temporary file in the output's folder, renamed "
-                         "when complete).")
+                         "when complete).\n\nMethods (--method NAME; each one's parameters "
+                         "are flags, listed under it below):\n" +
+                             method_list())
                    .c_str(),
                stdout);
     return 0;
@@ -151,13 +227,9 @@ int run_apply(std::span<const std::string> argv) {
     s.coc.focal_range_m = args.number("focal-range");
   }
   s.coc.max_coc_px = args.number("max-coc");
-  s.method = parse_method(args.text("method"));
-  s.circular_components = args.integer("components");
-  s.circular_radius = args.integer("radius");
-  s.poisson_points = args.integer("points");
-  s.poisson_depth_aware = !args.has("no-halo-fix");
-  s.gaussian_taps = args.integer("taps");
-  s.gaussian_sigma = args.number("sigma");
+  const postfx::MethodInfo& method = parse_method(args.text("method"));
+  s.method = method.name;
+  s.params = parse_params(args, method, args.has("method"));
   s.threads = args.integer("threads");
   s.target = parse_target(args.text("target"));
   const float exposure = args.number("exposure");
@@ -211,16 +283,15 @@ int run_apply(std::span<const std::string> argv) {
   write_rgb(out_path, out.view(), kind, exposure);
 
   std::printf("dof apply: %dx%d, %s, %s, max CoC %s px\n", color.width(), color.height(),
-              method_summary(s).c_str(), coc_summary(s.coc).c_str(),
+              postfx::describe(method, s.params).c_str(), coc_summary(s.coc).c_str(),
               format_number(s.coc.max_coc_px).c_str());
   std::printf("  colour %s (%s%s%s), depth channel %s\n", color_path.c_str(), info.format.c_str(),
               info.decoded_srgb ? ", decoded from sRGB" : ", linear", info.grey ? ", grey" : "",
               depth_channel.c_str());
   std::printf("  %s\n", runs_on.c_str());
-  const std::pair<const char*, double> rows[] = {
-      {"coc", t.coc_ms},       {"downsample", t.downsample_ms}, {"blur x", t.blur_x_ms},
-      {"blur y", t.blur_y_ms}, {"composite", t.composite_ms},   {"total", t.total_ms()}};
-  for (const auto& [name, ms] : rows) std::printf("  %-11s %9.3f ms\n", name, ms);
+  for (const postfx::PassTime& p : t.passes)
+    std::printf("  %-11s %9.3f ms\n", p.name.c_str(), p.ms);
+  std::printf("  %-11s %9.3f ms\n", "total", t.total_ms());
   std::printf("wrote %s (%s)\n", out_path.c_str(), describe(kind));
   return 0;
 }

@@ -11,10 +11,14 @@
 namespace dofcli {
 
 int run_kernel(std::span<const std::string> argv) {
-  const postfx::DofSettings d;
-  Args args({
-      {"components", "N", format_number(d.circular_components), "kernel components, 1..6"},
-      {"radius", "N", format_number(d.circular_radius),
+  // The kernel is the circular method's: its defaults and checks are the registry's.
+  const postfx::MethodInfo& circular = *postfx::find_method("circular");
+  const auto fallback = [&](const char* name) {
+    return format_number(postfx::param_value(circular, {}, name));
+  };
+  Args args(std::vector<Flag>{
+      {"components", "N", fallback("components"), "kernel components, 1..6"},
+      {"radius", "N", fallback("radius"),
        "taps either side of the centre, 1..64 (2N+1 taps per pass)"},
   });
   args.parse(argv);
@@ -37,15 +41,15 @@ int run_kernel(std::span<const std::string> argv) {
     return 0;
   }
   postfx::DofSettings s;
-  s.circular_components = args.integer("components");
-  s.circular_radius = args.integer("radius");
+  s.method = circular.name;
+  const int components = args.integer("components"), radius = args.integer("radius");
+  s.params = {{"components", components}, {"radius", radius}};
   if (std::string err = postfx::validate(s); !err.empty()) throw UsageError(err);
 
-  const postfx::CircularKernel k =
-      postfx::make_circular_kernel(s.circular_components, s.circular_radius);
+  const postfx::CircularKernel k = postfx::make_circular_kernel(components, radius);
   const std::vector<double> k2 = postfx::circular_kernel_2d(k);
   const double sum_2d = std::accumulate(k2.begin(), k2.end(), 0.0);
-  const postfx::KernelQuality q = postfx::measure_circular_quality(s.circular_components);
+  const postfx::KernelQuality q = postfx::measure_circular_quality(components);
 
   std::printf("# section: taps\ncomponent,tap,x,re,im,y_re,y_im\n");
   for (int c = 0; c < k.components; ++c)

@@ -204,7 +204,7 @@ TEST_F(CliApply, ValueGivenToSwitch) {
 TEST_F(CliApply, NotANumber) {
   expect_error(apply(out, {"--focus", "far"}), 2, {"--focus", "'far'"}, out);
   expect_error(apply(out, {"--radius", "2.5"}), 2, {"--radius", "integer"}, out);
-  expect_error(apply(out, {"--sigma", "nan"}), 2, {"--sigma"}, out);
+  expect_error(apply(out, {"--method", "gaussian", "--sigma", "nan"}), 2, {"--sigma"}, out);
 }
 
 TEST_F(CliApply, MissingRequiredFlags) {
@@ -252,6 +252,7 @@ struct QualityCase {
   const char* flag;
   const char* value;
   const char* mention;
+  const char* method = nullptr;  // --method for a flag of another method than the default
 };
 
 void PrintTo(const QualityCase& q, std::ostream* os) {
@@ -262,25 +263,30 @@ class CliQuality : public CliApply, public ::testing::WithParamInterface<Quality
 
 TEST_P(CliQuality, OutOfRangeIsAUsageError) {
   const QualityCase& q = GetParam();
-  expect_error(apply(out, {q.flag, q.value}), 2, {q.mention}, out);
+  std::vector<std::string> extra = {q.flag, q.value};
+  if (q.method) extra.insert(extra.begin(), {"--method", q.method});
+  expect_error(apply(out, extra), 2, {q.mention}, out);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Ranges, CliQuality,
-    ::testing::Values(
-        QualityCase{"--components", "0", "components must be 1..6"},
-        QualityCase{"--components", "7", "components must be 1..6"},
-        QualityCase{"--radius", "0", "radius"}, QualityCase{"--radius", "65", "radius"},
-        QualityCase{"--points", "11", "Poisson points"},
-        QualityCase{"--points", "65", "Poisson points"},
-        QualityCase{"--taps", "4", "Gaussian taps"}, QualityCase{"--taps", "1", "Gaussian taps"},
-        QualityCase{"--taps", "65", "Gaussian taps"},
-        QualityCase{"--sigma", "0.05", "Gaussian sigma"},
-        QualityCase{"--sigma", "5", "Gaussian sigma"}, QualityCase{"--max-coc", "-1", "max CoC"},
-        QualityCase{"--max-coc", "300", "max CoC"}, QualityCase{"--threads", "-1", "threads"},
-        QualityCase{"--sensor-width", "0", "sensor width"},
-        QualityCase{"--focal-length", "0", "focal length"},
-        QualityCase{"--focal-range", "0", "focal range"}),
+    ::testing::Values(QualityCase{"--components", "0", "components must be 1..6"},
+                      QualityCase{"--components", "7", "components must be 1..6"},
+                      QualityCase{"--radius", "0", "radius"},
+                      QualityCase{"--radius", "65", "radius"},
+                      QualityCase{"--points", "11", "Poisson points", "poisson"},
+                      QualityCase{"--points", "65", "Poisson points", "poisson"},
+                      QualityCase{"--taps", "4", "Gaussian taps", "gaussian"},
+                      QualityCase{"--taps", "1", "Gaussian taps", "gaussian"},
+                      QualityCase{"--taps", "65", "Gaussian taps", "gaussian"},
+                      QualityCase{"--sigma", "0.05", "Gaussian sigma", "gaussian"},
+                      QualityCase{"--sigma", "5", "Gaussian sigma", "gaussian"},
+                      QualityCase{"--max-coc", "-1", "max CoC"},
+                      QualityCase{"--max-coc", "300", "max CoC"},
+                      QualityCase{"--threads", "-1", "threads"},
+                      QualityCase{"--sensor-width", "0", "sensor width"},
+                      QualityCase{"--focal-length", "0", "focal length"},
+                      QualityCase{"--focal-range", "0", "focal range"}),
     [](const ::testing::TestParamInfo<QualityCase>& info) {
       std::string name = std::string(info.param.flag + 2) + "_" + info.param.value;
       for (char& c : name)
@@ -303,13 +309,39 @@ TEST_F(CliApply, EveryMethodWritesExrOfTheRightSize) {
     EXPECT_EQ(img.channels, 3);
     EXPECT_EQ(img.format, "float");
     for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v));
-    for (const char* pass : {"coc", "downsample", "blur x", "blur y", "composite", "total", " ms",
-                             "target ", "thread", method})
+    // Every method has the shared passes; its own (blur x and y, or one gather) come between.
+    for (const char* pass :
+         {"coc", "downsample", "composite", "total", " ms", "target ", "thread", method})
       EXPECT_NE(r.out.find(pass), std::string::npos) << pass << " not in: " << r.out;
   }
   // Only the inputs and the three outputs: no temporary file left behind.
   EXPECT_EQ(dir.list(), (std::vector<std::string>{"circular.exr", "color.exr", "depth.exr",
                                                   "gaussian.exr", "poisson.exr"}));
+}
+
+TEST_F(CliApply, AnotherMethodsFlagIsAUsageErrorNamingItsMethod) {
+  expect_error(apply(out, {"--taps", "7"}), 2, {"--taps", "gaussian", "circular"}, out);
+  expect_error(apply(out, {"--method", "gaussian", "--radius", "4"}), 2, {"--radius", "circular"},
+               out);
+  expect_error(apply(out, {"--method", "circular", "--no-halo-fix"}), 2,
+               {"--no-halo-fix", "poisson"}, out);
+}
+
+TEST_F(CliApply, PresetSetsTheParametersAndFlagsOverrideIt) {
+  RunResult r = clitest::run_dof(apply(out, {"--method", "poisson", "--preset", "poisson64"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("poisson (points 64, halo-fix on)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gather"), std::string::npos) << r.out;
+  r = clitest::run_dof(apply(
+      out, {"--method", "poisson", "--preset", "poisson64", "--points", "12", "--no-halo-fix"}));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("poisson (points 12, halo-fix off)"), std::string::npos) << r.out;
+  // A preset of another method than the chosen one says whose it is.
+  fs::remove(out);
+  expect_error(apply(out, {"--preset", "gaussian7"}), 2, {"unknown preset 'gaussian7'", "gaussian"},
+               out);
+  expect_error(apply(out, {"--method", "gaussian", "--preset", "huge"}), 2,
+               {"unknown preset 'huge'", "gaussian7"}, out);
 }
 
 TEST_F(CliApply, BlursOutOfFocusAndKeepsFocusSharp) {
@@ -338,7 +370,8 @@ TEST_F(CliApply, EqualsFormAndScalarTarget) {
   const RunResult r = clitest::run_dof(apply(
       out, {"--method=gaussian", "--taps=7", "--focus=4.5", "--target=scalar", "--threads=1"}));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("gaussian (7 taps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gaussian (taps 7, sigma 0.5)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("blur x"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("target scalar, 1 thread"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out));
 }
@@ -431,27 +464,17 @@ TEST_F(CliApply, FocalRangeModel) {
 TEST(CliHelp, ApplyHelpListsEveryFlagWithDefaults) {
   const RunResult r = clitest::run_dof({"apply", "--help"});
   ASSERT_EQ(r.status, 0);
-  for (const char* flag : {"--color FILE",
-                           "--depth FILE[:CHANNEL]",
-                           "--out FILE",
-                           "--focal-length MM",
-                           "--f-number N",
-                           "--focus M",
-                           "--sensor-width MM",
-                           "--focal-range M",
-                           "--method NAME",
-                           "--components N",
-                           "--radius N",
-                           "--points N",
-                           "--taps N",
-                           "--sigma S",
-                           "--no-halo-fix",
-                           "--max-coc PX",
-                           "--threads N",
-                           "--target NAME",
-                           "--srgb",
-                           "--linear",
-                           "--half",
+  for (const char* flag : {"--color FILE",      "--depth FILE[:CHANNEL]",
+                           "--out FILE",        "--focal-length MM",
+                           "--f-number N",      "--focus M",
+                           "--sensor-width MM", "--focal-range M",
+                           "--method NAME",     "--components N",
+                           "--radius N",        "--points N",
+                           "--taps N",          "--sigma X",
+                           "--preset NAME",     "--no-halo-fix",
+                           "--max-coc PX",      "--threads N",
+                           "--target NAME",     "--srgb",
+                           "--linear",          "--half",
                            "--exposure EV"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   for (const char* text :
