@@ -3,6 +3,11 @@
 // Prints Markdown tables (README, "The GL path") with GL_RENDERER and the ratios.
 //
 //   gl_bench [--width 1920 --height 1080] [--runs 7] [--threads 0] [--out FILE.md]
+//            [--presets medium|all|NAME,NAME...]
+//
+// The presets are the postfx registry's: by default each method's "medium" tier preset (its
+// first preset when it has no tiers), "all" for every preset, or a list of preset names. Each
+// method's rows are its passes as DepthOfField::pass_names() lists them.
 //
 // CPU times are wall clock around each pass (DepthOfField::apply's PassTimes); GL times are
 // GPU timer queries around each pass (GL_TIMESTAMP; on llvmpipe the "GPU" is these same CPU
@@ -39,7 +44,7 @@ using base::ms_since;
 
 struct Options {
   int width = 1920, height = 1080, runs = 7, threads = 0;
-  std::string out;
+  std::string out, presets = "medium";
 };
 
 Options parse(int argc, char** argv) {
@@ -63,6 +68,8 @@ Options parse(int argc, char** argv) {
       o.threads = std::stoi(value());
     else if (a == "--out")
       o.out = value();
+    else if (a == "--presets")
+      o.presets = value();
     else {
       std::fprintf(stderr, "gl_bench: unknown argument '%s'\n", a.c_str());
       std::exit(2);
@@ -76,31 +83,49 @@ Options parse(int argc, char** argv) {
 }
 
 struct Preset {
-  const char* name;
+  std::string name;
   postfx::DofSettings settings;
 };
 
-std::vector<Preset> presets(int threads) {
+std::vector<Preset> presets(const std::string& which, int threads) {
   std::vector<Preset> out;
-  auto add = [&](const char* name, postfx::Method m, int components) {
+  const auto add = [&](const postfx::MethodInfo& m, const postfx::Preset& p) {
     postfx::DofSettings s;
-    s.method = m;
-    if (components > 0) s.circular_components = components;
+    s = postfx::with_preset(s, m, p);
     s.threads = threads;
     // The bokeh scene's lens (dof eval's): 80 mm f/1.8 focused on the teapot at 2.35 m.
     s.coc.lens = {80.0f, 1.8f, 2.35f, 36.0f};
-    out.push_back({name, s});
+    out.push_back({p.name, s});
   };
-  add("poisson32", postfx::Method::Poisson, 0);
-  add("gaussian13", postfx::Method::Gaussian, 0);
-  add("circular1", postfx::Method::Circular, 1);
-  add("circular2", postfx::Method::Circular, 2);
+  std::vector<std::string> names;
+  for (std::size_t start = 0; which != "medium" && which != "all" && start <= which.size();) {
+    const std::size_t comma = std::min(which.find(',', start), which.size());
+    names.push_back(which.substr(start, comma - start));
+    start = comma + 1;
+  }
+  for (const postfx::MethodInfo* m : postfx::methods()) {
+    if (which == "medium") {
+      const postfx::Preset* p = postfx::find_tier(*m, "medium");
+      if (!p && !m->presets.empty()) p = &m->presets.front();
+      if (p) add(*m, *p);
+      continue;
+    }
+    for (const postfx::Preset& p : m->presets)
+      if (which == "all" || std::find(names.begin(), names.end(), p.name) != names.end())
+        add(*m, p);
+  }
+  if (out.empty() || (!names.empty() && out.size() != names.size())) {
+    std::fprintf(stderr, "gl_bench: --presets %s: not all are registry presets\n", which.c_str());
+    std::exit(2);
+  }
   return out;
 }
 
-using PassList = std::vector<double>;  // coc, downsample, blur x, blur y, composite, total
-PassList as_list(const postfx::PassTimes& t) {
-  return {t.coc_ms, t.downsample_ms, t.blur_x_ms, t.blur_y_ms, t.composite_ms, t.total_ms()};
+// Median over runs of each named pass's time.
+double median_of(const std::vector<postfx::PassTimes>& runs, const std::string& pass) {
+  std::vector<double> v;
+  for (const postfx::PassTimes& t : runs) v.push_back(pass.empty() ? t.total_ms() : t.ms(pass));
+  return median(v);
 }
 
 }  // namespace
@@ -139,13 +164,12 @@ int main(int argc, char** argv) {
   md << "| method | pass | CPU " << postfx::to_string(postfx::best_target())
      << " ms | GL ms | GL / CPU |\n"
      << "|---|---|---|---|---|\n";
-  const char* pass_names[] = {"coc", "downsample", "blur x", "blur y", "composite", "total"};
   std::ostringstream transfer;
   double worst_total_ratio = 1e30;
-  for (const Preset& p : presets(opt.threads)) {
+  for (const Preset& p : presets(opt.presets, opt.threads)) {
     postfx::DepthOfField cpu(p.settings);
     postfx_gl::GlDepthOfField gl(p.settings);
-    std::vector<PassList> cpu_runs, gl_runs;
+    std::vector<postfx::PassTimes> cpu_runs, gl_runs;
     std::vector<double> gl_wall, upload, download;
     for (int r = 0; r <= opt.runs; ++r) {
       postfx::PassTimes ct, gt;
@@ -161,34 +185,28 @@ int main(int argc, char** argv) {
       gl.download(out.view());
       const double down = ms_since(t0);
       if (r == 0) continue;  // warm-up: caches, and the GL driver's shader compilation
-      cpu_runs.push_back(as_list(ct));
-      gl_runs.push_back(as_list(gt));
+      cpu_runs.push_back(ct);
+      gl_runs.push_back(gt);
       gl_wall.push_back(wall);
       upload.push_back(up);
       download.push_back(down);
     }
-    for (std::size_t i = 0; i < 6; ++i) {
-      std::vector<double> c, g;
-      for (const PassList& l : cpu_runs) c.push_back(l[i]);
-      for (const PassList& l : gl_runs) g.push_back(l[i]);
-      const double cm = median(c), gm = median(g);
-      if (p.settings.method == postfx::Method::Poisson && i == 3) continue;  // no second pass
+    for (const std::string& pass : cpu.pass_names()) {
+      const double cm = median_of(cpu_runs, pass), gm = median_of(gl_runs, pass);
       char row[200];
-      std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.2f | %.1fx |\n", p.name, pass_names[i],
-                    cm, gm, cm > 0 ? gm / cm : 0.0);
-      md << (i == 5 ? "| **" + std::string(p.name) + "** | **total** | " : "");
-      if (i == 5) {
-        char tot[120];
-        std::snprintf(tot, sizeof tot, "**%.2f** | **%.2f** | **%.1fx** |\n", cm, gm, gm / cm);
-        md << tot;
-        worst_total_ratio = std::min(worst_total_ratio, gm / cm);
-      } else {
-        md << row;
-      }
+      std::snprintf(row, sizeof row, "| %s | %s | %.2f | %.2f | %.1fx |\n", p.name.c_str(),
+                    pass.c_str(), cm, gm, cm > 0 ? gm / cm : 0.0);
+      md << row;
     }
+    const double cm = median_of(cpu_runs, ""), gm = median_of(gl_runs, "");
+    char tot[200];
+    std::snprintf(tot, sizeof tot, "| **%s** | **total** | **%.2f** | **%.2f** | **%.1fx** |\n",
+                  p.name.c_str(), cm, gm, gm / cm);
+    md << tot;
+    worst_total_ratio = std::min(worst_total_ratio, gm / cm);
     char line[200];
-    std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f |\n", p.name, median(gl_wall),
-                  median(upload), median(download));
+    std::snprintf(line, sizeof line, "| %s | %.2f | %.2f | %.2f |\n", p.name.c_str(),
+                  median(gl_wall), median(upload), median(download));
     transfer << line;
   }
   char verdict[200];

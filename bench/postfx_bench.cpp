@@ -2,8 +2,11 @@
 // the whole chain, cost against pixels and against kernel radius, plus the machine's peak
 // FMA rate and memory bandwidth for context. See bench/run.sh and bench/summarize.py.
 //
-// Names: pass/<pass>/<method>/<target>/<W>x<H>/threads:<n>, chain/<method>/<target>/...,
-// linear/{pixels,radius}/..., peak/fma/<target>/threads:<n>, mem/{copy,triad}/threads:<n>.
+// Names: pass/<pass>/<preset>/<target>/<W>x<H>/threads:<n> (the shared passes as
+// pass/<pass>/any/...), chain/<preset>/<target>/..., linear/pixels/<preset>/...,
+// linear/<param>/<method>-<param><value>/..., peak/fma/<target>/threads:<n>,
+// mem/{copy,triad}/threads:<n>. Methods, presets and pass names all come from the postfx
+// registry (postfx::methods(), DepthOfField::pass_names()); a pass name's spaces become _.
 // Every benchmark is timed by wall clock (so Google Benchmark appends /real_time).
 #include <benchmark/benchmark.h>
 
@@ -37,7 +40,6 @@ namespace {
 
 using postfx::DepthOfField;
 using postfx::DofSettings;
-using postfx::Method;
 using postfx::Target;
 
 // ---------------------------------------------------------------------------------------
@@ -240,94 +242,90 @@ postfx::CocSettings coc_settings() {
 }
 
 // ---------------------------------------------------------------------------------------
-// Methods and their useful flops.
+// What is measured: a registry method with some parameters, named by its preset.
 
 struct MethodSpec {
-  std::string name;
-  Method method = Method::Circular;
-  int components = 2, radius = 8, points = 32, gauss_taps = 13;
+  std::string name;  // the preset's name, or "<method>-<param><value>" for a sweep
+  const postfx::MethodInfo* method = nullptr;
+  postfx::MethodParams params;
 };
 
-MethodSpec circular(int components, int radius = 8) {
-  MethodSpec m;
-  m.name =
-      "circular" + std::to_string(components) + (radius == 8 ? "" : "-r" + std::to_string(radius));
-  m.method = Method::Circular;
-  m.components = components;
-  m.radius = radius;
-  return m;
+MethodSpec from_preset(const postfx::MethodInfo& m, const postfx::Preset& p) {
+  return {p.name, &m, p.values};
 }
-MethodSpec gaussian() {
-  MethodSpec m;
-  m.name = "gaussian";
-  m.method = Method::Gaussian;
-  return m;
-}
-MethodSpec poisson(int points) {
-  MethodSpec m;
-  m.name = "poisson" + std::to_string(points);
-  m.method = Method::Poisson;
-  m.points = points;
-  return m;
+
+// The method's "medium" tier preset, else its first, else its defaults under its own name.
+MethodSpec representative(const postfx::MethodInfo& m) {
+  if (const postfx::Preset* p = postfx::find_tier(m, "medium")) return from_preset(m, *p);
+  if (!m.presets.empty()) return from_preset(m, m.presets.front());
+  return {m.name, &m, {}};
 }
 
 DofSettings settings_for(const MethodSpec& m, Target target, int threads) {
   DofSettings s;
   s.coc = coc_settings();
-  s.method = m.method;
-  s.circular_components = m.components;
-  s.circular_radius = m.radius;
-  s.poisson_points = m.points;
-  s.gaussian_taps = m.gauss_taps;
+  s.method = m.method->name;
+  s.params = m.params;
   s.target = target;
   s.threads = threads;
   return s;
 }
 
-enum class Pass { Coc, Downsample, BlurX, BlurY, Composite };
-const char* pass_name(Pass p) {
-  switch (p) {
-    case Pass::Coc: return "coc";
-    case Pass::Downsample: return "downsample";
-    case Pass::BlurX: return "blur_x";
-    case Pass::BlurY: return "blur_y";
-    case Pass::Composite: return "composite";
-  }
-  return "?";
+// "blur x" -> "blur_x": benchmark names are split on '/' and read by scripts.
+std::string bench_name(std::string pass) {
+  for (char& c : pass)
+    if (c == ' ' || c == '/') c = '_';
+  return pass;
+}
+
+// The passes every method runs, around the method's own.
+bool shared_pass(const std::string& name) {
+  return name == "coc" || name == "downsample" || name == "composite";
 }
 
 double quarter_pixels(int w, int h) {
   return static_cast<double>((w + 1) / 2) * static_cast<double>((h + 1) / 2);
 }
 
-// Useful flops of one convolution pass over the frame, one FMA counted as 2 flops:
-// circular x: taps * 3 channels * components * (re, im) FMAs per quarter-res pixel; the
-// y pass in Niemitalo's form (re * A + im * B folded into the weights) as many; Gaussian
-// taps * 3 per pass. The interpolation arithmetic is not counted.
-double conv_flops(const MethodSpec& m, int w, int h, Pass p) {
-  if (p != Pass::BlurX && p != Pass::BlurY) return 0;
-  const double q = quarter_pixels(w, h);
-  switch (m.method) {
-    case Method::Circular: return q * (2.0 * m.radius + 1) * 3 * m.components * 2 * 2;
-    case Method::Gaussian: return q * m.gauss_taps * 3 * 2;
-    case Method::Poisson: return 0;
-  }
-  return 0;
+// A model of a method pass's useful work from its parameters (the registry holds no flop
+// counts): a separable convolution pass runs `taps` taps per quarter-res pixel, or 2 radius + 1
+// when the parameter is a radius, over 3 channels and, with `components`, a complex (re, im)
+// product per component; one FMA is 2 flops, the interpolation is not counted. A method with
+// neither parameter (a gather) counts none, as before.
+double conv_flops(const MethodSpec& m, int w, int h, const std::string& pass) {
+  if (shared_pass(pass)) return 0;
+  const postfx::MethodInfo& info = *m.method;
+  double taps = 0;
+  if (postfx::find_param(info, "taps"))
+    taps = postfx::param_value(info, m.params, "taps");
+  else if (postfx::find_param(info, "radius"))
+    taps = 2 * postfx::param_value(info, m.params, "radius") + 1;
+  const double lanes = postfx::find_param(info, "components")
+                           ? 2 * postfx::param_value(info, m.params, "components")
+                           : 1;
+  return quarter_pixels(w, h) * taps * 3 * lanes * 2;
 }
 
-// Least bytes a pass must read and write (each buffer touched once, no write-allocate).
-double pass_bytes(const MethodSpec& m, int w, int h, Pass p) {
+// Least bytes a pass must read and write (each buffer touched once, no write-allocate). The
+// method's passes: the first reads the quarter-res colour and CoC and writes its
+// intermediate (6 planes per component with `components`, else 3), the last reads that and
+// the CoC and writes 3 planes; a single pass reads 4 and writes 3.
+double pass_bytes(const MethodSpec& m, int w, int h, const std::string& pass,
+                  const std::vector<std::string>& passes) {
   const double P = static_cast<double>(w) * h, Q = quarter_pixels(w, h), f = sizeof(float);
-  const double circ_planes = 6.0 * m.components;
-  switch (p) {
-    case Pass::Coc: return 2 * P * f;
-    case Pass::Downsample: return 4 * P * f + 4 * Q * f;
-    case Pass::Composite: return 7 * P * f + 3 * Q * f;
-    case Pass::BlurX: return m.method == Method::Circular ? (4 + circ_planes) * Q * f : 7 * Q * f;
-    case Pass::BlurY:
-      return m.method == Method::Circular ? (circ_planes + 1 + 3) * Q * f : 7 * Q * f;
-  }
-  return 0;
+  if (pass == "coc") return 2 * P * f;
+  if (pass == "downsample") return 4 * P * f + 4 * Q * f;
+  if (pass == "composite") return 7 * P * f + 3 * Q * f;
+  std::vector<std::string> own;
+  for (const std::string& p : passes)
+    if (!shared_pass(p)) own.push_back(p);
+  if (own.size() == 1) return 7 * Q * f;
+  const double between = postfx::find_param(*m.method, "components")
+                             ? 6 * postfx::param_value(*m.method, m.params, "components")
+                             : 3;
+  if (pass == own.front()) return (4 + between) * Q * f;
+  if (pass == own.back()) return (between + 1 + 3) * Q * f;
+  return (2 * between + 1) * Q * f;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -482,28 +480,21 @@ DepthOfField& prepared(const MethodSpec& m, Target t, int threads, int w, int h)
 }
 
 void bm_pass(benchmark::State& st, const MethodSpec& m, Target t, int threads, int w, int h,
-             Pass p) {
+             std::size_t pass) {
   Frame& f = frame(w, h);
   DepthOfField& dof = prepared(m, t, threads, w, h);
-  const postfx::ConstRgbView color = f.color.view();
-  const postfx::ConstImageView depth = f.depth.view();
-  const postfx::RgbView out = f.out.view();
+  const DepthOfField::FrameIo io{f.color.view(), f.depth.view(), f.out.view()};
   const LoopClock clock;
   for (auto _ : st) {
-    switch (p) {
-      case Pass::Coc: dof.pass_coc(depth); break;
-      case Pass::Downsample: dof.pass_downsample(color); break;
-      case Pass::BlurX: dof.pass_blur_x(); break;
-      case Pass::BlurY: dof.pass_blur_y(); break;
-      case Pass::Composite: dof.pass_composite(color, out); break;
-    }
+    dof.run_pass(pass, io);
     benchmark::ClobberMemory();
   }
   const double secs = clock.seconds();
   const double pixels = static_cast<double>(w) * h;
+  const std::string& name = dof.pass_names()[pass];
   st.counters["MP/s"] = rate(st, pixels, secs, 1e-6);
-  st.counters["GB/s"] = rate(st, pass_bytes(m, w, h, p), secs, 1e-9);
-  set_flop_counters(st, conv_flops(m, w, h, p), secs, t, threads);
+  st.counters["GB/s"] = rate(st, pass_bytes(m, w, h, name, dof.pass_names()), secs, 1e-9);
+  set_flop_counters(st, conv_flops(m, w, h, name), secs, t, threads);
 }
 
 void bm_chain(benchmark::State& st, const MethodSpec& m, Target t, int threads, int w, int h) {
@@ -522,8 +513,9 @@ void bm_chain(benchmark::State& st, const MethodSpec& m, Target t, int threads, 
   st.counters["MP/s"] = rate(st, pixels, secs, 1e-6);
   st.counters["ns_per_px"] = secs / (static_cast<double>(st.iterations()) * pixels) * 1e9;
   // The convolution passes' useful flops over the whole frame's time.
-  set_flop_counters(st, conv_flops(m, w, h, Pass::BlurX) + conv_flops(m, w, h, Pass::BlurY), secs,
-                    t, threads);
+  double flops = 0;
+  for (const std::string& p : dof.pass_names()) flops += conv_flops(m, w, h, p);
+  set_flop_counters(st, flops, secs, t, threads);
   const auto bytes = static_cast<double>(dof.working_bytes());
   st.counters["working_bytes"] = bytes;
   st.counters["working_MB"] = bytes * 1e-6;
@@ -571,35 +563,32 @@ std::string size_name(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
+// Every preset of every method: its buffers at two sizes (README: working memory).
 void print_working_memory() {
-  struct Row {
-    MethodSpec m;
-    const char* seed;
-  };
-  const Row rows[] = {
-      {poisson(32), "1.5"}, {gaussian(), "1.5"}, {circular(1), "3.75"}, {circular(2), "6"}};
   std::fprintf(stderr,
                "\nWorking memory: DepthOfField::working_bytes(), float32 planes, full-res CoC "
-               "included\n(MB = 1e6 bytes). The seed's figures are for 1280x720 in half floats; "
-               "the fp16\ncolumns halve ours, with and without the full-res CoC plane.\n");
-  std::fprintf(stderr, "  %-10s %11s %11s %13s %17s %8s\n", "method", "1280x720", "1920x1080",
-               "720p as fp16", "720p fp16, no CoC", "seed");
-  for (const Row& r : rows) {
-    double mb[2] = {0, 0}, coc_mb = 0;
-    int i = 0;
-    for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
-      DepthOfField dof(settings_for(r.m, Target::Scalar, 1));
-      dof.prepare(w, h);
-      mb[i] = static_cast<double>(dof.working_bytes()) * 1e-6;
-      if (i == 0)
-        coc_mb = static_cast<double>(dof.coc().stride) * dof.coc().height * sizeof(float) * 1e-6;
-      ++i;
+               "included\n(MB = 1e6 bytes). The fp16 columns halve ours, with and without the "
+               "full-res CoC plane.\n");
+  std::fprintf(stderr, "  %-22s %11s %11s %13s %17s\n", "preset", "1280x720", "1920x1080",
+               "720p as fp16", "720p fp16, no CoC");
+  for (const postfx::MethodInfo* method : postfx::methods())
+    for (const postfx::Preset& preset : method->presets) {
+      const MethodSpec m = from_preset(*method, preset);
+      double mb[2] = {0, 0}, coc_mb = 0;
+      int i = 0;
+      for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
+        DepthOfField dof(settings_for(m, Target::Scalar, 1));
+        dof.prepare(w, h);
+        mb[i] = static_cast<double>(dof.working_bytes()) * 1e-6;
+        if (i == 0)
+          coc_mb = static_cast<double>(dof.coc().stride) * dof.coc().height * sizeof(float) * 1e-6;
+        ++i;
+      }
+      std::fprintf(stderr, "  %-22s %8.2f MB %8.2f MB %10.2f MB %14.2f MB\n", m.name.c_str(), mb[0],
+                   mb[1], mb[0] / 2, (mb[0] - coc_mb) / 2);
+      benchmark::AddCustomContext("working_MB_1280x720_" + m.name, fixed(mb[0], 3));
+      benchmark::AddCustomContext("working_MB_1920x1080_" + m.name, fixed(mb[1], 3));
     }
-    std::fprintf(stderr, "  %-10s %8.2f MB %8.2f MB %10.2f MB %14.2f MB %5s MB\n", r.m.name.c_str(),
-                 mb[0], mb[1], mb[0] / 2, (mb[0] - coc_mb) / 2, r.seed);
-    benchmark::AddCustomContext("working_MB_1280x720_" + r.m.name, fixed(mb[0], 3));
-    benchmark::AddCustomContext("working_MB_1920x1080_" + r.m.name, fixed(mb[1], 3));
-  }
 }
 
 void print_header() {
@@ -696,8 +685,10 @@ void register_all() {
         [n](benchmark::State& st) { bm_stream(st, true, n); });
   }
 
-  // Passes, grouped so consecutive benchmarks share one prepared DepthOfField.
-  const MethodSpec pass_methods[] = {circular(1), circular(2), gaussian(), poisson(32)};
+  // Passes of each method's representative preset, grouped so consecutive benchmarks share
+  // one prepared DepthOfField; the shared passes once per target, size and thread count.
+  std::vector<MethodSpec> pass_methods;
+  for (const postfx::MethodInfo* m : postfx::methods()) pass_methods.push_back(representative(*m));
   for (auto [w, h] : sizes)
     for (Target t : targets)
       for (int n : thread_counts) {
@@ -705,47 +696,78 @@ void register_all() {
                                  "/threads:" + std::to_string(n);
         bool first = true;
         for (const MethodSpec& m : pass_methods) {
-          std::vector<Pass> passes;
-          if (first) passes = {Pass::Coc, Pass::Downsample, Pass::Composite};  // method-independent
-          passes.push_back(Pass::BlurX);
-          if (m.method != Method::Poisson) passes.push_back(Pass::BlurY);  // Poisson: one pass
-          for (Pass p : passes) {
-            const bool any = p == Pass::Coc || p == Pass::Downsample || p == Pass::Composite;
-            add(std::string("pass/") + pass_name(p) + "/" + (any ? "any" : m.name) + tail,
-                [m, t, n, w = w, h = h, p](benchmark::State& st) {
-                  bm_pass(st, m, t, n, w, h, p);
+          const std::vector<std::string> names =
+              DepthOfField(settings_for(m, Target::Scalar, 1)).pass_names();
+          for (std::size_t i = 0; i < names.size(); ++i) {
+            const bool any = shared_pass(names[i]);
+            if (any && !first) continue;  // method-independent: measured with the first method
+            add("pass/" + bench_name(names[i]) + "/" + (any ? "any" : m.name) + tail,
+                [m, t, n, w = w, h = h, i](benchmark::State& st) {
+                  bm_pass(st, m, t, n, w, h, i);
                 });
           }
           first = false;
         }
       }
 
-  // The whole chain.
-  const MethodSpec chain_methods[] = {circular(1), circular(2), gaussian(),
-                                      poisson(12), poisson(32), poisson(64)};
+  // The whole chain: every preset on the targets summarize.py's main table shows (the best
+  // and AVX2), the quality tiers' presets on the others; the scalar reference at 1280x720 only.
   for (auto [w, h] : sizes)
     for (Target t : targets) {
       if (t == Target::Scalar && w != 1280) continue;
+      const bool key_target = t == best || t == Target::Avx2;
       for (int n : thread_counts)
-        for (const MethodSpec& m : chain_methods)
-          add("chain/" + m.name + "/" + postfx::to_string(t) + "/" + size_name(w, h) +
-                  "/threads:" + std::to_string(n),
-              [m, t, n, w = w, h = h](benchmark::State& st) { bm_chain(st, m, t, n, w, h); });
+        for (const postfx::MethodInfo* method : postfx::methods())
+          for (const postfx::Preset& preset : method->presets) {
+            if (!key_target && preset.tier.empty()) continue;
+            const MethodSpec m = from_preset(*method, preset);
+            add("chain/" + m.name + "/" + postfx::to_string(t) + "/" + size_name(w, h) +
+                    "/threads:" + std::to_string(n),
+                [m, t, n, w = w, h = h](benchmark::State& st) { bm_chain(st, m, t, n, w, h); });
+          }
     }
 
-  // Linearity, best target, one thread: cost against pixels, and against circular radius.
+  // Linearity, best target, one thread: cost against pixels (each method's representative
+  // preset), and against the parameter each method's quality tiers change, at the tiers'
+  // values and twice the top one where the range allows.
   const std::pair<int, int> lin_sizes[] = {{640, 360}, {1280, 720}, {1920, 1080}, {2560, 1440}};
-  for (const MethodSpec& m : {circular(2), gaussian(), poisson(32)})
+  for (const MethodSpec& m : pass_methods)
     for (auto [w, h] : lin_sizes)
       add("linear/pixels/" + m.name + "/" + postfx::to_string(best) + "/" + size_name(w, h) +
               "/threads:1",
           [m, best, w = w, h = h](benchmark::State& st) { bm_chain(st, m, best, 1, w, h); });
-  for (int r : {4, 8, 12, 16}) {
-    MethodSpec m = circular(2, r);
-    m.name = "circular2-r" + std::to_string(r);
-    add("linear/radius/" + m.name + "/" + postfx::to_string(best) + "/1920x1080/threads:1",
-        [m, best](benchmark::State& st) { bm_chain(st, m, best, 1, 1920, 1080); });
+  for (const postfx::MethodInfo* method : postfx::methods()) {
+    const postfx::Preset* lo = postfx::find_tier(*method, "low");
+    const postfx::Preset* hi = postfx::find_tier(*method, "high");
+    if (!lo || !hi) continue;
+    for (const postfx::ParamSpec& p : method->params) {
+      if (p.kind != postfx::ParamKind::Integer && p.kind != postfx::ParamKind::OddInteger) continue;
+      const double a = postfx::param_value(*method, lo->values, p.name);
+      const double b = postfx::param_value(*method, hi->values, p.name);
+      if (a == b) continue;  // not what the tiers change
+      std::vector<double> values;
+      for (const char* tier : {"low", "medium", "high"})
+        if (const postfx::Preset* tp = postfx::find_tier(*method, tier))
+          values.push_back(postfx::param_value(*method, tp->values, p.name));
+      double twice = 2 * b;
+      if (p.kind == postfx::ParamKind::OddInteger) twice = 2 * b + 1;
+      if (twice <= p.max) values.push_back(twice);
+      for (double v : values) {
+        MethodSpec m = representative(*method);
+        m.params[p.name] = v;
+        m.name = method->name + "-" + p.name + std::to_string(static_cast<int>(v));
+        add("linear/" + p.name + "/" + m.name + "/" + postfx::to_string(best) +
+                "/1920x1080/threads:1",
+            [m, best](benchmark::State& st) { bm_chain(st, m, best, 1, 1920, 1080); });
+      }
+    }
   }
+  // The registry's order, for summarize.py's tables.
+  std::string order;
+  for (const postfx::MethodInfo* method : postfx::methods())
+    for (const postfx::Preset& preset : method->presets)
+      order += (order.empty() ? "" : ",") + preset.name;
+  benchmark::AddCustomContext("preset_order", order);
 }
 
 // --dump_frame=DIR: writes the 1920x1080 input (colour, depth-derived CoC) and the output of
@@ -768,12 +790,15 @@ int dump_frames(const std::string& dir) {
   const int w = 1920, h = 1080;
   const Frame& f = frame(w, h);
   write_pfm(dir + "/input_color.pfm", f.color.view());
-  for (const MethodSpec& m : {circular(2), gaussian(), poisson(32)}) {
+  bool first = true;
+  for (const postfx::MethodInfo* method : postfx::methods()) {
+    const MethodSpec m = representative(*method);
     DepthOfField dof(settings_for(m, postfx::best_target(), 2));
     postfx::RgbImage out(w, h);
     dof.apply(f.color.view(), f.depth.view(), out.view());
     write_pfm(dir + "/output_" + m.name + ".pfm", out.view());
-    if (m.method == Method::Circular) {  // CoC as grey: 0.5 in focus, 0 at -32 px, 1 at +32 px
+    if (first) {  // CoC as grey: 0.5 in focus, 0 at -32 px, 1 at +32 px (the same for all)
+      first = false;
       postfx::RgbImage coc(w, h);
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)

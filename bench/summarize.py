@@ -17,13 +17,19 @@ import statistics
 import sys
 
 TIME_SCALE_TO_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
-METHOD_ORDER = ["circular1", "circular2", "gaussian", "poisson12", "poisson32", "poisson64"]
+# Presets in the registry's order: postfx_bench writes it to the context (preset_order); this
+# list fills in for files from before it did. Methods' own passes sort between the shared ones.
+METHOD_ORDER = []
 TARGET_ORDER = ["scalar", "hwy-scalar", "sse4", "avx2", "avx512"]
-PASS_ORDER = ["coc", "downsample", "blur_x", "blur_y", "composite"]
+PASS_ORDER = ["coc", "downsample", "*", "composite"]
 
 
 def order(seq, value):
-    return seq.index(value) if value in seq else len(seq)
+    """Position of value in seq; unknown values sort after the known ones (before a trailing
+    '*' placeholder's successors when seq has one), by name."""
+    if value in seq:
+        return (seq.index(value), "")
+    return (seq.index("*") if "*" in seq else len(seq), value)
 
 
 def pixels(res):
@@ -167,6 +173,7 @@ def main():
     ap.add_argument("--all", action="store_true", help="every chain row, not only 1920x1080 and the best two targets")
     args = ap.parse_args()
     ctx, rows = load_all(args.json)
+    METHOD_ORDER[:] = [m for m in ctx.get("preset_order", "").split(",") if m]
     if not rows:
         sys.exit(f"{', '.join(args.json)}: no postfx_bench results")
     show_cv = any("cv" in r for r in rows)
@@ -220,7 +227,7 @@ def main():
                 out.append("\n</details>\n")
 
     passes = [r for r in rows if r["kind"] == "pass"]
-    conv = [r for r in passes if r["pass"] in ("blur_x", "blur_y") and r.get("GFLOP/s") is not None]
+    conv = [r for r in passes if r.get("GFLOP/s") is not None]
     if conv:
         out.append("### Convolution passes\n")
         body = []
@@ -260,18 +267,22 @@ def main():
             body.append([method, "fit", "ms = a + b MP", f"a = {a:.2f} ms", f"b = {b:.2f} ms/MP, r² = {r2:.4f}"])
         out.append(table(["method", "target", "resolution", "ms / frame", "ns / pixel"], body))
         out.append("")
-    by_radius = [r for r in lin if r["series"] == "radius"]
-    if by_radius:
-        out.append("### Cost against circular radius (1920x1080, one thread)\n")
-        series = sorted(by_radius, key=lambda r: int(r["method"].rsplit("-r", 1)[1]))
-        taps = [2 * int(r["method"].rsplit("-r", 1)[1]) + 1 for r in series]
-        a, b, r2 = fit_line(taps, [r["ms"] for r in series])
-        body = [[r["method"], r["target"], t, fmt(r["ms"]), fmt(r["ms"] / t, 3), fmt(a + b * t)]
-                for r, t in zip(series, taps)]
-        out.append(table(["method", "target", "taps", "ms / frame", "ms / tap", "fit"], body))
-        out.append(f"\nFit: ms = {a:.2f} + {b:.3f} x taps (r² = {r2:.4f}). The slope is what one tap "
-                   "costs in the two convolution passes; the constant is everything else (the CoC, "
-                   "downsample and composite passes and the blurs' per-pixel work).\n")
+    for param in sorted({r["series"] for r in lin if r["series"] != "pixels"}):
+        series_rows = [r for r in lin if r["series"] == param]
+        for method in sorted({r["method"].rsplit("-" + param, 1)[0] for r in series_rows}):
+            series = sorted((r for r in series_rows if r["method"].startswith(method + "-" + param)),
+                            key=lambda r: int(r["method"].rsplit(param, 1)[1]))
+            if len(series) < 2:
+                continue
+            xs = [int(r["method"].rsplit(param, 1)[1]) for r in series]
+            a, b, r2 = fit_line(xs, [r["ms"] for r in series])
+            out.append(f"### Cost against {method}'s {param} ({series[0]['res']}, one thread)\n")
+            body = [[r["method"], r["target"], x, fmt(r["ms"]), fmt(r["ms"] / x, 3), fmt(a + b * x)]
+                    for r, x in zip(series, xs)]
+            out.append(table(["method", "target", param, "ms / frame", f"ms / {param}", "fit"], body))
+            out.append(f"\nFit: ms = {a:.2f} + {b:.3f} x {param} (r² = {r2:.4f}). The slope is what one more "
+                       f"unit of {param} costs; the constant is everything else (the CoC, downsample and "
+                       "composite passes and the method's per-pixel work).\n")
 
     print("\n".join(out))
 
