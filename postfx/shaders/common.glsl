@@ -6,6 +6,21 @@
 // The most components a circular kernel has (the published sets go to 6).
 const int kMaxCircularComponents = 6;
 
+// The largest colour value the passes blur: the largest half float, all an engine's HDR
+// target can hold. Sums of taps of it stay finite; float max would overflow to +inf.
+const float kMaxColor = 65504.0f;
+
+// A colour value the passes can blur: NaN becomes 0 and anything else is held to
+// [-kMaxColor, kMaxColor] (+inf to kMaxColor). Selects only: a finite value in range keeps its
+// bits, so frames without bad pixels give the same output as before.
+float sanitizeColor(float v) {
+  return isnan(v) ? 0.0f : clamp(v, -kMaxColor, kMaxColor);
+}
+
+vec3 sanitizeColor3(vec3 c) {
+  return vec3(sanitizeColor(c.x), sanitizeColor(c.y), sanitizeColor(c.z));
+}
+
 // Signed thin-lens circle of confusion, in full-resolution pixels (near < 0 < far).
 // scalePx is the CoC of a point at infinity: A f / (S1 - f) / sensorWidth * imageWidth.
 // c = scalePx * (1 - S1 / S2) is the thin-lens diameter A f |S2 - S1| / (S2 (S1 - f)), signed.

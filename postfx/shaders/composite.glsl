@@ -8,5 +8,6 @@ vec3 compositePixel(ivec2 p) {
   BilinearTaps t = bilinearTaps(p / 2, offset, blurredSize());
   vec3 blurred = bilinearBlend(blurredTexel(t.lo), blurredTexel(ivec2(t.hi.x, t.lo.y)),
                                blurredTexel(ivec2(t.lo.x, t.hi.y)), blurredTexel(t.hi), t.f);
-  return dofComposite(sharpColor(p), blurred, fullCoc(p));
+  // The sharp pixel is sanitised too: mix() would turn its NaN into NaN even at full blur.
+  return dofComposite(sanitizeColor3(sharpColor(p)), blurred, fullCoc(p));
 }

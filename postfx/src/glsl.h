@@ -12,6 +12,7 @@ using glm::clamp;
 using glm::cos;
 using glm::exp;
 using glm::floor;
+using glm::isnan;
 using glm::ivec2;
 using glm::max;
 using glm::min;

@@ -21,6 +21,9 @@ void CocRows(const CocParams& p, ConstImageView depth, ImageView coc, int y0, in
   const int n = static_cast<int>(hn::Lanes(d));
   const V scale = hn::Set(d, p.u_scalePx), focus = hn::Set(d, p.u_focusM),
           range = hn::Set(d, p.u_focalRangeM), maxc = hn::Set(d, p.u_maxCocPx);
+  // coc.glsl's CoC for NaN or negative depth, that of sky.
+  const V sky = hn::Set(
+      d, p.u_cocModel == 0 ? glsl::clamp(p.u_scalePx, -p.u_maxCocPx, p.u_maxCocPx) : p.u_maxCocPx);
   for (int y = y0; y < y1; ++y) {
     const float* in = depth.row(y);
     float* out = coc.row(y);
@@ -29,7 +32,7 @@ void CocRows(const CocParams& p, ConstImageView depth, ImageView coc, int y0, in
       const V z = hn::LoadU(d, in + x);
       const V c = p.u_cocModel == 0 ? CocThinLensPx(z, scale, focus, maxc)
                                     : CocFocalRangePx(z, focus, range, maxc);
-      hn::StoreU(c, d, out + x);
+      hn::StoreU(hn::IfThenElse(hn::Ge(z, hn::Zero(d)), c, sky), d, out + x);
     }
     for (; x < coc.width; ++x) out[x] = ref::coc(p, in[x]);
   }
@@ -45,17 +48,22 @@ void DownsampleRows(const ConstRgbView& color, ConstImageView coc, const RgbView
     int x = 0;
 #if HWY_TARGET != HWY_SCALAR  // one lane: nothing to deinterleave
     for (; 2 * (x + n) <= coc.width; x += n) {
-      auto box = [&](ConstImageView v) {
+      // downsample.glsl sanitises colour, not the CoC (finite from the CoC pass).
+      auto box = [&](ConstImageView v, bool colour) {
         const float* ra = v.row(ya) + 2 * x;
         const float* rb = v.row(yb) + 2 * x;
-        const V a0 = hn::LoadU(d, ra), a1 = hn::LoadU(d, ra + n);
-        const V b0 = hn::LoadU(d, rb), b1 = hn::LoadU(d, rb + n);
+        const auto load = [&](const float* at) {
+          const V raw = hn::LoadU(d, at);
+          return colour ? SanitizeColor(raw) : raw;
+        };
+        const V a0 = load(ra), a1 = load(ra + n);
+        const V b0 = load(rb), b1 = load(rb + n);
         const V top = hn::ConcatEven(d, a1, a0) + hn::ConcatOdd(d, a1, a0);
         const V bottom = hn::ConcatEven(d, b1, b0) + hn::ConcatOdd(d, b1, b0);
         return (top + bottom) * quarter;
       };
-      for (int ch = 0; ch < 3; ++ch) hn::StoreU(box(color.c[ch]), d, half.c[ch].row(y) + x);
-      hn::StoreU(box(coc), d, half_coc.row(y) + x);
+      for (int ch = 0; ch < 3; ++ch) hn::StoreU(box(color.c[ch], true), d, half.c[ch].row(y) + x);
+      hn::StoreU(box(coc, false), d, half_coc.row(y) + x);
     }
 #else
     (void)n;
@@ -125,15 +133,15 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
       const V a = DofBlendFactor(hn::LoadU(d, coc.row(y) + x));
       const V keep = one - a;
       for (int ch = 0; ch < 3; ++ch) {
-        const V sharp = hn::LoadU(d, color.c[ch].row(y) + x);
+        const V sharp = SanitizeColor(hn::LoadU(d, color.c[ch].row(y) + x));
         hn::StoreU(hn::MulAdd(hn::LoadU(d, up[ch].data() + x), a, sharp * keep), d,
                    out.c[ch].row(y) + x);
       }
     }
     for (; x < coc.width; ++x)
       for (int ch = 0; ch < 3; ++ch)
-        out.c[ch].at(x, y) =
-            glsl::mix(color.c[ch].at(x, y), up[ch][x], glsl::dofBlendFactor(coc.at(x, y)));
+        out.c[ch].at(x, y) = glsl::mix(glsl::sanitizeColor(color.c[ch].at(x, y)), up[ch][x],
+                                       glsl::dofBlendFactor(coc.at(x, y)));
   }
 }
 

@@ -20,6 +20,13 @@ using DI = hn::RebindToSigned<D>;
 using V = hn::Vec<D>;
 using VI = hn::Vec<DI>;
 
+// Mirrors common.glsl's sanitizeColor.
+HWY_INLINE V SanitizeColor(V v) {
+  const D d;
+  const V m = hn::Set(d, 65504.0f);  // common.glsl's kMaxColor
+  return hn::IfThenZeroElse(hn::IsNaN(v), hn::Min(hn::Max(v, hn::Neg(m)), m));
+}
+
 // Mirrors common.glsl's cocThinLensPx.
 HWY_INLINE V CocThinLensPx(V depth_m, V scale_px, V focus_m, V max_coc_px) {
   const D d;
