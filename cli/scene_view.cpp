@@ -36,7 +36,11 @@ glm::vec3 parse_vec3(const Args& args, const std::string& name) {
 }  // namespace
 
 std::vector<Flag> scene_input_flags() {
-  return {{"scene", "FILE", "", "the glTF 2.0 scene (.gltf or .glb), if not given first", "Input"}};
+  return {{"scene", "FILE", "", "the glTF 2.0 scene (.gltf or .glb), if not given first", "Input"},
+          {"allow-outside-paths", "", "",
+           "let the scene's buffer and image URIs leave its folder ('..', absolute paths, file: "
+           "URIs); refused by default",
+           "Input"}};
 }
 
 std::vector<Flag> image_flags() {
@@ -97,7 +101,9 @@ SceneView load_scene_view(const Args& args, const std::string& scene_path, const
 
   const auto load_start = std::chrono::steady_clock::now();
   try {
-    view.scene = engine::load_gltf(scene_path);
+    engine::LoadOptions load_options;
+    load_options.allow_outside_paths = args.has("allow-outside-paths");
+    view.scene = engine::load_gltf(scene_path, load_options);
   } catch (const engine::SceneError& e) {
     throw RuntimeError(e.what());
   }

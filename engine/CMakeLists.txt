@@ -1,5 +1,7 @@
 # engine: glTF scenes and the tile-based software deferred renderer. Knows nothing of postfx.
 find_package(TinyGLTF CONFIG REQUIRED)
+# stb_image (Debian's libstb, which tinygltf decodes with): image sizes read from the header.
+find_library(BOKEH_STB_LIBRARY stb REQUIRED)
 
 add_library(engine STATIC
   src/gltf/file.cpp
@@ -15,6 +17,6 @@ add_library(engine STATIC
   src/light_reference.cpp
 )
 target_include_directories(engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(engine PUBLIC base glm::glm PRIVATE TinyGLTF::TinyGLTF hwy::hwy Threads::Threads)
+target_link_libraries(engine PUBLIC base glm::glm PRIVATE TinyGLTF::TinyGLTF ${BOKEH_STB_LIBRARY} hwy::hwy Threads::Threads)
 # The same Highway targets as postfx: portable fallback, SSE4, AVX2, AVX-512.
 target_compile_definitions(engine PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")

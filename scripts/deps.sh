@@ -15,6 +15,7 @@ packages=(
   libglm-dev libhwy-dev        # postfx: vector maths, Highway SIMD
   libopenimageio-dev           # dof: reading and writing EXR, PNG, JPEG, TIFF
   libtinygltf-dev              # engine: glTF 2.0 scenes (load, and write for the generator)
+  libstb-dev                   # engine: stb_image's header read, to check image sizes first
   libgtest-dev libbenchmark-dev
   glslang-tools                # glslangValidator: the shared shader source must be valid GLSL
   fonts-dejavu-core            # dof eval: the labels of its PNG charts (OpenImageIO draws text)
@@ -22,6 +23,7 @@ packages=(
   libgl1-mesa-dri libegl-mesa0        # Mesa llvmpipe: GL with no GPU and no display
   libglfw3-dev libimgui-dev           # the game sample: window and input, in-game UI
   xvfb xauth                          # xvfb-run: the windowed sample's smoke test in CI
+  clang-14 libclang-rt-14-dev         # scripts/fuzz.sh: libFuzzer with ASan + UBSan
 )
 
 mode=install

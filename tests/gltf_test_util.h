@@ -4,6 +4,7 @@
 // (stored, uncompressed deflate) so image decoding can be checked pixel by pixel.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -248,6 +249,20 @@ inline std::vector<std::uint8_t> EncodePng(int width, int height, int color_type
   chunk("IHDR", header);
   chunk("IDAT", zlib);
   chunk("IEND", {});
+  return png;
+}
+
+// A valid 1x1 RGBA PNG whose header (CRC and all) claims width x height: what a hostile
+// file looks like to a decoder that trusts the header.
+inline std::vector<std::uint8_t> PngClaiming(std::uint32_t width, std::uint32_t height) {
+  std::vector<std::uint8_t> png = EncodePng(1, 1, 6, 8, {1, 2, 3, 4});
+  std::vector<std::uint8_t> size;
+  AppendBigEndian32(size, width);
+  AppendBigEndian32(size, height);
+  std::copy(size.begin(), size.end(), png.begin() + 16);  // IHDR data starts at byte 16
+  std::vector<std::uint8_t> crc;
+  AppendBigEndian32(crc, Crc32(&png[12], 17));  // over "IHDR" and its 13 bytes
+  std::copy(crc.begin(), crc.end(), png.begin() + 29);
   return png;
 }
 

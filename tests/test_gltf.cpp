@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <set>
 #include <string>
@@ -1217,6 +1219,100 @@ TEST_F(GltfTest, TruncatedAndCorruptedGlbNeverCrash) {
   EXPECT_EQ(rejected + loaded, static_cast<int>(glb.size()) + 3000);
   EXPECT_GT(loaded, 0);  // some flips land in harmless places (names, padding, pixels)
   EXPECT_GT(rejected, static_cast<int>(glb.size()));
+}
+
+// --------------------------------------------------------------------------------------------
+// Path confinement and image limits: what a scene from the internet may make us read and
+// allocate.
+
+// A scene in dir/scene/ whose buffer lies at dir/outside.bin, named by `uri`.
+fs::path SceneWithBufferUri(const fs::path& dir, const std::string& uri) {
+  fs::create_directories(dir / "scene");
+  const fs::path gltf = TriangleScene().WriteGltf(dir / "scene" / "s.gltf");
+  if (fs::exists(dir / "scene" / "s.bin")) fs::rename(dir / "scene" / "s.bin", dir / "outside.bin");
+  std::ifstream in(gltf);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find("\"s.bin\"");
+  EXPECT_NE(at, std::string::npos);
+  text.replace(at, 7, "\"" + uri + "\"");
+  gltf_test::WriteFile(gltf, text);
+  return gltf;
+}
+
+TEST_F(GltfTest, UrisThatLeaveTheSceneFolderAreRefusedUnlessAllowed) {
+  const std::string outside = Path("outside.bin").string();
+  fs::create_directories(Path("scene"));
+  fs::create_symlink("../outside.bin", Path("scene/link.bin"));
+  fs::create_directory_symlink("..", Path("scene/up"));
+  struct Case {
+    std::string uri, why;
+  };
+  const Case cases[] = {
+      {"../outside.bin", "'..'"},          {"sub/../../outside.bin", "'..'"},
+      {"%2e%2e/outside.bin", "'..'"},  // percent-encoded: decoded before it is checked
+      {outside, "absolute path"},          {"file://" + outside, "file: URI"},
+      {"file:" + outside, "file: URI"},    {"link.bin", "symbolic link"},
+      {"up/outside.bin", "symbolic link"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.uri);
+    const fs::path gltf = SceneWithBufferUri(dir_, c.uri);
+    ExpectSceneError(gltf, {"refused URI", c.why, "--allow-outside-paths"});
+    engine::LoadOptions allow;
+    allow.allow_outside_paths = true;
+    EXPECT_EQ(engine::load_gltf(gltf.string(), allow).triangle_count(), 1u);
+  }
+  // A '..' that stays inside the folder is fine.
+  fs::create_directories(Path("scene/sub"));
+  fs::rename(Path("outside.bin"), Path("scene/in.bin"));
+  EXPECT_EQ(Load(SceneWithBufferUri(dir_, "sub/../in.bin")).triangle_count(), 1u);
+}
+
+TEST_F(GltfTest, ImageUrisThatLeaveTheSceneFolderAreRefused) {
+  fs::create_directories(Path("scene"));
+  gltf_test::WriteFile(Path("secret.png"), gltf_test::EncodePng(1, 1, 0, 8, {77}));
+  GltfBuilder b = TriangleScene();
+  b.doc["images"] = Json::Array({Json::Object({{"uri", "../secret.png"}})});
+  ExpectSceneError(b.WriteGltf(Path("scene/img.gltf")), {"refused URI '../secret.png'", "'..'"});
+  fs::create_symlink(Path("secret.png"), Path("scene/s.png"));
+  b.doc["images"] = Json::Array({Json::Object({{"uri", "s.png"}})});
+  ExpectSceneError(b.WriteGltf(Path("scene/img.gltf")), {"refused URI 's.png'", "symbolic link"});
+  engine::LoadOptions allow;
+  allow.allow_outside_paths = true;
+  EXPECT_EQ(engine::load_gltf(Path("scene/img.gltf").string(), allow).images.size(), 1u);
+}
+
+TEST_F(GltfTest, ImageSizesAreCheckedBeforeDecoding) {
+  struct Case {
+    std::uint32_t w, h;
+    const char* needle;
+  };
+  // 200-byte files claiming 14 GB, a side over the limit, and 2^31 pixels.
+  const Case cases[] = {{60000, 60000, "60000x60000"},
+                        {engine::kMaxTextureSide + 1, 1, "16385x1"},
+                        {1, 0x7FFFFFFFu, "over the limit"}};
+  for (const Case& c : cases) {
+    for (const bool glb : {false, true}) {
+      SCOPED_TRACE(std::string(c.needle) + (glb ? " glb" : " gltf"));
+      GltfBuilder b = TriangleScene();
+      const std::vector<std::uint8_t> png = gltf_test::PngClaiming(c.w, c.h);
+      if (glb) {
+        b.doc["images"] = Json::Array(
+            {Json::Object({{"bufferView", b.AddView(png)}, {"mimeType", "image/png"}})});
+      } else {
+        gltf_test::WriteFile(Path("huge.png"), png);
+        b.doc["images"] = Json::Array({Json::Object({{"uri", "huge.png"}})});
+      }
+      ExpectSceneError(glb ? b.WriteGlb(Path("huge.glb")) : b.WriteGltf(Path("huge.gltf")),
+                       {"image 0", c.needle});
+    }
+  }
+  // Each image within the limit, together over it: five of 8192x8192 are 2^28 + 2^26 pixels.
+  GltfBuilder b = TriangleScene();
+  gltf_test::WriteFile(Path("big.png"), gltf_test::PngClaiming(8192, 8192));
+  b.doc["images"] = Json::Array();
+  for (int i = 0; i < 5; ++i) b.doc["images"].push_back(Json::Object({{"uri", "big.png"}}));
+  ExpectSceneError(b.WriteGltf(Path("many.gltf")), {"image 4", "in all"});
 }
 
 }  // namespace

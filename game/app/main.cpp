@@ -33,6 +33,8 @@ const char* kUsage =
     "Scene and run:\n"
     "  --scene NAME|FILE    teapots, atrium, bokeh, fence (the generated scenes) or a .glb/.gltf\n"
     "                       file (default: atrium)\n"
+    "  --allow-outside-paths let the scene's buffer and image URIs leave its folder ('..',\n"
+    "                       absolute paths, file: URIs; refused by default)\n"
     "  --script FILE        scripted camera path and input (see assets/game/*.txt); in a window\n"
     "                       the game plays it in real time and quits at its end\n"
     "  --width W --height H render size, pixels (default 1280 x 720)\n"
@@ -132,7 +134,8 @@ Flags parse_flags(int argc, char** argv) {
       "scene",  "script",      "width",        "height", "threads",   "out",
       "format", "frame-every", "screenshot",   "method", "quality",   "fov",
       "zoom",   "f-number",    "aim-f-number", "focus",  "pull-time", "path"};
-  std::vector<std::string> kSwitches = {"headless", "vsync", "no-vsync", "help"};
+  std::vector<std::string> kSwitches = {"headless", "vsync", "no-vsync", "help",
+                                        "allow-outside-paths"};
   for (const postfx::MethodInfo* m : postfx::methods())
     for (const postfx::ParamSpec& p : m->params)
       (p.kind == postfx::ParamKind::Switch ? kSwitches : kValued).push_back(param_flag(p));
@@ -292,7 +295,9 @@ int main(int argc, char** argv) {
       game::GameSettings check = settings;
       game::apply_script_settings(*script, check);
     }
-    const engine::Scene scene = engine::load_gltf(path);
+    engine::LoadOptions load_options;
+    load_options.allow_outside_paths = flags.has("allow-outside-paths");
+    const engine::Scene scene = engine::load_gltf(path, load_options);
     for (const std::string& w : scene.warnings)
       std::fprintf(stderr, "dofgame: warning: %s\n", w.c_str());
     if (flags.has("headless")) return run_headless(flags, scene, settings, scene_name);

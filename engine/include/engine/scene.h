@@ -117,9 +117,21 @@ struct Scene {
   }
 };
 
+// Limits on the images a scene names, checked from the encoded header before any pixel is
+// decoded, so a small file cannot claim a frame-sized allocation.
+inline constexpr int kMaxTextureSide = 16384;
+inline constexpr long long kMaxTexturePixels = 1LL << 26;       // 64 Mpx, 256 MiB as RGBA8
+inline constexpr long long kMaxSceneTexturePixels = 1LL << 28;  // all of a scene's images
+
+struct LoadOptions {
+  // Off: buffer and image URIs must stay inside the scene's folder (no '..' escape, absolute
+  // path, file: URI or symlink leading out); a file from the internet reads nothing else.
+  bool allow_outside_paths = false;
+};
+
 // Loads a .gltf (with external or data-URI buffers and images) or .glb file. Throws
 // SceneError with a message naming the problem on any malformed or inconsistent input; every
 // index and accessor range is checked before it is read.
-Scene load_gltf(const std::string& path);
+Scene load_gltf(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace engine

@@ -116,15 +116,77 @@ bool KeepEncodedImage(tinygltf::Image* image, int image_index, std::string* err,
   return true;
 }
 
-// Only files inside the glTF's own directory tree are opened: tinygltf would otherwise also
-// look in the current working directory, which makes "missing file" depend on where we run.
-bool FileExistsNextToScene(const std::string& path, void* user_data) {
-  const std::string& base = *static_cast<const std::string*>(user_data);
-  if (path.size() <= base.size() || path.compare(0, base.size(), base) != 0 ||
-      (base.back() != '/' && path[base.size()] != '/')) {
-    return false;
+// What the file-system callbacks share: the scene's folder, whether URIs may leave it, and
+// the first URI refused (tinygltf only reports "not found", or merely warns for images).
+struct FsContext {
+  std::string base;  // absolute folder of the scene, no trailing '/'
+  bool allow_outside = false;
+  std::string refused_uri, refused_why;
+};
+
+bool StartsWithNoCase(const std::string& text, const char* prefix) {
+  const std::size_t n = std::strlen(prefix);
+  if (text.size() < n) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (std::tolower(static_cast<unsigned char>(text[i])) != prefix[i]) return false;
   }
-  return tinygltf::FileExists(path, nullptr);
+  return true;
+}
+
+bool Inside(const std::filesystem::path& folder, const std::filesystem::path& p) {
+  const auto [f, q] = std::mismatch(folder.begin(), folder.end(), p.begin(), p.end());
+  return f == folder.end() && q != p.end();
+}
+
+// Maps tinygltf's "<base>/<uri>" (the URI already percent-decoded) to the file to open, or ""
+// for none. Our own expansion also keeps tinygltf's default, wordexp(), away from URIs.
+std::string ResolveUri(const std::string& joined, void* user_data) {
+  auto& ctx = *static_cast<FsContext*>(user_data);
+  // tinygltf also tries "./<uri>"; looking in the working directory makes "missing file"
+  // depend on where we run.
+  if (joined.size() <= ctx.base.size() + 1 || joined.compare(0, ctx.base.size(), ctx.base) != 0 ||
+      joined[ctx.base.size()] != '/') {
+    return {};
+  }
+  const std::string uri = joined.substr(ctx.base.size() + 1);
+  namespace fs = std::filesystem;
+  fs::path target;
+  std::string why;
+  if (StartsWithNoCase(uri, "file:")) {
+    std::string rest = uri.substr(5);
+    if (rest.rfind("//", 0) == 0) {  // file://host/path: only an empty host or localhost
+      rest.erase(0, 2);
+      if (StartsWithNoCase(rest, "localhost")) rest.erase(0, 9);
+      if (rest.empty() || rest[0] != '/') rest = "/" + rest;
+    }
+    target = fs::path(rest);
+    why = "a file: URI";
+  } else if (!uri.empty() && (uri[0] == '/' || uri[0] == '\\')) {
+    target = fs::path(uri);
+    why = "an absolute path";
+  } else {
+    target = fs::path(ctx.base) / uri;
+    std::error_code ec;
+    const fs::path folder = fs::weakly_canonical(fs::path(ctx.base), ec);
+    if (!Inside(fs::path(ctx.base), target.lexically_normal())) {
+      why = "a path that climbs out of the scene's folder ('..')";
+    } else if (const fs::path real = fs::weakly_canonical(target, ec);
+               ec || !Inside(folder, real)) {
+      why = "a symbolic link that leads out of the scene's folder";
+    } else {
+      return target.string();
+    }
+  }
+  if (ctx.allow_outside) return target.lexically_normal().string();
+  if (ctx.refused_uri.empty()) {
+    ctx.refused_uri = uri;
+    ctx.refused_why = why;
+  }
+  return {};
+}
+
+bool FileExistsResolved(const std::string& path, void*) {
+  return !path.empty() && tinygltf::FileExists(path, nullptr);
 }
 
 }  // namespace
@@ -137,7 +199,7 @@ std::string Trimmed(std::string text) {
   return text;
 }
 
-tinygltf::Model ParseWithTinyGltf(const std::filesystem::path& path) {
+tinygltf::Model ParseWithTinyGltf(const std::filesystem::path& path, const LoadOptions& options) {
   const std::vector<unsigned char> bytes = ReadWholeFile(path);
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
@@ -152,12 +214,14 @@ tinygltf::Model ParseWithTinyGltf(const std::filesystem::path& path) {
     CheckJsonNesting(bytes.data(), bytes.size());
   }
 
-  std::string base_dir = std::filesystem::absolute(path).parent_path().string();
+  const std::string base_dir =
+      std::filesystem::absolute(path).lexically_normal().parent_path().string();
+  FsContext fs_context{base_dir, options.allow_outside_paths, {}, {}};
   tinygltf::TinyGLTF parser;
   parser.SetImageLoader(&KeepEncodedImage, nullptr);
-  parser.SetFsCallbacks(tinygltf::FsCallbacks{&FileExistsNextToScene, &tinygltf::ExpandFilePath,
+  parser.SetFsCallbacks(tinygltf::FsCallbacks{&FileExistsResolved, &ResolveUri,
                                               &tinygltf::ReadWholeFile, &tinygltf::WriteWholeFile,
-                                              &base_dir});
+                                              &fs_context});
   tinygltf::Model model;
   std::string error;
   std::string warning;
@@ -172,6 +236,11 @@ tinygltf::Model ParseWithTinyGltf(const std::filesystem::path& path) {
   } catch (const std::exception& e) {
     // nlohmann::json and std::vector::at inside tinygltf throw on some malformed input.
     Fail(std::string("glTF parse error: ") + e.what());
+  }
+  if (!fs_context.refused_uri.empty()) {
+    Fail("refused URI '" + fs_context.refused_uri + "': " + fs_context.refused_why +
+         " (scenes may only read files inside their own folder; --allow-outside-paths lifts "
+         "this)");
   }
   if (!ok) Fail("glTF parse error: " + (error.empty() ? "unknown" : Trimmed(error)));
   return model;

@@ -75,7 +75,7 @@ class Warnings {
 };
 
 // file.cpp: reading the file and checking what tinygltf would trust.
-tinygltf::Model ParseWithTinyGltf(const std::filesystem::path& path);
+tinygltf::Model ParseWithTinyGltf(const std::filesystem::path& path, const LoadOptions& options);
 // tinygltf's error text on one line.
 std::string Trimmed(std::string text);
 

@@ -8,6 +8,8 @@
 #include <set>
 #include <utility>
 
+#include <stb/stb_image.h>
+
 namespace engine::gltf {
 
 namespace {
@@ -58,6 +60,42 @@ Image ToRgba8(const tinygltf::Image& decoded, const std::string& label) {
     }
   }
   return image;
+}
+
+// Reads the size from the encoded header and checks it against the limits before stb_image
+// allocates the pixels (it would take a PNG header's 60000x60000 at its word).
+void CheckImageSize(const ByteSpan& encoded, const std::string& label, long long& total_pixels) {
+  int width = 0, height = 0, components = 0;
+  if (stbi_info_from_memory(encoded.data, static_cast<int>(encoded.size), &width, &height,
+                            &components) == 0) {
+    // stb_image refuses a PNG over 2^30 bytes as "unknown type" (it tried every format): read
+    // the header's size to say why. Larger than any limit below, it fails there.
+    static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    if (encoded.size < 24 || std::memcmp(encoded.data, kPng, 8) != 0 ||
+        std::memcmp(encoded.data + 12, "IHDR", 4) != 0) {
+      const char* why = stbi_failure_reason();
+      Fail(label + ": cannot decode image: " + (why ? why : "unknown format"));
+    }
+    const auto be32 = [&](std::size_t at) {
+      const unsigned char* p = encoded.data + at;
+      return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 |
+             std::uint32_t{p[3]};
+    };
+    width = static_cast<int>(std::min<std::uint32_t>(be32(16), 0x7FFFFFFF));
+    height = static_cast<int>(std::min<std::uint32_t>(be32(20), 0x7FFFFFFF));
+  }
+  const long long pixels = static_cast<long long>(width) * height;
+  if (width < 1 || height < 1 || width > kMaxTextureSide || height > kMaxTextureSide ||
+      pixels > kMaxTexturePixels) {
+    Fail(label + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
+         " pixels is over the limit (sides up to " + std::to_string(kMaxTextureSide) + ", " +
+         std::to_string(kMaxTexturePixels) + " pixels)");
+  }
+  total_pixels += pixels;
+  if (total_pixels > kMaxSceneTexturePixels) {
+    Fail(label + ": the scene's images exceed " + std::to_string(kMaxSceneTexturePixels) +
+         " pixels in all");
+  }
 }
 
 Wrap ToWrap(int mode, Warnings& warnings) {
@@ -131,33 +169,41 @@ void CheckExtensions(const tinygltf::Model& model, Warnings& warnings) {
 }
 
 std::vector<Image> DecodeImages(const tinygltf::Model& model, const std::vector<ByteSpan>& views) {
+  // Every image's size is checked before any is decoded, so the limit on all of them together
+  // holds before the first allocation too.
+  std::vector<ByteSpan> encoded(model.images.size());
+  long long total_pixels = 0;
+  for (std::size_t i = 0; i < model.images.size(); ++i) {
+    const tinygltf::Image& source = model.images[i];
+    const std::string label = Named("image", i, source.name);
+    if (source.bufferView >= 0) {
+      if (static_cast<std::size_t>(source.bufferView) >= views.size()) {
+        Fail(label + ": buffer view " + std::to_string(source.bufferView) + " is out of range");
+      }
+      encoded[i] = views[static_cast<std::size_t>(source.bufferView)];
+    } else if (source.as_is) {
+      encoded[i] = {source.image.data(), source.image.size()};
+    } else {
+      // tinygltf only warns when an external image cannot be read.
+      Fail(label + ": image file '" + source.uri + "' not found or unreadable");
+    }
+    if (encoded[i].size == 0 ||
+        encoded[i].size > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      Fail(label + ": encoded image is empty or too large");
+    }
+    CheckImageSize(encoded[i], label, total_pixels);
+  }
   std::vector<Image> images;
   images.reserve(model.images.size());
   for (std::size_t i = 0; i < model.images.size(); ++i) {
     const tinygltf::Image& source = model.images[i];
     const std::string label = Named("image", i, source.name);
-    ByteSpan encoded;
-    if (source.bufferView >= 0) {
-      if (static_cast<std::size_t>(source.bufferView) >= views.size()) {
-        Fail(label + ": buffer view " + std::to_string(source.bufferView) + " is out of range");
-      }
-      encoded = views[static_cast<std::size_t>(source.bufferView)];
-    } else if (source.as_is) {
-      encoded = {source.image.data(), source.image.size()};
-    } else {
-      // tinygltf only warns when an external image cannot be read.
-      Fail(label + ": image file '" + source.uri + "' not found or unreadable");
-    }
-    if (encoded.size == 0 ||
-        encoded.size > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-      Fail(label + ": encoded image is empty or too large");
-    }
     tinygltf::Image decoded;
     decoded.name = source.name;
     std::string error;
     std::string warning;
     if (!tinygltf::LoadImageData(&decoded, static_cast<int>(i), &error, &warning, 0, 0,
-                                 encoded.data, static_cast<int>(encoded.size), nullptr)) {
+                                 encoded[i].data, static_cast<int>(encoded[i].size), nullptr)) {
       Fail(label + ": cannot decode image: " + Trimmed(error));
     }
     Image image = ToRgba8(decoded, label);

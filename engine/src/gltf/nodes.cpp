@@ -326,9 +326,9 @@ Scene BuildScene(const tinygltf::Model& model) {
 }  // namespace
 }  // namespace gltf
 
-Scene load_gltf(const std::string& path) {
+Scene load_gltf(const std::string& path, const LoadOptions& options) {
   try {
-    const tinygltf::Model model = gltf::ParseWithTinyGltf(std::filesystem::path(path));
+    const tinygltf::Model model = gltf::ParseWithTinyGltf(std::filesystem::path(path), options);
     return gltf::BuildScene(model);
   } catch (const SceneError& e) {
     throw SceneError(path + ": " + e.what());
