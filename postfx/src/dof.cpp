@@ -167,9 +167,12 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
   shared_->kernels = bit == 0 ? &reference_shared_kernels() : simd_shared_kernels(bit);
   const MethodModule& module = method_module(settings.method);
   chain_ = module.make_chain(settings.params, bit);
-  pass_names_ = {"coc", "downsample"};
+  composites_ = module.composites;
+  downsamples_ = module.downsamples;
+  pass_names_ = {"coc"};
+  if (!downsamples_) pass_names_.push_back("downsample");
   for (const std::string& n : module.pass_names) pass_names_.push_back(n);
-  pass_names_.push_back("composite");
+  if (!composites_) pass_names_.push_back("composite");
 }
 
 DepthOfField::~DepthOfField() = default;
@@ -183,7 +186,7 @@ void DepthOfField::prepare(int width, int height) {
   coc_ = Plane(width, height);
   half_coc_ = Plane(hw, hh);
   half_color_ = RgbImage(hw, hh);
-  chain_->prepare({half_color_.view(), half_coc_.view()});
+  chain_->prepare({half_color_.view(), half_coc_.view(), coc_.view(), &frame_, &shared_->coc});
   shared_->coc = make_coc_params(settings_.coc, width);
 }
 
@@ -210,6 +213,7 @@ void DepthOfField::pass_coc(ConstImageView depth) {
 }
 
 void DepthOfField::pass_downsample(const ConstRgbView& color) {
+  if (downsamples_) throw std::logic_error("this method downsamples in its own first pass");
   const Shared& k = *shared_;
   const RgbView half = half_color_.view();
   pool_->parallel_for(half_coc_.height(), [&](int y0, int y1) {
@@ -217,11 +221,16 @@ void DepthOfField::pass_downsample(const ConstRgbView& color) {
   });
 }
 
+void DepthOfField::run_method_pass(const MethodPass& p) {
+  pool_->parallel_for(p.rows > 0 ? p.rows : half_coc_.height(), p.run);
+}
+
 void DepthOfField::pass_blur() {
-  for (const MethodPass& p : chain_->passes()) pool_->parallel_for(half_coc_.height(), p.rows);
+  for (const MethodPass& p : chain_->passes()) run_method_pass(p);
 }
 
 void DepthOfField::pass_composite(const ConstRgbView& color, const RgbView& out) {
+  if (composites_) throw std::logic_error("this method composites in its own last pass");
   const Shared& k = *shared_;
   const ConstRgbView blurred_view = blurred();
   pool_->parallel_for(height_, [&](int y0, int y1) {
@@ -231,13 +240,15 @@ void DepthOfField::pass_composite(const ConstRgbView& color, const RgbView& out)
 
 void DepthOfField::run_pass(std::size_t index, const FrameIo& io) {
   const std::size_t method_passes = chain_->passes().size();
+  const std::size_t first = downsamples_ ? 1 : 2;  // the method's first pass
+  frame_ = io;
   if (index == 0)
     pass_coc(io.depth);
-  else if (index == 1)
+  else if (index == 1 && !downsamples_)
     pass_downsample(io.color);
-  else if (index < 2 + method_passes)
-    pool_->parallel_for(half_coc_.height(), chain_->passes()[index - 2].rows);
-  else if (index == 2 + method_passes)
+  else if (index < first + method_passes)
+    run_method_pass(chain_->passes()[index - first]);
+  else if (index == first + method_passes && !composites_)
     pass_composite(io.color, io.out);
   else
     throw std::out_of_range("DepthOfField::run_pass: no pass " + std::to_string(index));

@@ -18,6 +18,7 @@ using glm::max;
 using glm::min;
 using glm::mix;
 using glm::sin;
+using glm::sqrt;
 using glm::vec2;
 using glm::vec3;
 using glm::vec4;

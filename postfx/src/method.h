@@ -16,17 +16,25 @@
 namespace postfx {
 
 // What the shared passes leave for a method: the quarter-res colour, which a method may
-// overwrite once its first pass has read it, and the quarter-res CoC.
+// overwrite once its first pass has read it, the quarter-res CoC, and the full-res CoC. A
+// method that composites itself also reads the frame: `frame` points at the colour, depth and
+// output of the frame being processed, and `coc_params` at its lens, valid while passes run.
+struct CocParams;
 struct HalfRes {
   RgbView color;
-  ConstImageView coc;
+  ImageView coc;  // written only by a method that downsamples itself
+  ConstImageView full_coc;
+  const DepthOfField::FrameIo* frame = nullptr;
+  const CocParams* coc_params = nullptr;  // the lens of the frame being processed
 };
 
-// One of a method's passes, bound to its buffers: fills quarter-res rows [y0, y1). Rows never
-// depend on each other's results, so the rows of one pass may run on any number of threads.
+// One of a method's passes, bound to its buffers: fills rows [y0, y1) of its output, which has
+// `rows` rows (0: the quarter-res height). Rows never depend on each other's results, so the
+// rows of one pass may run on any number of threads.
 struct MethodPass {
   std::string name;
-  std::function<void(int y0, int y1)> rows;
+  std::function<void(int y0, int y1)> run;
+  int rows = 0;
 };
 
 // A method's CPU passes for one target: its tables (made at construction), its temporaries
@@ -46,6 +54,12 @@ struct MethodModule {
   MethodInfo info;
   // The names of the chain's passes, in order (known before any frame).
   std::vector<std::string> pass_names;
+  // Whether the method's first pass makes the quarter-res colour and CoC itself, and whether
+  // its last pass writes the output itself; then the shared downsample or composite does not
+  // run (a layered method keeps the foreground's share of a 2x2 block apart, and blends more
+  // than one quarter-res image over the sharp frame).
+  bool downsamples = false;
+  bool composites = false;
   // Empty when these parameters (only names from info.params) are usable, else one sentence.
   std::string (*validate)(const MethodParams& params);
   // hwy_target 0 is the scalar reference; otherwise a Highway target bit this build compiled.

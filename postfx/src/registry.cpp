@@ -10,12 +10,14 @@ namespace postfx {
 const MethodModule& poisson_module();
 const MethodModule& gaussian_module();
 const MethodModule& circular_module();
+const MethodModule& layered_module();
 
 const std::vector<const MethodModule*>& method_modules() {
   static const std::vector<const MethodModule*> all = {
       &poisson_module(),
       &gaussian_module(),
       &circular_module(),
+      &layered_module(),
   };
   return all;
 }

@@ -65,6 +65,7 @@ Target best_target();
 
 class ThreadPool;
 class MethodChain;
+struct MethodPass;
 
 // The whole chain: CoC, quarter-res downsample, blur, composite. Buffers are kept between
 // frames of the same size. Not safe to call from two threads at once.
@@ -97,7 +98,9 @@ class DepthOfField {
   void prepare(int width, int height);
   const std::vector<std::string>& pass_names() const { return pass_names_; }
   void run_pass(std::size_t index, const FrameIo& io);
-  // The shared passes by name, and the method's passes all together.
+  // The shared passes by name, and the method's passes all together (pass_downsample and
+  // pass_composite throw for a method that does that in its own passes: run_pass runs every
+  // method alike).
   void pass_coc(ConstImageView depth);
   void pass_downsample(const ConstRgbView& color);
   void pass_blur();
@@ -122,6 +125,10 @@ class DepthOfField {
   std::unique_ptr<Shared> shared_;
   std::unique_ptr<MethodChain> chain_;
   std::vector<std::string> pass_names_;
+  bool downsamples_ = false;  // the method's first pass makes the quarter-res images
+  bool composites_ = false;   // the method's last pass writes the output
+  FrameIo frame_;             // the frame run_pass() is working on
+  void run_method_pass(const MethodPass& p);
   int width_ = 0, height_ = 0;
   Plane coc_, half_coc_;
   RgbImage half_color_;

@@ -146,6 +146,8 @@ const MethodModule& circular_module() {
   static const MethodModule m{
       info(),
       {"blur x", "blur y"},
+      false,
+      false,
       validate,
       [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
         return std::make_unique<CircularChain>(p, t);

@@ -104,6 +104,8 @@ const MethodModule& gaussian_module() {
   static const MethodModule m{
       info(),
       {"blur x", "blur y"},
+      false,
+      false,
       validate,
       [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
         return std::make_unique<GaussianChain>(p, t);

@@ -91,6 +91,8 @@ const MethodModule& poisson_module() {
   static const MethodModule m{
       info(),
       {"gather"},
+      false,
+      false,
       validate,
       [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
         return std::make_unique<PoissonChain>(p, t);

@@ -1,0 +1,195 @@
+// The layered method's module: its registry entry, tables, reference rows and CPU chain.
+#include "layered.h"
+
+#include <cmath>
+#include <memory>
+
+#include "method.h"
+
+namespace postfx {
+namespace {
+
+void downsample_rows(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
+                     ImageView half_coc, ImageView share, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < half_coc.width; ++x)
+      ref::layered_downsample(color, coc, half, half_coc, share, x, y);
+}
+
+void tiles_rows(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y0, int y1) {
+  glsl::LayeredTilesShader s{coc};
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < tile_min.width; ++x) {
+      const glm::vec2 mm = s.layeredTilePixel(glm::ivec2(x, y));
+      tile_min.at(x, y) = mm.x;
+      tile_max.at(x, y) = mm.y;
+    }
+}
+
+void dilate_rows(ConstImageView tile_min, ConstImageView tile_max, int tile_radius, ImageView reach,
+                 int y0, int y1) {
+  glsl::LayeredDilateShader s{tile_min, tile_max, tile_radius};
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < reach.width; ++x) reach.at(x, y) = s.layeredDilatePixel(glm::ivec2(x, y));
+}
+
+void gather_rows(const LayeredTables& t, const ConstRgbView& half, ConstImageView half_coc,
+                 ConstImageView share, ConstImageView reach, const LayeredHalf& out, int y0,
+                 int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < half_coc.width; ++x)
+      ref::layered_gather(t, half, half_coc, share, reach, out, x, y);
+}
+
+void composite_rows(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
+                    ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out,
+                    int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < coc.width; ++x)
+      ref::layered_composite(t, color, coc, reach, layers, out, x, y);
+}
+
+// The unit disc's sample points: the centre, then `rings` rings, ring k at radius k / rings
+// with 8k points, odd rings turned half a step so no two rings line up.
+void disc_points(int rings, std::vector<float>& xs, std::vector<float>& ys) {
+  xs = {0.0f};
+  ys = {0.0f};
+  for (int k = 1; k <= rings; ++k) {
+    const int n = 8 * k;
+    const double r = static_cast<double>(k) / rings;
+    for (int j = 0; j < n; ++j) {
+      const double a = 2.0 * 3.14159265358979323846 * (j + 0.5 * (k & 1)) / n;
+      xs.push_back(static_cast<float>(r * std::cos(a)));
+      ys.push_back(static_cast<float>(r * std::sin(a)));
+    }
+  }
+}
+
+MethodInfo info() {
+  MethodInfo m;
+  m.name = "layered";
+  m.summary =
+      "occlusion-aware layers: CoC tiles, a near layer with coverage and a far layer without "
+      "halos at quarter res, slight blur at full res, in-focus tiles copied";
+  m.params = {
+      {"rings", ParamKind::Integer, 2, 8, 4,
+       "rings of the quarter-res gather, 1 + 4N(N+1) samples (49 at 3, 81 at 4)"},
+  };
+  const char* tiers[] = {"low", "medium", "high"};
+  int i = 0;
+  for (int n : {3, 4, 5})
+    m.presets.push_back({"layered" + std::to_string(n), tiers[i++], {{"rings", n}}});
+  return m;
+}
+
+std::string validate(const MethodParams&) {
+  return {};  // the ranges are all there is (checked by validate())
+}
+
+class LayeredChain final : public MethodChain {
+ public:
+  LayeredChain(const MethodParams& params, std::int64_t target)
+      : tables_(make_layered_tables(params)),
+        kernels_(target == 0 ? &layered_reference_kernels() : layered_simd_kernels(target)) {}
+
+  void prepare(const HalfRes& half) override {
+    const int hw = half.color.width(), hh = half.color.height();
+    const int tw = (hw + kLayeredTileHalf - 1) / kLayeredTileHalf;
+    const int th = (hh + kLayeredTileHalf - 1) / kLayeredTileHalf;
+    if (near_.width() != hw || near_.height() != hh) {
+      tile_min_ = Plane(tw, th);
+      tile_max_ = Plane(tw, th);
+      reach_ = Plane(tw, th);
+      near_ = RgbImage(hw, hh);
+      near_alpha_ = Plane(hw, hh);
+      far_ = RgbImage(hw, hh);
+      share_ = Plane(hw, hh);
+    }
+    const LayeredHalf layers{near_.view(), near_alpha_.view(), far_.view()};
+    const ConstLayeredHalf read{near_.view(), near_alpha_.view(), far_.view(), half.coc};
+    const int full_rows = half.full_coc.height;
+    passes_ = {
+        {"downsample",
+         [this, half](int y0, int y1) {
+           kernels_->downsample(half.frame->color, half.full_coc, half.color, half.coc,
+                                share_.view(), y0, y1);
+         },
+         hh},
+        {"tiles",
+         [this, half](int y0, int y1) {
+           kernels_->tiles(half.full_coc, tile_min_.view(), tile_max_.view(), y0, y1);
+         },
+         th},
+        {"dilate",
+         [this, half](int y0, int y1) {
+           kernels_->dilate(tile_min_.view(), tile_max_.view(),
+                            layered_tile_radius(half.coc_params->u_maxCocPx), reach_.view(), y0,
+                            y1);
+         },
+         th},
+        {"gather",
+         [this, half, layers](int y0, int y1) {
+           kernels_->gather(tables_, half.color, half.coc, share_.view(), reach_.view(), layers, y0,
+                            y1);
+         },
+         hh},
+        {"composite",
+         [this, half, read](int y0, int y1) {
+           kernels_->composite(tables_, half.frame->color, half.full_coc, reach_.view(), read,
+                               half.frame->out, y0, y1);
+         },
+         full_rows},
+    };
+  }
+  const std::vector<MethodPass>& passes() const override { return passes_; }
+  ConstRgbView blurred() const override { return far_.view(); }
+  std::size_t working_bytes() const override {
+    return tile_min_.bytes() + tile_max_.bytes() + reach_.bytes() + near_.bytes() +
+           near_alpha_.bytes() + far_.bytes() + share_.bytes();
+  }
+
+ private:
+  LayeredTables tables_;
+  const LayeredKernels* kernels_;
+  Plane tile_min_, tile_max_, reach_;
+  RgbImage near_, far_;
+  Plane near_alpha_, share_;
+  std::vector<MethodPass> passes_;
+};
+
+}  // namespace
+
+LayeredTables make_layered_tables(const MethodParams& params) {
+  const MethodInfo& m = *find_method("layered");
+  LayeredTables t;
+  t.rings = static_cast<int>(param_value(m, params, "rings"));
+  disc_points(t.rings, t.ring_x, t.ring_y);
+  disc_points(glsl::kLayeredSlightRings, t.slight_x, t.slight_y);
+  return t;
+}
+
+int layered_tile_radius(float max_coc_px) {
+  // A tile dx tiles away is dx - 1 tiles apart: a blur of radius r reaches r / tile + 1 tiles.
+  return std::min(static_cast<int>(0.5f * max_coc_px / (2 * kLayeredTileHalf)) + 1, 16);
+}
+
+const LayeredKernels& layered_reference_kernels() {
+  static const LayeredKernels table{downsample_rows, tiles_rows, dilate_rows, gather_rows,
+                                    composite_rows};
+  return table;
+}
+
+const MethodModule& layered_module() {
+  static const MethodModule m{
+      info(),
+      {"downsample", "tiles", "dilate", "gather", "composite"},
+      true,
+      true,
+      validate,
+      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
+        return std::make_unique<LayeredChain>(p, t);
+      }};
+  return m;
+}
+
+}  // namespace postfx

@@ -1,0 +1,166 @@
+// Layered depth of field: CoC tiles (min and max per 16 full-res pixels, dilated by the blur
+// that reaches them), a near layer with coverage and a far layer without halos gathered at
+// quarter resolution, and a composite that lays the near layer over the sharp frame, a
+// full-resolution gather where the blur is slight, or the far layer. In-focus tiles are
+// copied. The per-pixel math is layered_*.glsl.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "passes.h"
+
+namespace postfx {
+
+inline constexpr int kLayeredTileHalf = 8;  // quarter-res pixels per tile side
+
+// The sample patterns as plain arrays (unit disc, the centre first, then rings of 8k points
+// at radius k / rings), which the GL path uploads as they are.
+struct LayeredTables {
+  int rings = 0;
+  std::vector<float> ring_x, ring_y;      // the quarter-res gather
+  std::vector<float> slight_x, slight_y;  // the full-res gather of slight blur
+};
+LayeredTables make_layered_tables(const MethodParams& params);
+// Tiles searched either side when dilating, enough for the largest CoC the clamp allows.
+int layered_tile_radius(float max_coc_px);
+
+// The quarter-res layers: near rgb (premultiplied) and coverage, far rgb.
+struct LayeredHalf {
+  RgbView near_rgb;
+  ImageView near_alpha;
+  RgbView far_rgb;
+};
+struct ConstLayeredHalf {
+  ConstRgbView near_rgb;
+  ConstImageView near_alpha;
+  ConstRgbView far_rgb;
+  ConstImageView half_coc;  // the downsample's, for the far layer's upsampling
+};
+
+struct LayeredKernels {
+  // Per quarter-res row: the blocks' foreground colour and CoC, and the share it covers.
+  void (*downsample)(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
+                     ImageView half_coc, ImageView share, int y0, int y1);
+  // Per tile row: min and max signed CoC of each tile.
+  void (*tiles)(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y0, int y1);
+  void (*dilate)(ConstImageView tile_min, ConstImageView tile_max, int tile_radius, ImageView reach,
+                 int y0, int y1);
+  void (*gather)(const LayeredTables& t, const ConstRgbView& half, ConstImageView half_coc,
+                 ConstImageView share, ConstImageView reach, const LayeredHalf& out, int y0,
+                 int y1);
+  void (*composite)(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
+                    ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out,
+                    int y0, int y1);
+};
+const LayeredKernels& layered_reference_kernels();
+const LayeredKernels* layered_simd_kernels(std::int64_t hwy_target);
+
+namespace glsl {
+namespace {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include "layered_common.glsl"
+
+struct LayeredDownsampleShader {
+  ConstRgbView color;
+  ConstImageView coc;
+  ivec2 fullSize() const { return ivec2(coc.width, coc.height); }
+  vec4 fullColorCoc(ivec2 p) const { return rgb_coc_at(color, coc, p); }
+#include "layered_downsample.glsl"
+};
+
+struct LayeredTilesShader {
+  ConstImageView coc;
+  ivec2 fullSize() const { return ivec2(coc.width, coc.height); }
+  float fullCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+#include "layered_tiles.glsl"
+};
+
+struct LayeredDilateShader {
+  ConstImageView tile_min, tile_max;
+  int u_tileRadius;
+  ivec2 tileCount() const { return ivec2(tile_min.width, tile_min.height); }
+  vec2 tileMinMax(ivec2 t) const { return vec2(tile_min.at(t.x, t.y), tile_max.at(t.x, t.y)); }
+#include "layered_dilate.glsl"
+};
+
+struct LayeredGatherShader {
+  const LayeredTables& tables;
+  ConstRgbView in;
+  ConstImageView coc;
+  ConstImageView share;
+  ConstImageView reach;
+  int u_rings, u_ringCount;
+  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
+  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  float halfShare(ivec2 p) const { return share.at(p.x, p.y); }
+  float pixelReach(ivec2 p) const {
+    return reach.at(p.x / kLayeredTileHalf, p.y / kLayeredTileHalf);
+  }
+  vec2 ringPoint(int i) const {
+    return vec2(tables.ring_x[static_cast<std::size_t>(i)],
+                tables.ring_y[static_cast<std::size_t>(i)]);
+  }
+#include "layered_gather.glsl"
+};
+
+struct LayeredCompositeShader {
+  const LayeredTables& tables;
+  ConstRgbView color;
+  ConstImageView coc;
+  ConstImageView reach;
+  ConstLayeredHalf layers;
+  int u_slightCount;
+  ivec2 fullSize() const { return ivec2(coc.width, coc.height); }
+  float fullCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+  vec3 sharpColor(ivec2 p) const { return rgb_at(color, p); }
+  float pixelReach(ivec2 p) const {
+    return reach.at(p.x / (2 * kLayeredTileHalf), p.y / (2 * kLayeredTileHalf));
+  }
+  ivec2 halfSize() const { return ivec2(layers.near_alpha.width, layers.near_alpha.height); }
+  vec4 nearTexel(ivec2 p) const {
+    return vec4(rgb_at(layers.near_rgb, p), layers.near_alpha.at(p.x, p.y));
+  }
+  vec3 farTexel(ivec2 p) const { return rgb_at(layers.far_rgb, p); }
+  float halfCoc(ivec2 p) const { return layers.half_coc.at(p.x, p.y); }
+  vec2 slightPoint(int i) const {
+    return vec2(tables.slight_x[static_cast<std::size_t>(i)],
+                tables.slight_y[static_cast<std::size_t>(i)]);
+  }
+#include "layered_composite.glsl"
+};
+#pragma GCC diagnostic pop
+}  // namespace
+}  // namespace glsl
+
+namespace ref {
+inline void layered_downsample(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
+                               ImageView half_coc, ImageView share, int x, int y) {
+  glsl::LayeredDownsampleShader s{color, coc};
+  const glsl::LayeredTexel t = s.layeredDownsamplePixel(glm::ivec2(x, y));
+  glsl::store_rgb(half, {x, y}, glm::vec3(t.colorCoc));
+  half_coc.at(x, y) = t.colorCoc.w;
+  share.at(x, y) = t.share;
+}
+
+inline void layered_gather(const LayeredTables& t, const ConstRgbView& half,
+                           ConstImageView half_coc, ConstImageView share, ConstImageView reach,
+                           const LayeredHalf& out, int x, int y) {
+  glsl::LayeredGatherShader s{
+      t, half, half_coc, share, reach, t.rings, static_cast<int>(t.ring_x.size())};
+  const glsl::LayeredLayers l = s.layeredGatherPixel(glm::ivec2(x, y));
+  glsl::store_rgb(out.near_rgb, {x, y}, glm::vec3(l.nearLayer));
+  out.near_alpha.at(x, y) = l.nearLayer.w;
+  glsl::store_rgb(out.far_rgb, {x, y}, glm::vec3(l.farLayer));
+}
+
+inline void layered_composite(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
+                              ConstImageView reach, const ConstLayeredHalf& layers,
+                              const RgbView& out, int x, int y) {
+  glsl::LayeredCompositeShader s{t, color, coc, reach, layers, static_cast<int>(t.slight_x.size())};
+  glsl::store_rgb(out, {x, y}, s.layeredCompositePixel(glm::ivec2(x, y)));
+}
+}  // namespace ref
+
+}  // namespace postfx

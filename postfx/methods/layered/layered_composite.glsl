@@ -1,0 +1,69 @@
+// ---- composite, one full-res pixel: the near layer over the background, which is the sharp
+// pixel, the full-res gather where the blur is slight, or the far layer.
+// Expects fullSize(), fullCoc(ivec2), sharpColor(ivec2), pixelReach(ivec2) (by full-res
+// pixel), halfSize(), nearTexel(ivec2) (rgba), farTexel(ivec2) (rgb), halfCoc(ivec2)
+// (quarter-res), slightPoint(int), u_slightCount.
+// The quarter-res texels around a full-res pixel and their bilinear weights: the full-res
+// pixel centre sits a quarter of a quarter-res pixel before (even) or after (odd) the centre
+// of quarter-res pixel p / 2.
+BilinearTaps layeredTaps(ivec2 p) {
+  vec2 offset = vec2((p.x & 1) != 0 ? 0.25f : -0.25f, (p.y & 1) != 0 ? 0.25f : -0.25f);
+  return bilinearTaps(p / 2, offset, halfSize());
+}
+
+vec4 layeredUpsampleNear(ivec2 p) {
+  BilinearTaps t = layeredTaps(p);
+  return bilinearBlend(nearTexel(t.lo), nearTexel(ivec2(t.hi.x, t.lo.y)),
+                       nearTexel(ivec2(t.lo.x, t.hi.y)), nearTexel(t.hi), t.f);
+}
+
+// The far layer, bilinear but weighed by how alike each texel's CoC is to the pixel's, so a
+// sharp subject's texels do not blend into the blurred wall beside it, nor the wall's into it.
+float layeredLikeness(float texelCoc, float coc) {
+  return max(1.0f - abs(texelCoc - coc) / (1.0f + 0.5f * abs(coc)), 1e-3f);
+}
+
+vec4 layeredFarTap(ivec2 q, float bilinear, float coc) {
+  return bilinear * layeredLikeness(halfCoc(q), coc) * vec4(farTexel(q), 1.0f);
+}
+
+vec3 layeredUpsampleFar(ivec2 p, float coc) {
+  BilinearTaps t = layeredTaps(p);
+  vec4 sum = layeredFarTap(t.lo, (1.0f - t.f.x) * (1.0f - t.f.y), coc) +
+             layeredFarTap(ivec2(t.hi.x, t.lo.y), t.f.x * (1.0f - t.f.y), coc) +
+             layeredFarTap(ivec2(t.lo.x, t.hi.y), (1.0f - t.f.x) * t.f.y, coc) +
+             layeredFarTap(t.hi, t.f.x * t.f.y, coc);
+  return vec3(sum) / sum.w;
+}
+
+vec3 layeredSlightPixel(ivec2 p, float centreCoc, float reach) {
+  ivec2 size = fullSize();
+  float radius = min(reach, kLayeredSlightMaxRadius);
+  float spacing = radius / float(kLayeredSlightRings);
+  float area = layeredSampleArea(spacing);
+  vec4 sum = vec4(0.0f);
+  for (int i = 0; i < u_slightCount; ++i) {
+    vec2 o = slightPoint(i) * radius;
+    ivec2 q = clamp(p + ivec2(floor(o + 0.5f)), ivec2(0), size - 1);
+    float c = fullCoc(q);
+    if (c <= -kLayeredNearMinCoc) continue;  // the near layer's
+    vec2 dq = vec2(q - p);
+    float d = sqrt(dq.x * dq.x + dq.y * dq.y);
+    float w = layeredSampleWeight(layeredReachRadius(c, centreCoc, 0.5f), d, area, spacing);
+    sum += w * vec4(sharpColor(q), 1.0f);
+  }
+  return sum.w > 0.0f ? vec3(sum) / sum.w : sharpColor(p);
+}
+
+vec3 layeredCompositePixel(ivec2 p) {
+  vec3 sharp = sharpColor(p);
+  float reach = pixelReach(p);
+  if (reach < 0.5f) return sharp;  // an in-focus tile: a copy
+  float c = fullCoc(p);
+  float t = clamp((abs(c) - kLayeredSlightFrom) / (kLayeredSlightTo - kLayeredSlightFrom), 0.0f,
+                  1.0f);
+  vec3 base = t < 1.0f ? layeredSlightPixel(p, c, reach) : vec3(0.0f);
+  if (t > 0.0f) base = mix(base, layeredUpsampleFar(p, c), t);
+  vec4 nearLayer = layeredUpsampleNear(p);
+  return vec3(nearLayer) + (1.0f - nearLayer.w) * base;
+}

@@ -1,0 +1,44 @@
+// ---- gather, one quarter-res pixel: the near layer (rgb premultiplied, a its coverage) and
+// the far layer (rgb; a 1 when gathered, 0 when filled from the background mean).
+// Expects halfSize(), halfTexel(ivec2) (rgb colour, w CoC), halfShare(ivec2) (the share of
+// its block the texel stands for), pixelReach(ivec2) (the dilated
+// tile reach, full-res px), u_rings, u_ringCount (1 + 4 u_rings (u_rings + 1) samples),
+// ringPoint(int) (the unit disc's points, the centre first).
+
+LayeredLayers layeredGatherPixel(ivec2 p) {
+  vec4 centre = halfTexel(p);
+  float reach = 0.5f * pixelReach(p);  // in quarter-res px
+  LayeredLayers layers;
+  layers.nearLayer = vec4(0.0f);
+  layers.farLayer = vec4(vec3(centre), 1.0f);
+  if (reach < 0.25f) return layers;
+  ivec2 size = halfSize();
+  float spacing = reach / float(u_rings);
+  float area = layeredSampleArea(spacing);
+  vec4 nearSum = vec4(0.0f);
+  vec4 farSum = vec4(0.0f);
+  vec4 holeSum = vec4(0.0f);
+  for (int i = 0; i < u_ringCount; ++i) {
+    vec2 o = ringPoint(i) * reach;
+    ivec2 q = p + ivec2(floor(o + 0.5f));
+    if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
+    vec4 s = halfTexel(q);
+    vec2 dq = vec2(q - p);
+    float d = sqrt(dq.x * dq.x + dq.y * dq.y);
+    float w = halfShare(q) *
+              layeredSampleWeight(layeredReachRadius(s.w, centre.w, 0.25f), d, area, spacing);
+    if (s.w <= -kLayeredNearMinCoc) {
+      nearSum += w * vec4(vec3(s), 1.0f);
+    } else {
+      farSum += w * vec4(vec3(s), 1.0f);
+      holeSum += vec4(vec3(s), 1.0f);
+    }
+  }
+  float alpha = min(nearSum.w, 1.0f);
+  if (nearSum.w > 0.0f) layers.nearLayer = vec4(vec3(nearSum) * (alpha / nearSum.w), alpha);
+  if (farSum.w > 1e-6f)
+    layers.farLayer = vec4(vec3(farSum) / farSum.w, 1.0f);
+  else if (holeSum.w > 0.0f)
+    layers.farLayer = vec4(vec3(holeSum) / holeSum.w, 0.0f);
+  return layers;
+}
