@@ -164,7 +164,6 @@ LayeredTables make_layered_tables(const MethodParams& params) {
   LayeredTables t;
   t.rings = static_cast<int>(param_value(m, params, "rings"));
   disc_points(t.rings, t.ring_x, t.ring_y);
-  disc_points(glsl::kLayeredSlightRings, t.slight_x, t.slight_y);
   return t;
 }
 

@@ -18,8 +18,7 @@ inline constexpr int kLayeredTileHalf = 8;  // quarter-res pixels per tile side
 // at radius k / rings), which the GL path uploads as they are.
 struct LayeredTables {
   int rings = 0;
-  std::vector<float> ring_x, ring_y;      // the quarter-res gather
-  std::vector<float> slight_x, slight_y;  // the full-res gather of slight blur
+  std::vector<float> ring_x, ring_y;  // the quarter-res gather's larger discs
 };
 LayeredTables make_layered_tables(const MethodParams& params);
 // Tiles searched either side when dilating, enough for the largest CoC the clamp allows.
@@ -111,7 +110,6 @@ struct LayeredCompositeShader {
   ConstImageView coc;
   ConstImageView reach;
   ConstLayeredHalf layers;
-  int u_slightCount;
   ivec2 fullSize() const { return ivec2(coc.width, coc.height); }
   float fullCoc(ivec2 p) const { return coc.at(p.x, p.y); }
   vec3 sharpColor(ivec2 p) const { return rgb_at(color, p); }
@@ -124,10 +122,6 @@ struct LayeredCompositeShader {
   }
   vec3 farTexel(ivec2 p) const { return rgb_at(layers.far_rgb, p); }
   float halfCoc(ivec2 p) const { return layers.half_coc.at(p.x, p.y); }
-  vec2 slightPoint(int i) const {
-    return vec2(tables.slight_x[static_cast<std::size_t>(i)],
-                tables.slight_y[static_cast<std::size_t>(i)]);
-  }
 #include "layered_composite.glsl"
 };
 #pragma GCC diagnostic pop
@@ -158,7 +152,7 @@ inline void layered_gather(const LayeredTables& t, const ConstRgbView& half,
 inline void layered_composite(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
                               ConstImageView reach, const ConstLayeredHalf& layers,
                               const RgbView& out, int x, int y) {
-  glsl::LayeredCompositeShader s{t, color, coc, reach, layers, static_cast<int>(t.slight_x.size())};
+  glsl::LayeredCompositeShader s{t, color, coc, reach, layers};
   glsl::store_rgb(out, {x, y}, s.layeredCompositePixel(glm::ivec2(x, y)));
 }
 }  // namespace ref

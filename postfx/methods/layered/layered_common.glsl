@@ -20,9 +20,8 @@ const int kLayeredTile = 16;
 const float kLayeredNearMinCoc = 4.0f;
 const float kLayeredSlightFrom = 4.0f;
 const float kLayeredSlightTo = 6.0f;
-// The full-res gather's largest radius (full-res px) and its rings (1 + 4 R (R + 1) samples).
+// The full-res gather's largest radius (full-res px).
 const float kLayeredSlightMaxRadius = 3.0f;
-const int kLayeredSlightRings = 2;
 
 // A sample's radius as seen from a pixel with CoC centreCoc: its own, but no larger than the
 // pixel's when the sample lies behind it (a larger signed CoC is farther).

@@ -2,7 +2,7 @@
 // pixel, the full-res gather where the blur is slight, or the far layer.
 // Expects fullSize(), fullCoc(ivec2), sharpColor(ivec2), pixelReach(ivec2) (by full-res
 // pixel), halfSize(), nearTexel(ivec2) (rgba), farTexel(ivec2) (rgb), halfCoc(ivec2)
-// (quarter-res), slightPoint(int), u_slightCount.
+// (quarter-res).
 // The quarter-res texels around a full-res pixel and their bilinear weights: the full-res
 // pixel centre sits a quarter of a quarter-res pixel before (even) or after (odd) the centre
 // of quarter-res pixel p / 2.
@@ -36,27 +36,30 @@ vec3 layeredUpsampleFar(ivec2 p, float coc) {
   return vec3(sum) / sum.w;
 }
 
+// The full-res gather of slight blur, texel by texel over the square of every pixel that can
+// reach this one (as far as the reach, at most the largest slight radius, plus half a pixel):
+// exact, and the same whatever the tile's reach beyond that, since the texels it adds do not
+// reach. Near samples blurred enough for the near layer are left to it.
 vec3 layeredSlightPixel(ivec2 p, float centreCoc, float reach) {
   ivec2 size = fullSize();
-  float radius = min(reach, kLayeredSlightMaxRadius);
-  float spacing = radius / float(kLayeredSlightRings);
-  float area = layeredSampleArea(spacing);
+  int dense = int(floor(min(reach, kLayeredSlightMaxRadius) + 0.5f));
   vec4 sum = vec4(0.0f);
-  for (int i = 0; i < u_slightCount; ++i) {
-    vec2 o = slightPoint(i) * radius;
-    ivec2 q = clamp(p + ivec2(floor(o + 0.5f)), ivec2(0), size - 1);
-    float c = fullCoc(q);
-    if (c <= -kLayeredNearMinCoc) continue;  // the near layer's
-    vec2 dq = vec2(q - p);
-    float d = sqrt(dq.x * dq.x + dq.y * dq.y);
-    float w = layeredSampleWeight(layeredReachRadius(c, centreCoc, 0.5f), d, area, spacing);
-    sum += w * vec4(sharpColor(q), 1.0f);
-  }
-  return sum.w > 0.0f ? vec3(sum) / sum.w : sharpColor(p);
+  for (int dy = -dense; dy <= dense; ++dy)
+    for (int dx = -dense; dx <= dense; ++dx) {
+      ivec2 q = p + ivec2(dx, dy);
+      if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
+      float c = fullCoc(q);
+      if (c <= -kLayeredNearMinCoc) continue;  // the near layer's
+      float d = sqrt(float(dx * dx + dy * dy));
+      float w = layeredSampleWeight(layeredReachRadius(c, centreCoc, 0.5f), d, 1.0f, 1.0f);
+      sum += w * vec4(sanitizeColor3(sharpColor(q)), 1.0f);
+    }
+  return sum.w > 0.0f ? vec3(sum) / sum.w : sanitizeColor3(sharpColor(p));
 }
 
 vec3 layeredCompositePixel(ivec2 p) {
-  vec3 sharp = sharpColor(p);
+  // Sanitised as the shared composite does: a bad pixel must not stay NaN in a copied tile.
+  vec3 sharp = sanitizeColor3(sharpColor(p));
   float reach = pixelReach(p);
   if (reach < 0.5f) return sharp;  // an in-focus tile: a copy
   float c = fullCoc(p);

@@ -5,14 +5,20 @@
 // sharp instead of spreading into the blurred wall beside it. The tolerance keeps a smooth
 // surface's block whole: CoC there varies little within two pixels.
 // Expects fullSize(), fullColorCoc(ivec2) (rgb, w CoC).
+// Colour is sanitised here, as the shared downsample does (common.glsl's sanitizeColor).
+vec4 layeredFullTexel(ivec2 p) {
+  vec4 v = fullColorCoc(p);
+  return vec4(sanitizeColor3(vec3(v)), v.w);
+}
+
 LayeredTexel layeredDownsamplePixel(ivec2 p) {
   ivec2 size = fullSize();
   ivec2 lo = 2 * p;
   ivec2 hi = min(lo + 1, size - 1);
-  vec4 a = fullColorCoc(lo);
-  vec4 b = fullColorCoc(ivec2(hi.x, lo.y));
-  vec4 c = fullColorCoc(ivec2(lo.x, hi.y));
-  vec4 d = fullColorCoc(hi);
+  vec4 a = layeredFullTexel(lo);
+  vec4 b = layeredFullTexel(ivec2(hi.x, lo.y));
+  vec4 c = layeredFullTexel(ivec2(lo.x, hi.y));
+  vec4 d = layeredFullTexel(hi);
   float front = min(min(a.w, b.w), min(c.w, d.w));
   float tolerance = max(2.0f, 0.5f * abs(front));
   vec4 sum = vec4(0.0f);

@@ -13,14 +13,21 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
   layers.farLayer = vec4(vec3(centre), 1.0f);
   if (reach < 0.25f) return layers;
   ivec2 size = halfSize();
-  float spacing = reach / float(u_rings);
-  float area = layeredSampleArea(spacing);
+  // A small disc is sampled texel by texel, over the square of every texel that can reach
+  // the pixel (as far as reach + half a pixel): exact, and the same whatever the tile's reach
+  // beyond that, since the texels it adds do not reach. A larger one takes the rings.
+  int dense = int(floor(reach + 0.5f));
+  int side = 2 * dense + 1;
+  bool texels = side * side <= u_ringCount;
+  int count = texels ? side * side : u_ringCount;
+  float spacing = texels ? 1.0f : reach / float(u_rings);
+  float area = texels ? 1.0f : layeredSampleArea(spacing);
   vec4 nearSum = vec4(0.0f);
   vec4 farSum = vec4(0.0f);
   vec4 holeSum = vec4(0.0f);
-  for (int i = 0; i < u_ringCount; ++i) {
-    vec2 o = ringPoint(i) * reach;
-    ivec2 q = p + ivec2(floor(o + 0.5f));
+  for (int i = 0; i < count; ++i) {
+    ivec2 q = texels ? p + ivec2(i % side - dense, i / side - dense)
+                     : p + ivec2(floor(ringPoint(i) * reach + 0.5f));
     if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
     vec4 s = halfTexel(q);
     vec2 dq = vec2(q - p);
