@@ -2,6 +2,7 @@
 // preset of every method on the project scenes, timed and scored against the thin-lens ground
 // truth. This file parses and checks the flags and hands eval the ground-truth cache and the
 // image writer.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "commands.h"
 #include "eval/run.h"
 #include "eval/scenes.h"
+#include "eval/shots.h"
 #include "image_io.h"
 #include "truth_cache.h"
 
@@ -25,7 +27,11 @@ namespace dofcli {
 
 int run_eval(std::span<const std::string> argv) {
   Args args({
-      {"scenes", "LIST", eval::scene_names(","), "comma-separated project scenes"},
+      {"shots", "LIST", "all",
+       "comma-separated shots (eval/shots.h: " + eval::shot_names(", ") + "); all: every one"},
+      {"scenes", "LIST", "all",
+       "comma-separated project scenes (" + eval::scene_names(", ") +
+           "): only the chosen shots of these"},
       {"scene-dir", "DIR", BOKEH_SCENE_DIR, "where the generated .glb scenes are"},
       {"width", "PX", "960", "image width, pixels"},
       {"height", "PX", "540", "image height, pixels"},
@@ -48,11 +54,13 @@ int run_eval(std::span<const std::string> argv) {
   if (args.help_requested()) {
     std::fputs(
         args.help("dof eval [flags]",
-                  "Times every method and quality preset on the project scenes and scores it "
-                  "against the thin-lens\nground truth: PSNR (linear, tone-mapped), SSIM, and "
+                  "Times every method and quality preset on the evaluation's shots of the "
+                  "project scenes (named\ncamera poses and lenses, eval/shots.h) and scores it "
+                  "against the thin-lens ground truth:\n PSNR (linear, tone-mapped), SSIM, and "
                   "the seed's failure modes: the halo band, the\nnear-edge band, bokeh shape "
                   "(IoU with the ideal disc, asymmetry, ripple, edge profile) and flicker\n"
-                  "under a sub-pixel camera pan. Writes report.md (tables B.1-B.3, best preset "
+                  "under a sub-pixel camera pan or the game's walk. Writes report.md (tables "
+                  "B.1-B.3, best preset "
                   "per time budget),\neval.csv, eval.json, chart_psnr and chart_ssim (.svg, "
                   ".png) with the Pareto front, and a gallery\nwith error heat maps and crops. "
                   "Ground truths are cached, so a re-run only re-times and re-scores.")
@@ -82,13 +90,31 @@ int run_eval(std::span<const std::string> argv) {
   }
   o.convergence = args.has("convergence");
   o.gallery = !args.has("no-gallery");
-  {
-    std::stringstream ss(args.text("scenes"));
-    for (std::string item; std::getline(ss, item, ',');) o.scenes.push_back(item);
-  }
-  for (const std::string& name : o.scenes)
-    if (!eval::find_scene_lens(name))
+  const auto list = [&](const char* flag) {
+    std::vector<std::string> items;
+    std::stringstream ss(args.text(flag));
+    for (std::string item; std::getline(ss, item, ',');) items.push_back(item);
+    return items;
+  };
+  const std::vector<std::string> scenes = list("scenes");
+  for (const std::string& name : scenes)
+    if (name != "all" && !eval::find_scene_lens(name))
       throw UsageError("unknown scene '" + name + "' (" + eval::scene_names(", ") + ")");
+  const auto chosen_scene = [&](const std::string& scene) {
+    return args.text("scenes") == "all" ||
+           std::find(scenes.begin(), scenes.end(), scene) != scenes.end();
+  };
+  if (args.text("shots") == "all") {
+    for (const eval::Shot& s : eval::shots())
+      if (chosen_scene(s.scene)) o.shots.push_back(s.name);
+  } else {
+    for (const std::string& name : list("shots")) {
+      const eval::Shot* s = eval::find_shot(name);
+      if (!s) throw UsageError("unknown shot '" + name + "' (" + eval::shot_names(", ") + ")");
+      if (chosen_scene(s->scene)) o.shots.push_back(name);
+    }
+  }
+  if (o.shots.empty()) throw UsageError("--shots and --scenes leave no shot to run");
   o.scene_dir = args.text("scene-dir");
   o.out_dir = args.text("out-dir");
 
@@ -99,12 +125,16 @@ int run_eval(std::span<const std::string> argv) {
   std::map<std::string, std::uint64_t> hashes;  // each scene file is read once for its key
   eval::Services services;
   services.truth = [&](engine::Renderer& renderer, const std::string& scene_path,
-                       const engine::Camera& camera, const engine::RenderSettings& settings,
-                       const engine::ThinLensSettings& lens, const std::string& label) {
+                       std::uint64_t props_hash, const engine::Camera& camera,
+                       const engine::RenderSettings& settings, const engine::ThinLensSettings& lens,
+                       const std::string& label) {
     auto it = hashes.find(scene_path);
     if (it == hashes.end()) it = hashes.emplace(scene_path, scene_file_hash(scene_path)).first;
-    return cached_truth(renderer, {it->second, camera, settings, lens}, cache_dir, use_cache,
-                        label);
+    // A shot's props make another scene: mixed into the key (a shot without keeps the
+    // scene's own key, so its cached truths stay valid).
+    std::uint64_t key = it->second;
+    if (props_hash != 0) key = (key ^ props_hash) * 1099511628211ull + 0x9e3779b97f4a7c15ull;
+    return cached_truth(renderer, {key, camera, settings, lens}, cache_dir, use_cache, label);
   };
   services.write_png = [](const std::string& path, const postfx::ConstRgbView& image) {
     write_rgb(path, image, OutputKind::Ldr8);

@@ -7,6 +7,7 @@ add_library(eval STATIC
   src/metrics.cpp
   src/chart.cpp
   src/scenes.cpp
+  src/shots.cpp
   src/presets.cpp
   src/fields.cpp
   src/gallery.cpp

@@ -24,6 +24,14 @@ add_executable(eval_tests test_eval.cpp)
 target_link_libraries(eval_tests PRIVATE eval engine postfx GTest::gtest_main)
 gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The evaluation's shots: the two from the game's scripts against the game's own simulation.
+add_executable(shots_tests test_shots.cpp)
+target_link_libraries(shots_tests PRIVATE eval game_core GTest::gtest_main)
+target_compile_definitions(shots_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
+                                              "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
+add_dependencies(shots_tests scenes)
+gtest_discover_tests(shots_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # The game sample: everything but the window, on simulated time.
 add_executable(game_tests test_game.cpp)
 target_link_libraries(game_tests PRIVATE game_core GTest::gtest_main)

@@ -126,7 +126,7 @@ TEST(CliTruth, BadLens) {
 TEST(CliEval, ScoresEveryPresetAndWritesTheChart) {
   clitest::TempDir dir;
   const clitest::RunResult r = clitest::run_dof({"eval",
-                                                 "--scenes",
+                                                 "--shots",
                                                  "teapots",
                                                  "--scene-dir",
                                                  std::string(BOKEH_SCENE_DIR),
@@ -155,11 +155,14 @@ TEST(CliEval, ScoresEveryPresetAndWritesTheChart) {
   EXPECT_TRUE(std::filesystem::exists(dir / "eval/chart_psnr.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "eval/gallery/teapots/circular2_error.png"));
   const std::string report = clitest::read_text(dir / "eval/report.md");
-  for (const char* table : {"## B.1", "## B.2", "## B.3", "flicker"})
+  for (const char* table : {"## Shots", "## Per shot", "## B.1", "## B.2", "## B.3", "flicker"})
     EXPECT_NE(report.find(table), std::string::npos) << table;
   const clitest::RunResult bad = clitest::run_dof({"eval", "--scenes", "nowhere"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("nowhere"), std::string::npos);
+  const clitest::RunResult bad_shot = clitest::run_dof({"eval", "--shots", "teapots-nowhere"});
+  EXPECT_EQ(bad_shot.status, 2);
+  EXPECT_NE(bad_shot.err.find("teapots-nowhere"), std::string::npos);
 }
 
 TEST(CliRender, MissingScene) {

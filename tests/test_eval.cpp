@@ -400,6 +400,7 @@ TEST(Metrics, EvalPresetsAreTheRegistrysPresets) {
 // key, an unmeasured score an empty cell and null, and grouped fields one JSON object.
 TEST(Metrics, FieldTableWritesCsvAndJsonAlike) {
   eval::Row a, b;
+  a.shot = b.shot = "t";
   a.scene = b.scene = "s";
   a.preset = "a1";
   a.method = "a";
@@ -418,16 +419,19 @@ TEST(Metrics, FieldTableWritesCsvAndJsonAlike) {
   eval::write_json(json, {{"width", eval::Value(std::size_t{64})}}, table, rows);
   const std::string c = csv.str(), j = json.str();
   // gather, which only b has, goes before composite, which both have.
-  EXPECT_EQ(c.find("scene,preset,method,ms,coc_ms,blur_x_ms,gather_ms,composite_ms,working_bytes,"
-                   "psnr_linear_db,"),
+  EXPECT_EQ(c.find("shot,scene,preset,method,ms,coc_ms,blur_x_ms,gather_ms,composite_ms,"
+                   "working_bytes,halo_band_pixels,near_edge_band_pixels,highlights,"
+                   "flicker_moving_pixels,psnr_linear_db,"),
             0u)
       << c;
-  EXPECT_NE(c.find("\ns,a1,a,6.0000,1.0000,2.0000,,3.0000,0,,"), std::string::npos) << c;
-  EXPECT_NE(c.find("\ns,b1,b,9.0000,1.5000,,4.0000,3.5000,42,,"), std::string::npos) << c;
+  EXPECT_NE(c.find("\nt,s,a1,a,6.0000,1.0000,2.0000,,3.0000,0,0,0,0,0,,"), std::string::npos) << c;
+  EXPECT_NE(c.find("\nt,s,b1,b,9.0000,1.5000,,4.0000,3.5000,42,0,0,0,0,,"), std::string::npos) << c;
   EXPECT_EQ(std::count(c.begin(), c.end(), '\n'), 3);
   EXPECT_EQ(j.find("{\"width\": 64, \"rows\": [\n"), 0u) << j;
   EXPECT_NE(j.find("\"passes_ms\": {\"coc\": 1.000000, \"blur_x\": 2.000000, \"composite\": "
-                   "3.000000}, \"working_bytes\": 0, \"psnr_linear_db\": null"),
+                   "3.000000}, \"working_bytes\": 0, \"counts\": {\"halo_band_pixels\": 0, "
+                   "\"near_edge_band_pixels\": 0, \"highlights\": 0, \"flicker_moving_pixels\": "
+                   "0}, \"psnr_linear_db\": null"),
             std::string::npos)
       << j;
   EXPECT_NE(j.find("\"passes_ms\": {\"coc\": 1.500000, \"gather\": 4.000000, \"composite\": "

@@ -56,6 +56,7 @@ double number_of(const Value& v) {
 
 std::vector<Field> fields(const std::vector<Row>& rows) {
   std::vector<Field> f = {
+      {"shot", "", "shot", [](const Row& r) { return Value(r.shot); }},
       {"scene", "", "scene", [](const Row& r) { return Value(r.scene); }},
       {"preset", "", "preset", [](const Row& r) { return Value(r.preset); }},
       {"method", "", "method", [](const Row& r) { return Value(r.method); }},
@@ -90,6 +91,15 @@ std::vector<Field> fields(const std::vector<Row>& rows) {
   }
   const std::vector<Field> rest = {
       {"working_bytes", "", "working_bytes", [](const Row& r) { return Value(r.working_bytes); }},
+      // The shot's region sizes, so a band's score can be weighed by what it rests on.
+      {"halo_band_pixels", "counts", "halo_band_pixels",
+       [](const Row& r) { return Value(r.counts.halo_pixels); }},
+      {"near_edge_band_pixels", "counts", "near_edge_band_pixels",
+       [](const Row& r) { return Value(r.counts.near_pixels); }},
+      {"highlights", "counts", "highlights",
+       [](const Row& r) { return Value(r.counts.highlights); }},
+      {"flicker_moving_pixels", "counts", "flicker_moving_pixels",
+       [](const Row& r) { return Value(r.counts.moving_pixels); }},
       number("psnr_linear_db", "", "psnr_linear_db", &Row::psnr_linear, "PSNR lin dB", 2),
       number("psnr_srgb_db", "", "psnr_srgb_db", &Row::psnr_srgb, "PSNR sRGB dB", 2),
       number("ssim", "", "ssim", &Row::ssim, "SSIM", 4),

@@ -1,6 +1,7 @@
-// dof eval's report.md: the summary, the best preset per time budget, the accuracy and
-// failure-mode table, the seed's tables B.1 (per pass), B.2 (total) and B.3 (memory), the
-// doubling-K check and the gallery's crops.
+// dof eval's report.md: the summary, the shots and what each band rests on in each, the best
+// preset per time budget, the accuracy and failure-mode table (means over the shots) and one
+// table per score with each shot's numbers, the seed's tables B.1 (per pass), B.2 (total) and B.3
+// (memory), the doubling-K check and the gallery's crops.
 #pragma once
 
 #include <cmath>
@@ -11,21 +12,31 @@
 #include <vector>
 
 #include "eval/fields.h"
+#include "eval/shots.h"
 
 namespace eval {
 
-struct SceneSummary {
-  std::string name;
+// A failure-mode score rests on at least this much of a shot, or it is not measured: the
+// bands (and flicker's moving pixels) 0.25 % of the frame, bokeh shape 3 isolated highlights.
+struct MinimumCounts {
+  std::size_t band_pixels = 0, highlights = 3;
+};
+MinimumCounts minimum_counts(int width, int height);
+
+struct ShotSummary {
+  std::string name, scene, what;
+  Motion motion = Motion::None;
   std::vector<std::pair<std::string, std::string>> crops;  // what, file
-  std::size_t highlights = 0, halo_pixels = 0, near_pixels = 0;
+  RegionCounts counts;
   double truth_k_vs_2k_psnr = NAN, max_convergence_delta = NAN;
 };
 
 struct ReportInputs {
   const std::vector<Row>& rows;
   const std::vector<Field>& fields;
-  const std::vector<SceneSummary>& scenes;
+  const std::vector<ShotSummary>& shots;
   std::string header;
+  MinimumCounts minimum;
   std::vector<std::string> bests;
   std::vector<std::string> crop_presets;
   bool gallery = true, convergence = false;

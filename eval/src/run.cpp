@@ -13,12 +13,14 @@
 #include <tuple>
 #include <utility>
 
+#include "base/srgb.h"
 #include "engine/scene.h"
 #include "eval/chart.h"
 #include "eval/fields.h"
 #include "eval/metrics.h"
 #include "eval/presets.h"
 #include "eval/scenes.h"
+#include "eval/shots.h"
 #include "gallery.h"
 #include "report.h"
 
@@ -57,32 +59,53 @@ postfx::PassTimes time_chain(postfx::DepthOfField& dof, const engine::Frame& sha
   return medians;
 }
 
-// What a scene's regions are, from the sharp frame and its CoC (the same for every preset).
+// What a shot's regions are, from the sharp frame and its CoC (the same for every preset).
 struct Regions {
   Mask everything, halo, near;
   std::vector<Highlight> lights;
   std::vector<std::vector<double>> truth_profiles;
+  MinimumCounts minimum;
 };
 
-// Scores one preset's output (and its flicker over the pan frames) into the row.
+// The pixels where the truth changes by more than 2/255 (tone-mapped, any channel) from one
+// flicker frame to the next, a mean over the frame pairs.
+std::size_t moving_pixels(const std::vector<postfx::ConstRgbView>& truth) {
+  if (truth.size() < 2) return 0;
+  std::size_t n = 0;
+  const auto encode = [](float v) { return base::linear_to_srgb(std::clamp(v, 0.0f, 1.0f)); };
+  for (std::size_t t = 0; t + 1 < truth.size(); ++t)
+    for (int y = 0; y < truth[t].height(); ++y)
+      for (int x = 0; x < truth[t].width(); ++x) {
+        bool moved = false;
+        for (int c = 0; c < 3 && !moved; ++c)
+          moved = std::abs(encode(truth[t + 1].c[c].at(x, y)) - encode(truth[t].c[c].at(x, y))) >
+                  2.0f / 255.0f;
+        n += moved;
+      }
+  return n / (truth.size() - 1);
+}
+
+// Scores one preset's output (and its flicker over the shot's flicker frames) into the row.
+// A failure-mode score is measured only where its region reaches the stated minimum, so a
+// handful of pixels does not make a score.
 void score(Row& row, postfx::DepthOfField& dof, const postfx::RgbImage& out,
            const engine::Frame& truth, const Regions& g,
            const std::vector<engine::Frame>& pan_input,
-           const std::vector<postfx::ConstRgbView>& pan_truth, int temporal_frames) {
+           const std::vector<postfx::ConstRgbView>& pan_truth) {
   row.psnr_linear = psnr_linear(out.view(), truth.color(), g.everything);
   row.psnr_srgb = psnr_srgb(out.view(), truth.color(), g.everything);
   row.ssim = ssim(out.view(), truth.color(), g.everything);
-  if (g.halo.count() > 0) {
+  if (row.counts.halo_pixels >= g.minimum.band_pixels) {
     row.halo_psnr = psnr_srgb(out.view(), truth.color(), g.halo);
     row.halo_psnr_linear = psnr_linear(out.view(), truth.color(), g.halo);
     row.halo_ssim = ssim(out.view(), truth.color(), g.halo);
   }
-  if (g.near.count() > 0) {
+  if (row.counts.near_pixels >= g.minimum.band_pixels) {
     row.near_psnr = psnr_srgb(out.view(), truth.color(), g.near);
     row.near_psnr_linear = psnr_linear(out.view(), truth.color(), g.near);
     row.near_ssim = ssim(out.view(), truth.color(), g.near);
   }
-  if (!g.lights.empty()) {
+  if (row.counts.highlights >= g.minimum.highlights) {
     std::array<double, 4> sum{};
     for (std::size_t i = 0; i < g.lights.size(); ++i) {
       const BokehShape b = bokeh_shape(out.view(), g.lights[i], g.truth_profiles[i]);
@@ -97,7 +120,7 @@ void score(Row& row, postfx::DepthOfField& dof, const postfx::RgbImage& out,
     row.bokeh_ripple = sum[2] / n;
     row.bokeh_edge = sum[3] / n;
   }
-  if (temporal_frames >= 2) {
+  if (pan_truth.size() >= 2 && row.counts.moving_pixels >= g.minimum.band_pixels) {
     const int width = out.width(), height = out.height();
     std::vector<postfx::RgbImage> outs;
     std::vector<postfx::ConstRgbView> views;
@@ -110,7 +133,7 @@ void score(Row& row, postfx::DepthOfField& dof, const postfx::RgbImage& out,
   }
 }
 
-// Per preset, the means over the scenes: the charts, and the best under each time budget.
+// Per preset, the means over the shots: the charts, and the best under each time budget.
 std::vector<std::string> write_charts(const Options& o, const std::vector<Row>& rows) {
   struct Sum {
     double ms = 0, psnr = 0, ssim = 0, n = 0;
@@ -130,8 +153,8 @@ std::vector<std::string> write_charts(const Options& o, const std::vector<Row>& 
     psnr_points.push_back({name, a.ms / a.n, a.psnr / a.n, a.group});
     ssim_points.push_back({name, a.ms / a.n, a.ssim / a.n, a.group});
   }
-  const ChartSpec psnr_spec{"PSNR, tone-mapped sRGB, dB (mean over scenes)", 1.0};
-  const ChartSpec ssim_spec{"SSIM (mean over scenes)", 0.01};
+  const ChartSpec psnr_spec{"PSNR, tone-mapped sRGB, dB (mean over shots)", 1.0};
+  const ChartSpec ssim_spec{"SSIM (mean over shots)", 0.01};
   std::ofstream(o.out_dir / "chart_psnr.svg") << chart_svg(psnr_points, psnr_spec);
   std::ofstream(o.out_dir / "chart_ssim.svg") << chart_svg(ssim_points, ssim_spec);
   for (const auto& [file, points, spec] : {std::tuple{"chart_psnr.png", psnr_points, psnr_spec},
@@ -168,68 +191,88 @@ void run(const Options& o, const Services& services) {
   if (ec) throw std::runtime_error("cannot create " + o.out_dir.string() + ": " + ec.message());
 
   std::vector<Row> rows;
-  std::vector<SceneSummary> summaries;
+  std::vector<ShotSummary> summaries;
   const std::vector<EvalPreset> all = eval_presets();
   const std::vector<std::string> crops = crop_presets(all);
-  for (std::size_t si = 0; si < o.scenes.size(); ++si) {
-    const std::string& scene_name = o.scenes[si];
-    const SceneLens* scene_lens = find_scene_lens(scene_name);
-    if (!scene_lens) throw std::runtime_error("unknown scene '" + scene_name + "'");
-    const postfx::ThinLens& lens = scene_lens->lens;
-    const std::string path = (o.scene_dir / (scene_name + ".glb")).string();
-    const engine::Scene scene = engine::load_gltf(path);
-    if (!scene.camera) throw std::runtime_error(path + " has no camera");
-    engine::Camera camera = *scene.camera;
+  const MinimumCounts minimum = minimum_counts(width, height);
+  std::map<std::string, engine::Scene> loaded;  // each scene file is read once
+  for (std::size_t si = 0; si < o.shots.size(); ++si) {
+    const Shot* shot = find_shot(o.shots[si]);
+    if (!shot) throw std::runtime_error("unknown shot '" + o.shots[si] + "'");
+    const postfx::ThinLens& lens = shot->lens;
+    const std::string path = (o.scene_dir / (shot->scene + ".glb")).string();
+    auto scene_it = loaded.find(shot->scene);
+    if (scene_it == loaded.end()) {
+      scene_it = loaded.emplace(shot->scene, engine::load_gltf(path)).first;
+      if (!scene_it->second.camera) throw std::runtime_error(path + " has no camera");
+    }
     const float aspect = static_cast<float>(width) / height;
-    camera.yfov = 2.0f * std::atan(lens.sensor_width_mm / aspect / (2.0f * lens.focal_length_mm));
+    const engine::Camera camera = shot_camera(*shot, *scene_it->second.camera, aspect);
+    std::uint64_t props_hash = 0;
+    std::optional<engine::Scene> with_props;
+    if (shot->props) with_props = shot_scene(scene_it->second, *shot, camera, aspect, &props_hash);
     engine::RenderSettings settings;
     settings.width = width;
     settings.height = height;
-    engine::Renderer renderer(scene, 0);
+    engine::Renderer renderer(with_props ? *with_props : scene_it->second, 0);
     engine::Frame sharp;
     renderer.render(camera, settings, sharp);
-    const std::string label = o.who + ": " + scene_name + " [" + std::to_string(si + 1) + "/" +
-                              std::to_string(o.scenes.size()) + "]";
+    const std::string label = o.who + ": " + shot->name + " [" + std::to_string(si + 1) + "/" +
+                              std::to_string(o.shots.size()) + "]";
+    const auto truth_of = [&](const engine::Camera& c, const engine::ThinLensSettings& l,
+                              const std::string& what) {
+      return services.truth(renderer, path, props_hash, c, settings, l, label + " " + what);
+    };
     const engine::ThinLensSettings thin_lens{lens, o.samples};
-    const engine::Frame truth =
-        services.truth(renderer, path, camera, settings, thin_lens, label + " truth");
-    SceneSummary summary;
-    summary.name = scene_name;
+    const engine::Frame truth = truth_of(camera, thin_lens, "truth");
+    ShotSummary summary;
+    summary.name = shot->name;
+    summary.scene = shot->scene;
+    summary.what = shot->what;
+    summary.motion = shot->motion;
     engine::Frame truth_2k;
     if (o.convergence) {
       engine::ThinLensSettings twice = thin_lens;
       twice.samples = 2 * o.samples;
-      truth_2k =
-          services.truth(renderer, path, camera, settings, twice, label + " truth, 2K samples");
+      truth_2k = truth_of(camera, twice, "truth, 2K samples");
       summary.truth_k_vs_2k_psnr =
           psnr_srgb(truth.color(), truth_2k.color(), everything(width, height));
     }
-    // The flicker frames: the camera pans sideways a quarter pixel (at the focus distance) a
-    // frame. The methods get anti-aliased input (16 jittered pinhole renders), or the
-    // renderer's stair-stepping would swamp their own shimmer.
+    // The flicker frames: a panning shot moves sideways a quarter pixel (at the focus
+    // distance) a frame; a path shot takes its path's poses. The methods get anti-aliased
+    // input (16 jittered pinhole renders), or the renderer's stair-stepping would swamp their
+    // own shimmer.
+    std::vector<engine::Camera> moves;
+    if (o.temporal_frames >= 2 && shot->motion == Motion::Pan) {
+      const glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
+      const float step_m = 0.25f * 2.0f * lens.focus_m * std::tan(0.5f * camera.yfov) / height;
+      for (int t = 0; t < o.temporal_frames; ++t) {
+        engine::Camera moved = camera;
+        moved.position += right * (step_m * static_cast<float>(t));
+        moves.push_back(moved);
+      }
+    } else if (o.temporal_frames >= 2 && shot->motion == Motion::Path) {
+      for (const Pose& p : shot->path) moves.push_back(posed_camera(camera, p));
+    }
     std::vector<engine::Frame> pan_input, pan_truth;
-    const glm::vec3 right = glm::normalize(glm::cross(camera.forward, camera.up));
-    const float step_m = 0.25f * 2.0f * lens.focus_m * std::tan(0.5f * camera.yfov) / height;
-    for (int t = 0; t < o.temporal_frames; ++t) {
-      engine::Camera moved = camera;
-      moved.position += right * (step_m * static_cast<float>(t));
+    for (std::size_t t = 0; t < moves.size(); ++t) {
       const std::string frame_label =
-          label + " pan frame " + std::to_string(t + 1) + "/" + std::to_string(o.temporal_frames);
-      pan_input.push_back(services.truth(
-          renderer, path, moved, settings,
+          "flicker frame " + std::to_string(t + 1) + "/" + std::to_string(moves.size());
+      pan_input.push_back(truth_of(
+          moves[t],
           {base::ThinLens::pinhole(lens.focal_length_mm, lens.focus_m, lens.sensor_width_mm), 16},
           frame_label + " input"));
-      pan_truth.push_back(services.truth(renderer, path, moved, settings,
-                                         {lens, o.temporal_samples}, frame_label + " truth"));
+      pan_truth.push_back(truth_of(moves[t], {lens, o.temporal_samples}, frame_label + " truth"));
     }
     std::vector<postfx::ConstRgbView> pan_truth_views;
     for (const engine::Frame& f : pan_truth) pan_truth_views.push_back(f.color());
 
     Regions regions;
     regions.everything = everything(width, height);
+    regions.minimum = minimum;
     std::optional<SceneGallery> gallery;
     if (o.gallery)
-      gallery.emplace(services, o.out_dir, scene_name, crops, truth.color(), sharp.color());
+      gallery.emplace(services, o.out_dir, shot->name, crops, truth.color(), sharp.color());
     double max_delta = 0;
     for (std::size_t pi = 0; pi < all.size(); ++pi) {
       const EvalPreset& preset = all[pi];
@@ -244,22 +287,32 @@ void run(const Options& o, const Services& services) {
       postfx::RgbImage out(width, height);
       Row row;
       row.passes = time_chain(dof, sharp, out, o.runs, &row.ms);
-      if (pi == 0) {  // the CoC, and so the regions, are the same for every preset
-        regions.halo = halo_band(sharp.depth_view(), dof.coc(), 8);
-        regions.near = near_edge_band(sharp.depth_view(), dof.coc());
-        regions.lights = find_highlights(sharp.color(), dof.coc());
+      if (pi == 0) {  // the regions are the same for every preset
+        // From the lens's own CoC, not a method's clamped one: the methods' clamp (the CoC at
+        // infinity) bounds far blur only, and a near occluder blurs past it in the truth.
+        const float scale = postfx::thin_lens_scale_px(lens, width);
+        postfx::Plane coc(width, height);
+        for (int y = 0; y < height; ++y)
+          for (int x = 0; x < width; ++x)
+            coc.at(x, y) = scale * (1.0f - lens.focus_m / sharp.depth_view().at(x, y));
+        regions.halo = halo_band(sharp.depth_view(), coc.view(), 8);
+        regions.near = near_edge_band(sharp.depth_view(), coc.view());
+        regions.lights = find_highlights(sharp.color(), coc.view());
         for (const Highlight& h : regions.lights)
           regions.truth_profiles.push_back(radial_profile(truth.color(), h));
-        summary.highlights = regions.lights.size();
-        summary.halo_pixels = regions.halo.count();
-        summary.near_pixels = regions.near.count();
+        summary.counts.highlights = regions.lights.size();
+        summary.counts.halo_pixels = regions.halo.count();
+        summary.counts.near_pixels = regions.near.count();
+        summary.counts.moving_pixels = moving_pixels(pan_truth_views);
       }
-      row.scene = scene_name;
+      row.shot = shot->name;
+      row.scene = shot->scene;
       row.preset = preset.name;
       row.method = preset.method->name;
       row.method_index = preset.method_index;
       row.working_bytes = dof.working_bytes();
-      score(row, dof, out, truth, regions, pan_input, pan_truth_views, o.temporal_frames);
+      row.counts = summary.counts;
+      score(row, dof, out, truth, regions, pan_input, pan_truth_views);
       if (o.convergence) {
         row.psnr_srgb_2k = psnr_srgb(out.view(), truth_2k.color(), regions.everything);
         max_delta = std::max(max_delta, std::abs(row.psnr_srgb_2k - row.psnr_srgb));
@@ -301,17 +354,13 @@ void run(const Options& o, const Services& services) {
          << (auto_max_coc ? std::string("at the lens's CoC at infinity")
                           : format_number(o.max_coc_px, 1) + " px")
          << ", post-FX " << o.threads << " threads, SIMD target " << target << ", median of "
-         << o.runs << " timed runs; flicker over " << o.temporal_frames << " frames (truth "
-         << o.temporal_samples << " samples each).";
-  std::string scene_list;
-  for (const SceneSummary& s : summaries)
-    scene_list += "\n- " + s.name + ": " + std::to_string(s.halo_pixels) + " halo-band, " +
-                  std::to_string(s.near_pixels) + " near-edge-band pixels, " +
-                  std::to_string(s.highlights) + " isolated highlights";
-  write_report(o.out_dir, {rows, table, summaries, header.str() + "\n" + scene_list, bests, crops,
-                           o.gallery, o.convergence});
+         << o.runs << " timed runs; flicker over " << o.temporal_frames
+         << " frames of a quarter-pixel pan, or a path shot's frames (truth " << o.temporal_samples
+         << " samples each).";
+  write_report(o.out_dir, {rows, table, summaries, header.str(), minimum, bests, crops, o.gallery,
+                           o.convergence});
   for (const std::string& b : bests) std::printf("%s\n", b.c_str());
-  for (const SceneSummary& s : summaries)
+  for (const ShotSummary& s : summaries)
     if (o.convergence)
       std::printf(
           "convergence %s: truth K vs 2K %.2f dB; largest change of a preset's PSNR "

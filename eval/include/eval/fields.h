@@ -16,17 +16,26 @@
 
 namespace eval {
 
+// How much of a shot each failure-mode score rests on (the same for every preset of a shot).
+struct RegionCounts {
+  std::size_t halo_pixels = 0, near_pixels = 0, highlights = 0;
+  // Flicker: the pixels (a mean over the frame pairs) where the truth itself changes by more
+  // than 2/255, i.e. where the motion shows; 0 when the shot has no flicker frames.
+  std::size_t moving_pixels = 0;
+};
+
 struct Row {
-  std::string scene, preset, method;
-  std::size_t method_index = 0;  // in postfx::methods()
-  postfx::PassTimes passes;      // the median of each of the method's passes, in its order
-  double ms = 0;                 // the median total
+  std::string shot, scene, preset, method;  // shot: eval/shots.h; scene: its NAME.glb
+  std::size_t method_index = 0;             // in postfx::methods()
+  postfx::PassTimes passes;  // the median of each of the method's passes, in its order
+  double ms = 0;             // the median total
   std::size_t working_bytes = 0;
   double psnr_linear = NAN, psnr_srgb = NAN, ssim = NAN, halo_psnr = NAN, near_psnr = NAN;
   double halo_psnr_linear = NAN, halo_ssim = NAN, near_psnr_linear = NAN, near_ssim = NAN;
   double bokeh_iou = NAN, bokeh_asymmetry = NAN, bokeh_ripple = NAN, bokeh_edge = NAN;
   double flicker = NAN;
   double psnr_srgb_2k = NAN;  // against the truth with twice the samples (--convergence)
+  RegionCounts counts;
 };
 
 // A field's value in one row: absent (a pass the row's method does not have: an empty CSV cell,

@@ -1,4 +1,4 @@
-// dof eval's harness: every preset (eval/presets.h) on each scene (eval/scenes.h) with its
+// dof eval's harness: every preset (eval/presets.h) on each shot (eval/shots.h) with its
 // lens, timed on the CPU (the median of N runs per pass) and scored against the thin-lens
 // ground truth over the whole image and where the seed's methods fail (halo band, near-edge
 // band, bokeh shape, temporal flicker). Writes eval.csv and eval.json (eval/fields.h),
@@ -6,6 +6,7 @@
 // with the best preset per time budget and the seed's tables B.1-B.3 redone for our passes.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -18,12 +19,12 @@
 namespace eval {
 
 struct Options {
-  std::vector<std::string> scenes;  // names from scene_lenses(), in the order to run
+  std::vector<std::string> shots;   // names from shots() (eval/shots.h), in the order to run
   std::filesystem::path scene_dir;  // where SCENE.glb are
   std::filesystem::path out_dir;    // created if missing
   int width = 960, height = 540;
   int samples = 2048;          // ground-truth lens samples
-  int temporal_frames = 5;     // frames of the flicker pan; 0: no flicker metric
+  int temporal_frames = 5;     // frames of a panning shot's flicker; 0: no flicker metric
   int temporal_samples = 256;  // lens samples of each pan frame's truth
   float max_coc_px = 0;        // every method's CoC clamp; 0: the lens's CoC at infinity
   int runs = 5;                // timed runs per preset (after one that warms the buffers)
@@ -35,10 +36,12 @@ struct Options {
 
 // What the harness gets from its caller, so it needs no image files or caches of its own.
 struct Services {
-  // The thin-lens render of the scene at `scene_path` that `renderer` draws, from a cache or
-  // rendered (with progress under `label`).
+  // The thin-lens render of the scene at `scene_path`, plus the shot's props (props_hash: 0
+  // for none, else what eval/shots.h's shot_scene() gave), that `renderer` draws, from a cache
+  // or rendered (with progress under `label`).
   std::function<engine::Frame(engine::Renderer& renderer, const std::string& scene_path,
-                              const engine::Camera& camera, const engine::RenderSettings& settings,
+                              std::uint64_t props_hash, const engine::Camera& camera,
+                              const engine::RenderSettings& settings,
                               const engine::ThinLensSettings& lens, const std::string& label)>
       truth;
   // Writes a linear image as a tone-mapped 8-bit sRGB PNG (clamped, no exposure).
