@@ -1,7 +1,8 @@
 // The GL path as the frame path's stage: the scene drawn by engine_gl (GL's rasteriser into a
 // G-buffer, the light pass as a compute shader) and the depth of field by postfx_gl (the
-// passes as GL 4.5 compute shaders), both from the same GLSL as the CPU path. Each reads its
-// result back: the probe, the tone map and screenshots work on the CPU's copy.
+// passes as GL 4.5 compute shaders), both from the same GLSL as the CPU path. The renderer's
+// textures go straight into the depth of field; the depth (for the probe) and the final image
+// (for the tone map and screenshots) come back to the CPU.
 #pragma once
 
 #include <memory>

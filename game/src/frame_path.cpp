@@ -154,7 +154,7 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
   rs.width = s.width;
   rs.height = s.height;
   PostFxStage& stage = s.path == FramePathKind::Gl ? *gl_ : static_cast<PostFxStage&>(cpu_);
-  if (!stage.render(camera, rs, frame_, times_)) {
+  if (!stage.render(camera, rs, frame_, times_, s.view == DebugView::Sharp)) {
     renderer_.render(camera, rs, frame_);
     const engine::RenderStats& st = renderer_.stats();
     times_.setup_ms = st.setup_ms;

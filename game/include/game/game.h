@@ -130,10 +130,12 @@ class PostFxStage {
  public:
   virtual ~PostFxStage() = default;
   virtual FramePathKind kind() const = 0;
-  // A stage that draws the frame itself (the GL path: GL's rasteriser, read back) fills frame
-  // and times' render fields and returns true; otherwise the software renderer draws it.
+  // A stage that draws the frame itself (the GL path: GL's rasteriser) fills frame's depth,
+  // its colour too when need_color (the sharp view), and times' render fields, and returns
+  // true; otherwise the software renderer draws it. Such a stage's apply() then reads the frame
+  // it drew, where it lies (on the GPU), and ignores the views it is given.
   virtual bool render(const engine::Camera&, const engine::RenderSettings&, engine::Frame&,
-                      FrameTimes&) {
+                      FrameTimes&, bool /*need_color*/) {
     return false;
   }
   // Builds the chain for these settings when they differ from the last (method, quality,
