@@ -41,8 +41,8 @@ int run_eval(std::span<const std::string> argv) {
        "frames of a quarter-pixel camera pan for the flicker metric (0: skip it)"},
       {"temporal-samples", "K", "256", "lens samples of each flicker frame's truth"},
       {"max-coc", "PX", "auto",
-       "CoC diameter clamp of every method; auto: the lens's CoC at infinity, so no far blur is "
-       "clamped (the truth has no clamp)"},
+       "CoC diameter clamp of every method; auto: the largest CoC the lens gives the shot's "
+       "depths (near or far), so no blur is clamped (the truth has no clamp)"},
       {"runs", "N", "5", "timed runs per preset; the median is reported"},
       {"threads", "N", "2", "post-FX threads"},
       {"no-gallery", "", "off", "skip the gallery images and crops"},

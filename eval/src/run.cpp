@@ -279,9 +279,7 @@ void run(const Options& o, const Services& services) {
       postfx::DofSettings s = preset.settings;
       s.coc.lens = lens;
       s.coc.max_coc_px =
-          auto_max_coc
-              ? std::clamp(std::ceil(postfx::thin_lens_scale_px(s.coc.lens, width)), 1.0f, 256.0f)
-              : o.max_coc_px;
+          auto_max_coc ? postfx::physical_max_coc(s.coc.lens, sharp.depth_view()) : o.max_coc_px;
       s.threads = o.threads;
       postfx::DepthOfField dof(s);
       postfx::RgbImage out(width, height);
@@ -351,7 +349,7 @@ void run(const Options& o, const Services& services) {
   }
   std::ostringstream header;
   header << width << "x" << height << ", ground truth " << o.samples << " lens samples, CoC clamp "
-         << (auto_max_coc ? std::string("at the lens's CoC at infinity")
+         << (auto_max_coc ? std::string("at the largest CoC the lens gives the shot's depths")
                           : format_number(o.max_coc_px, 1) + " px")
          << ", post-FX " << o.threads << " threads, SIMD target " << target << ", median of "
          << o.runs << " timed runs; flicker over " << o.temporal_frames

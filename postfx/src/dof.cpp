@@ -2,6 +2,7 @@
 
 #include <hwy/targets.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -77,6 +78,33 @@ std::string validate(const DofSettings& s) {
 
 float thin_lens_scale_px(const ThinLens& lens, int image_width) {
   return static_cast<float>(lens.coc_at_infinity_px(image_width));
+}
+
+namespace {
+// The unclamped thin-lens CoC diameter of a depth, in pixels, by the CoC pass's formula
+// (common.glsl's cocThinLensPx before its clamp); sky and bad depth as infinity.
+double unclamped_coc(double scale_px, double focus_m, float depth_m) {
+  if (!(depth_m > 0) || !std::isfinite(depth_m)) return std::abs(scale_px);
+  return std::abs(scale_px * (1.0 - focus_m / depth_m));
+}
+}  // namespace
+
+float physical_max_coc(const ThinLens& lens, ConstImageView depth) {
+  const double scale = thin_lens_scale_px(lens, depth.width);
+  double worst = std::abs(scale);
+  for (int y = 0; y < depth.height; ++y)
+    for (int x = 0; x < depth.width; ++x)
+      worst = std::max(worst, unclamped_coc(scale, lens.focus_m, depth.at(x, y)));
+  return static_cast<float>(std::clamp(std::ceil(worst), 1.0, 256.0));
+}
+
+std::size_t clamped_pixels(const ThinLens& lens, ConstImageView depth, float max_coc_px) {
+  const double scale = thin_lens_scale_px(lens, depth.width);
+  std::size_t n = 0;
+  for (int y = 0; y < depth.height; ++y)
+    for (int x = 0; x < depth.width; ++x)
+      n += unclamped_coc(scale, lens.focus_m, depth.at(x, y)) > max_coc_px;
+  return n;
 }
 
 DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset) {

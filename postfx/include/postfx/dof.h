@@ -43,6 +43,13 @@ std::string validate(const DofSettings& settings);
 // (ThinLens::coc_at_infinity_px as a float: the CoC pass's scale).
 float thin_lens_scale_px(const ThinLens& lens, int image_width);
 
+// The CoC clamp a thin lens needs for this depth image: the largest |CoC| (full-res px) of
+// any pixel, sky (and bad depth) counting as infinity, rounded up, at most the 256 px that
+// validate() allows. A clamp below it cuts the blur of what is nearest or farthest.
+float physical_max_coc(const ThinLens& lens, ConstImageView depth);
+// How many pixels of this depth image a clamp of max_coc_px cuts (their |CoC| exceeds it).
+std::size_t clamped_pixels(const ThinLens& lens, ConstImageView depth, float max_coc_px);
+
 // The settings with a preset's values applied over their parameters (the method is set too).
 DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset);
 
