@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing (as root), then builds and runs the
 # whole test suite three ways: Release with warnings as errors, Debug with ASan+UBSan, and
-# ThreadSanitizer for the threaded code (post-FX passes, renderer). Also checks formatting.
+# ThreadSanitizer for the threaded code (post-FX passes, renderer); a short fuzzing run
+# (scripts/fuzz.sh). Also checks formatting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -38,4 +39,10 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Raster)\.' \
   BUILD_TARGETS="postfx_tests engine_tests" \
   build_and_test tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOKEH_TSAN=ON -DBOKEH_BUILD_BENCH=OFF
+# Fuzzing: every past finding replayed, then each target fuzzed 12 s from the seeds (about a
+# minute in all, plus the fuzz build); scripts/fuzz.sh SECONDS for a longer run.
+if command -v clang++-14 >/dev/null; then
+  step "fuzz (libFuzzer + ASan + UBSan, 12 s a target)"
+  bash scripts/fuzz.sh 12
+fi
 step "all test builds passed"
