@@ -46,6 +46,7 @@ void check_size(const postfx::RgbView& v, int w, int h, const char* what) {
 struct GlDepthOfField::State {
   glpath::Program coc, downsample, composite;
   std::unique_ptr<GlMethodChain> method;
+  bool downsamples = false, composites = false;
   std::vector<std::string> pass_names;
   std::unique_ptr<glpath::PassTimers> timers;
   glpath::Buffer coc_params;  // the std140 block of coc.comp (shaders/coc_params.glsl)
@@ -62,10 +63,14 @@ GlDepthOfField::GlDepthOfField(const postfx::DofSettings& settings) : settings_(
   s.coc = glpath::compute_program("coc.comp", kPostfxGlsl_coc_comp);
   s.downsample = glpath::compute_program("downsample.comp", kPostfxGlsl_downsample_comp);
   s.composite = glpath::compute_program("composite.comp", kPostfxGlsl_composite_comp);
-  s.method = gl_method_module(settings.method).make(settings.params);
-  s.pass_names = {"coc", "downsample"};
+  const GlMethodModule& module = gl_method_module(settings.method);
+  s.method = module.make(settings.params);
+  s.downsamples = module.downsamples;
+  s.composites = module.composites;
+  s.pass_names = {"coc"};
+  if (!s.downsamples) s.pass_names.push_back("downsample");
   for (const GlPass& p : s.method->passes()) s.pass_names.push_back(p.name);
-  s.pass_names.push_back("composite");
+  if (!s.composites) s.pass_names.push_back("composite");
   s.timers = std::make_unique<glpath::PassTimers>(static_cast<int>(s.pass_names.size()));
   s.coc_params = glpath::dynamic_buffer(sizeof(postfx::CocParams));
   set_coc(settings.coc);
@@ -166,29 +171,35 @@ void GlDepthOfField::run_passes(postfx::PassTimes* gpu_times) {
   dispatch(s.width, s.height);
   s.timers->end();
 
-  s.timers->begin(pass++);
-  glUseProgram(s.downsample.get());
-  glBindTextureUnit(0, s.in_color);
-  glBindTextureUnit(1, s.coc_full.get());
-  bind_output(s.half.get(), GL_RGBA32F);
-  dispatch(s.half_w, s.half_h);
-  s.timers->end();
+  if (!s.downsamples) {
+    s.timers->begin(pass++);
+    glUseProgram(s.downsample.get());
+    glBindTextureUnit(0, s.in_color);
+    glBindTextureUnit(1, s.coc_full.get());
+    bind_output(s.half.get(), GL_RGBA32F);
+    dispatch(s.half_w, s.half_h);
+    s.timers->end();
+  }
 
-  const GlHalfRes half{s.half.get(), s.blurred.get(), s.half_w, s.half_h};
+  const GlHalfRes half{s.half.get(), s.blurred.get(),         s.half_w,    s.half_h,
+                       s.in_color,   s.coc_full.get(),        s.out.get(), s.width,
+                       s.height,     settings_.coc.max_coc_px};
   for (const GlPass& p : s.method->passes()) {
     s.timers->begin(pass++);
     p.run(half);
     s.timers->end();
   }
 
-  s.timers->begin(pass++);
-  glUseProgram(s.composite.get());
-  glBindTextureUnit(0, s.in_color);
-  glBindTextureUnit(1, s.coc_full.get());
-  glBindTextureUnit(2, s.blurred.get());
-  bind_output(s.out.get(), GL_RGBA32F);
-  dispatch(s.width, s.height);
-  s.timers->end();
+  if (!s.composites) {
+    s.timers->begin(pass++);
+    glUseProgram(s.composite.get());
+    glBindTextureUnit(0, s.in_color);
+    glBindTextureUnit(1, s.coc_full.get());
+    glBindTextureUnit(2, s.blurred.get());
+    bind_output(s.out.get(), GL_RGBA32F);
+    dispatch(s.width, s.height);
+    s.timers->end();
+  }
   glpath::check_errors("running the post-FX passes");
 
   const std::vector<double> ms = s.timers->results_ms();  // waits for the GPU

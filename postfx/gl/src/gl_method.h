@@ -20,11 +20,15 @@ inline constexpr int kGroup = 8;  // the shaders' local_size_x and local_size_y
 void dispatch(int width, int height);
 void bind_output(GLuint texture, GLenum format, bool layered = false);
 
-// The shared textures a method's passes read and write, quarter-res.
+// The shared textures a method's passes read and write: quarter-res (width x height) and,
+// for a method that downsamples or composites itself, full-res.
 struct GlHalfRes {
-  GLuint half = 0;     // colour (rgb) and CoC (a), from the downsample
+  GLuint half = 0;     // colour (rgb) and CoC (a), from the downsample (or the method's)
   GLuint blurred = 0;  // where the method leaves its result
   int width = 0, height = 0;
+  GLuint color = 0, coc = 0, out = 0;  // full-res: the frame, its CoC, the output
+  int full_width = 0, full_height = 0;
+  float max_coc_px = 0;  // the frame's CoC clamp
 };
 
 struct GlPass {
@@ -43,6 +47,8 @@ class GlMethodChain {
 struct GlMethodModule {
   std::string name;  // as in postfx::methods()
   std::unique_ptr<GlMethodChain> (*make)(const postfx::MethodParams& params);
+  // As postfx's MethodModule says: the method's first pass downsamples, its last composites.
+  bool downsamples = false, composites = false;
 };
 
 // The GL registry (gl_methods.cpp). Throws std::invalid_argument for a method without GL passes.

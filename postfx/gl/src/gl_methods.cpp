@@ -8,12 +8,14 @@ namespace postfx_gl {
 const GlMethodModule& poisson_gl_module();
 const GlMethodModule& gaussian_gl_module();
 const GlMethodModule& circular_gl_module();
+const GlMethodModule& layered_gl_module();
 
 const GlMethodModule& gl_method_module(std::string_view name) {
   static const GlMethodModule* const all[] = {
       &poisson_gl_module(),
       &gaussian_gl_module(),
       &circular_gl_module(),
+      &layered_gl_module(),
   };
   for (const GlMethodModule* m : all)
     if (m->name == name) return *m;

@@ -1,0 +1,43 @@
+// GL path, the layered method's gather: layered_gather.glsl per quarter-res pixel, the near
+// layer and the far layer into two images; the ring points from the CPU as an SSBO.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0) uniform sampler2D u_half;
+layout(binding = 1) uniform sampler2D u_share;
+layout(binding = 2) uniform sampler2D u_reach;
+layout(binding = 0, rgba32f) uniform writeonly image2D u_near;
+layout(binding = 1, rgba32f) uniform writeonly image2D u_far;
+layout(std430, binding = 0) readonly buffer RingPoints {
+  vec2 ringPoints[];
+};
+uniform int u_rings;
+uniform int u_ringCount;
+#include "common.glsl"
+#include "sampling.glsl"
+#include "layered_common.glsl"
+
+ivec2 halfSize() {
+  return textureSize(u_half, 0);
+}
+vec4 halfTexel(ivec2 p) {
+  return texelFetch(u_half, p, 0);
+}
+float halfShare(ivec2 p) {
+  return texelFetch(u_share, p, 0).r;
+}
+float pixelReach(ivec2 p) {
+  return texelFetch(u_reach, p / (kLayeredTile / 2), 0).r;
+}
+vec2 ringPoint(int i) {
+  return ringPoints[i];
+}
+#include "layered_gather.glsl"
+
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, imageSize(u_near)))) return;
+  LayeredLayers l = layeredGatherPixel(p);
+  imageStore(u_near, p, l.nearLayer);
+  imageStore(u_far, p, l.farLayer);
+}
