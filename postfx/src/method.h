@@ -66,6 +66,12 @@ struct MethodModule {
   std::unique_ptr<MethodChain> (*make_chain)(const MethodParams& params, std::int64_t hwy_target);
 };
 
+// The factory every method's module names: its chain class, built from its parameters and target.
+template <class Chain>
+std::unique_ptr<MethodChain> make_chain_of(const MethodParams& params, std::int64_t hwy_target) {
+  return std::make_unique<Chain>(params, hwy_target);
+}
+
 // The registry (src/registry.cpp): every method's module, in the order of methods().
 const std::vector<const MethodModule*>& method_modules();
 // Throws std::invalid_argument naming the known methods when there is none of this name.

@@ -143,15 +143,8 @@ const CircularKernels& circular_reference_kernels() {
 }
 
 const MethodModule& circular_module() {
-  static const MethodModule m{
-      info(),
-      {"blur x", "blur y"},
-      false,
-      false,
-      validate,
-      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
-        return std::make_unique<CircularChain>(p, t);
-      }};
+  static const MethodModule m{info(),   {"blur x", "blur y"},        false, false,
+                              validate, make_chain_of<CircularChain>};
   return m;
 }
 

@@ -101,15 +101,8 @@ const GaussianKernels& gaussian_reference_kernels() {
 }
 
 const MethodModule& gaussian_module() {
-  static const MethodModule m{
-      info(),
-      {"blur x", "blur y"},
-      false,
-      false,
-      validate,
-      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
-        return std::make_unique<GaussianChain>(p, t);
-      }};
+  static const MethodModule m{info(),   {"blur x", "blur y"},        false, false,
+                              validate, make_chain_of<GaussianChain>};
   return m;
 }
 

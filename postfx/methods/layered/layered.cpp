@@ -179,15 +179,9 @@ const LayeredKernels& layered_reference_kernels() {
 }
 
 const MethodModule& layered_module() {
-  static const MethodModule m{
-      info(),
-      {"downsample", "tiles", "dilate", "gather", "composite"},
-      true,
-      true,
-      validate,
-      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
-        return std::make_unique<LayeredChain>(p, t);
-      }};
+  static const MethodModule m{info(),   {"downsample", "tiles", "dilate", "gather", "composite"},
+                              true,     true,
+                              validate, make_chain_of<LayeredChain>};
   return m;
 }
 

@@ -88,15 +88,8 @@ const PoissonKernels& poisson_reference_kernels() {
 }
 
 const MethodModule& poisson_module() {
-  static const MethodModule m{
-      info(),
-      {"gather"},
-      false,
-      false,
-      validate,
-      [](const MethodParams& p, std::int64_t t) -> std::unique_ptr<MethodChain> {
-        return std::make_unique<PoissonChain>(p, t);
-      }};
+  static const MethodModule m{info(), {"gather"}, false,
+                              false,  validate,   make_chain_of<PoissonChain>};
   return m;
 }
 
