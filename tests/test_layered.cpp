@@ -24,7 +24,7 @@ ThinLens lens_for(float coc_px, float focus_m) {
   l.focus_m = focus_m;
   l.sensor_width_mm = 36;
   const double f = 0.05;
-  l.f_number = static_cast<float>(f * f / (focus_m - f) / 0.036 * kW / coc_px);
+  l.f_number = static_cast<float>(f * f / focus_m / 0.036 * kW / coc_px);
   return l;
 }
 

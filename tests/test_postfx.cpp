@@ -32,9 +32,9 @@ ThinLens lens_with_infinity_coc(float coc_px, int width) {
   l.focal_length_mm = 50;
   l.focus_m = 5;
   l.sensor_width_mm = 36;
-  // scale = (f/N) f / (S1 - f) / sensor * width  ->  solve for N.
+  // scale = (f/N) f / S1 / sensor * width  ->  solve for N.
   const double f = 0.05;
-  l.f_number = static_cast<float>(f * f / (l.focus_m - f) / 0.036 * width / coc_px);
+  l.f_number = static_cast<float>(f * f / l.focus_m / 0.036 * width / coc_px);
   return l;
 }
 
@@ -50,7 +50,7 @@ TEST(Coc, ThinLensMatchesTheTextbookFormula) {
   const float scale = thin_lens_scale_px(l, width);
   for (double s2 : {0.5, 1.0, 2.0, 2.9, 3.0, 3.5, 10.0, 1000.0}) {
     const double f = 0.035, a = f / 1.8, s1 = 3.0;
-    const double c = a * f * std::abs(s2 - s1) / (s2 * (s1 - f)) / 0.036 * width;
+    const double c = a * f * std::abs(s2 - s1) / (s2 * s1) / 0.036 * width;
     const double signed_c = s2 < s1 ? -c : c;
     const double ours = scale * (1.0 - s1 / s2);
     EXPECT_NEAR(ours, signed_c, 1e-3 * std::max(1.0, std::abs(c))) << "S2 = " << s2;

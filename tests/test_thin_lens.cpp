@@ -3,18 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
+#include "base/lens.h"
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
 
 namespace {
 
-TEST(ThinLens, PointLightDiscHasTheThinLensDiameter) {
+// The disc a small light at `distance` spreads into, measured on the ground truth, against
+// the CoC formula postfx uses (base/lens.h): A f |S2 - S1| / (S2 S1) for a camera that keeps
+// its pinhole framing. Returns the measured diameter in pixels.
+double measured_disc_px(float f_mm, float n, float focus, float distance) {
   constexpr int kSize = 400;
-  constexpr float kF = 50.0f, kN = 1.0f, kFocus = 2.0f, kDistance = 20.0f, kSensor = 36.0f;
-  // A square light 2 px wide at 20 m on the axis, seen against black (unlit: no sky).
-  const float metres_per_px = kDistance * kSensor / (kSize * kF);
+  constexpr float kSensor = 36.0f;
+  // A square light 2 px wide on the axis, seen against black (unlit: no sky).
+  const float metres_per_px = distance * kSensor / (kSize * f_mm);
   const float h = 1.0f * metres_per_px;
   engine::Scene scene;
   engine::Material light;
@@ -22,8 +27,7 @@ TEST(ThinLens, PointLightDiscHasTheThinLensDiameter) {
   light.emissive = glm::vec3(50.0f);
   scene.materials.push_back(light);
   engine::Mesh m;
-  m.positions = {
-      {-h, -h, -kDistance}, {h, -h, -kDistance}, {h, h, -kDistance}, {-h, h, -kDistance}};
+  m.positions = {{-h, -h, -distance}, {h, -h, -distance}, {h, h, -distance}, {-h, h, -distance}};
   m.normals.assign(4, glm::vec3(0, 0, 1));
   m.indices = {0, 1, 2, 0, 2, 3};
   m.material = 0;
@@ -32,11 +36,11 @@ TEST(ThinLens, PointLightDiscHasTheThinLensDiameter) {
   engine::Camera camera;
   camera.forward = {0, 0, -1};
   camera.up = {0, 1, 0};
-  camera.yfov = 2.0f * std::atan(kSensor / (2.0f * kF));  // square image: height = width
+  camera.yfov = 2.0f * std::atan(kSensor / (2.0f * f_mm));  // square image: height = width
   engine::RenderSettings settings;
   settings.width = settings.height = kSize;
   settings.shading = engine::Shading::Unlit;
-  const engine::ThinLensSettings lens{{kF, kN, kFocus, kSensor}, 1024};
+  const engine::ThinLensSettings lens{{f_mm, n, focus, kSensor}, 1024};
 
   engine::Renderer renderer(scene, 2);
   engine::Frame frame;
@@ -55,14 +59,29 @@ TEST(ThinLens, PointLightDiscHasTheThinLensDiameter) {
     }
   plateau /= plateau_n;
   // Energy / plateau is the disc's area whatever the light's size and the pixel filter.
-  const double diameter = 2.0 * std::sqrt(energy / (3.14159265358979 * plateau));
-  const double f = kF * 1e-3, aperture = f / kN;
-  const double coc_mm =
-      aperture * f * std::abs(kDistance - kFocus) / (kDistance * (kFocus - f)) * 1e3;
-  const double expected = coc_mm / kSensor * kSize;
-  EXPECT_NEAR(diameter, expected, 0.5) << "expected " << expected << " px";
-  RecordProperty("disc_diameter_px", std::to_string(diameter));
-  RecordProperty("thin_lens_coc_px", std::to_string(expected));
+  return 2.0 * std::sqrt(energy / (3.14159265358979 * plateau));
+}
+
+TEST(ThinLens, PointLightDiscHasTheCocOfAFramingKeepingCamera) {
+  struct Case {
+    float f_mm, n, focus, distance, tolerance_px;
+  };
+  // The second case focuses close, where the textbook formula's S1 / (S1 - f) is 20 % (43.4
+  // px against 36.1): the test tells the two apart.
+  for (const Case& c :
+       {Case{50.0f, 1.0f, 2.0f, 20.0f, 0.5f}, Case{85.0f, 4.0f, 0.5f, 5.0f, 1.0f}}) {
+    const double diameter = measured_disc_px(c.f_mm, c.n, c.focus, c.distance);
+    const base::ThinLens lens{c.f_mm, c.n, c.focus, 36.0f};
+    const double expected = lens.coc_at_infinity_px(400) * std::abs(1.0 - c.focus / c.distance);
+    const double f = c.f_mm * 1e-3, a = f / c.n;
+    const double by_formula =
+        a * f * std::abs(c.distance - c.focus) / (c.distance * c.focus) / 0.036 * 400;
+    EXPECT_NEAR(expected, by_formula, 1e-6);  // postfx's scale is the formula
+    EXPECT_NEAR(diameter, expected, c.tolerance_px)
+        << c.f_mm << " mm f/" << c.n << " at " << c.focus << " m: expected " << expected << " px";
+    std::printf("%.0f mm f/%.0f focused at %.1f m, light at %.0f m: disc %.2f px, CoC %.2f px\n",
+                c.f_mm, c.n, c.focus, c.distance, diameter, expected);
+  }
 }
 
 // A pinhole's samples sit at the lens centre, keeping the lens's jitters: jittered pinhole

@@ -40,8 +40,7 @@ std::vector<LensSample> thin_lens_samples(const ThinLensSettings& settings) {
       std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(settings.samples)))));
   const float f = lens.focal_length_mm * 1e-3f;
   // In float, as the ground truth has always been computed; a pinhole's aperture is 0 exactly.
-  const float aperture_radius =
-      lens.is_pinhole() ? 0.0f : 0.5f * f / lens.f_number * lens.focus_m / (lens.focus_m - f);
+  const float aperture_radius = lens.is_pinhole() ? 0.0f : 0.5f * f / lens.f_number;
   SplitMix64 rng{0x5EEDu};
   std::vector<LensSample> samples;
   samples.reserve(static_cast<std::size_t>(side) * side);

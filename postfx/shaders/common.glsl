@@ -22,8 +22,9 @@ vec3 sanitizeColor3(vec3 c) {
 }
 
 // Signed thin-lens circle of confusion, in full-resolution pixels (near < 0 < far).
-// scalePx is the CoC of a point at infinity: A f / (S1 - f) / sensorWidth * imageWidth.
-// c = scalePx * (1 - S1 / S2) is the thin-lens diameter A f |S2 - S1| / (S2 (S1 - f)), signed.
+// scalePx is the CoC of a point at infinity: A f / S1 / sensorWidth * imageWidth.
+// c = scalePx * (1 - S1 / S2) is the thin-lens diameter A f |S2 - S1| / (S2 S1), signed, of
+// a camera that keeps the pinhole framing while it focuses (base/lens.h derives it).
 float cocThinLensPx(float depthM, float scalePx, float focusM, float maxCocPx) {
   return clamp(scalePx * (1.0f - focusM / depthM), -maxCocPx, maxCocPx);
 }

@@ -1,7 +1,18 @@
-// The thin lens that postfx's CoC, the engine's ground truth and the evaluation share. Focused
-// at S1, it images a point at distance S2 to a disc of diameter A f |S2 - S1| / (S2 (S1 - f))
-// on the sensor, A = f / N the aperture diameter: the CoC of a point at infinity,
-// A f / (S1 - f), times (1 - S1 / S2).
+// The thin lens that postfx's CoC, the engine's ground truth and the evaluation share.
+//
+// The CoC, derived for the camera every one of them is: an image framed by a pinhole of focal
+// length f that keeps that framing while it focuses (no focus breathing), as Blender Cycles,
+// glTF and game cameras are. The lens, of aperture A = f / N, is focused at S1: a ray leaves
+// each point of the aperture towards where the pinhole ray through the pixel meets the plane
+// at S1 (Cycles does exactly this). A point at S2 on the axis is then seen through aperture
+// point u along a ray that crosses the axis' plane at S2 at offset u (1 - S2 / S1); the
+// pinhole projects that offset at S2 to f u (1 / S2 - 1 / S1) on the sensor. Over the aperture
+// disc (|u| <= A / 2) that is a disc of diameter
+//     c = A f |S2 - S1| / (S2 S1)
+// which is A f / S1 (the CoC of a point at infinity) times |1 - S1 / S2|. The textbook
+// A f |S2 - S1| / (S2 (S1 - f)) puts the sensor at the image distance f S1 / (S1 - f) instead,
+// so its framing breathes with focus, and is S1 / (S1 - f) too large for these cameras: 2.3 %
+// at 50 mm focused at 2.2 m, 20 % at 85 mm focused at 0.5 m.
 #pragma once
 
 #include <limits>
@@ -26,7 +37,7 @@ struct ThinLens {
   // width); 0 for a pinhole. In double, as postfx's CoC scale has always been computed.
   double coc_at_infinity_px(int image_width) const {
     const double f = focal_length_mm * 1e-3, aperture = f / f_number, s1 = focus_m;
-    const double coc_at_infinity_m = aperture * f / (s1 - f);
+    const double coc_at_infinity_m = aperture * f / s1;
     return coc_at_infinity_m / (sensor_width_mm * 1e-3) * image_width;
   }
 };

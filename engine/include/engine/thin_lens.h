@@ -19,9 +19,9 @@ struct ThinLensSettings {
 };
 
 // The lens offsets (metres, camera right/up) and pixel jitters of the samples, in order.
-// The aperture radius is scaled by focus / (focus - f) so that a point's disc has exactly
-// the thin-lens CoC diameter A f |S2 - S1| / (S2 (S1 - f)) (base/lens.h) at a pinhole
-// camera's framing (the one dof render and dof apply use).
+// The aperture radius is f / (2 N), as Blender Cycles takes it: with the frustum sheared so
+// the plane at the focus distance stays put, a point's disc is A f |S2 - S1| / (S2 S1) at the
+// pinhole camera's framing (base/lens.h derives it), the CoC postfx computes.
 struct LensSample {
   glm::vec2 offset, jitter;
 };
