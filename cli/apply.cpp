@@ -77,6 +77,11 @@ std::vector<Flag> apply_flags() {
        "TIFF) are decoded as sRGB, float/half files (EXR) taken as linear",
        io},
       {"linear", "", "off", "colour input is linear whatever its pixel type: do not decode", io},
+      {"accept-non-finite", "", "off",
+       "take NaN or infinite colour and NaN or negative depth instead of refusing the file: "
+       "the depth of field sanitises them (NaN colour as 0, colour held to +-65504, bad depth "
+       "as sky)",
+       io},
       {"half", "", "off", "write EXR output as 16-bit half (clamped to +-65504), not 32-bit float",
        io},
       {"exposure", "EV", "0",
@@ -256,9 +261,16 @@ int run_apply(std::span<const std::string> argv) {
   }
 
   ColorInfo info;
-  const postfx::RgbImage color = read_color(color_path, encoding, &info);
+  const bool accept_bad = args.has("accept-non-finite");
+  const postfx::RgbImage color = read_color(color_path, encoding, &info, accept_bad);
   std::string depth_channel;
-  const postfx::Plane depth = read_depth(depth_src, &depth_channel);
+  long long bad_depth = 0;
+  const postfx::Plane depth = read_depth(depth_src, &depth_channel, accept_bad, &bad_depth);
+  if (info.non_finite > 0 || bad_depth > 0)
+    std::fprintf(stderr,
+                 "dof apply: warning: %lld non-finite colour values and %lld NaN or negative "
+                 "depths accepted (--accept-non-finite); sanitised by the depth of field\n",
+                 info.non_finite, bad_depth);
   if (depth.width() != color.width() || depth.height() != color.height())
     throw RuntimeError("colour is " + std::to_string(color.width()) + "x" +
                        std::to_string(color.height()) + " but depth is " +

@@ -1,15 +1,20 @@
 #include "image_io.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <system_error>
@@ -64,6 +69,18 @@ std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, const std:
     throw RuntimeError(what + " file " + quoted(path) + " is a deep image; not supported");
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
     throw RuntimeError(what + " file " + quoted(path) + " is not a 2-D image with pixels");
+  // From the header alone, before any pixel buffer: a 200-byte PNG may claim 60000x60000.
+  const long long pixels = static_cast<long long>(spec.width) * spec.height;
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide || pixels > kMaxImagePixels)
+    throw RuntimeError(what + " file " + quoted(path) + " is " + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + " pixels, over the limit (sides up to " +
+                       std::to_string(kMaxImageSide) + ", " + std::to_string(kMaxImagePixels) +
+                       " pixels)");
+  if (spec.nchannels > kMaxImageChannels || pixels * spec.nchannels > kMaxImageValues)
+    throw RuntimeError(what + " file " + quoted(path) + " has " + std::to_string(spec.nchannels) +
+                       " channels of " + std::to_string(pixels) + " pixels, over the limit (" +
+                       std::to_string(kMaxImageChannels) + " channels, " +
+                       std::to_string(kMaxImageValues) + " values in all)");
   return in;
 }
 
@@ -108,23 +125,60 @@ fs::path folder_of(const std::string& path) {
   return dir.empty() ? fs::path(".") : dir;
 }
 
-// Writes through a temporary file next to `path`, renamed over it only once complete.
+// The temporary file being written, for the signal handler: SIGINT or SIGTERM mid-write
+// removes it before the process dies, so an interrupted run leaves no partial file.
+char g_partial[4096];
+volatile std::sig_atomic_t g_partial_set = 0;
+
+extern "C" void remove_partial_and_die(int sig) {
+  if (g_partial_set) ::unlink(g_partial);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void install_partial_cleanup() {
+  static const bool installed = [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction sa {};
+      sa.sa_handler = remove_partial_and_die;
+      sigemptyset(&sa.sa_mask);
+      ::sigaction(sig, &sa, nullptr);
+    }
+    return true;
+  }();
+  (void)installed;
+}
+
+// Every byte to fd, then fsync: a full disk (ENOSPC) or an I/O error is an error here, where
+// buffered writes through stdio would lose it at close.
+std::string write_all(int fd, const std::vector<unsigned char>& bytes, bool sync) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return std::strerror(n < 0 ? errno : ENOSPC);
+    done += static_cast<std::size_t>(n);
+  }
+  if (sync && ::fsync(fd) != 0) return std::strerror(errno);
+  return {};
+}
+
+// Encodes in memory, then writes a temporary file next to `path` and renames it over `path`
+// only once every byte is on disk. An existing output that is not a regular file (/dev/full,
+// a pipe) is written in place: renaming over a device would replace it.
 void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
                       const void* pixels) {
   const fs::path target(path);
-  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string here.
-  std::string tmp_name(1, '.');
-  tmp_name.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
-  const fs::path tmp = folder_of(path) / tmp_name;
   auto fail = [&](const std::string& why) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
     throw RuntimeError("cannot write " + quoted(path) + ": " + why);
   };
-  // The plugin is chosen by the real name's extension; the pixels go to the temporary name.
+  // The plugin is chosen by the real name's extension.
   auto out = OIIO::ImageOutput::create(path);
   if (!out) fail(OIIO::geterror());
-  if (!out->open(tmp.string(), spec)) fail(out->geterror());
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
+  if (!out->supports("ioproxy") || !out->set_ioproxy(&memory)) fail("no in-memory writer");
+  if (!out->open(path, spec)) fail(out->geterror());
   if (!out->write_image(type, pixels)) {
     const std::string why = out->geterror();
     out->close();
@@ -132,14 +186,44 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO
   }
   if (!out->close()) fail(out->geterror());
   out.reset();
+
+  std::error_code type_ec;
+  if (fs::exists(target, type_ec) && !fs::is_regular_file(target, type_ec)) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) fail(std::strerror(errno));
+    const std::string why = write_all(fd, encoded, false);
+    ::close(fd);
+    if (!why.empty()) fail(why);
+    return;
+  }
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string here.
+  std::string tmp_name(1, '.');
+  tmp_name.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  const fs::path tmp = folder_of(path) / tmp_name;
+  if (tmp.string().size() >= sizeof g_partial) fail("path too long");
+  install_partial_cleanup();
+  std::strcpy(g_partial, tmp.c_str());
+  g_partial_set = 1;
+  auto fail_removing = [&](const std::string& why) {
+    ::unlink(tmp.c_str());
+    g_partial_set = 0;
+    fail(why);
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail_removing(std::strerror(errno));
+  std::string why = write_all(fd, encoded, true);
+  if (::close(fd) != 0 && why.empty()) why = std::strerror(errno);
+  if (!why.empty()) fail_removing(why);
   std::error_code ec;
   fs::rename(tmp, target, ec);
-  if (ec) fail(ec.message());
+  if (ec) fail_removing(ec.message());
+  g_partial_set = 0;
 }
 
 }  // namespace
 
-postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInfo* info) {
+postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInfo* info,
+                            bool accept_non_finite) {
   auto in = open_input(path, "colour");
   const OIIO::ImageSpec spec = in->spec();
   const int w = spec.width, h = spec.height, n = spec.nchannels;
@@ -156,12 +240,18 @@ postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInf
   const bool decode = encoding == Encoding::Srgb ||
                       (encoding == Encoding::Auto && !spec.format.is_floating_point());
   postfx::RgbImage img(w, h);
+  long long non_finite = 0;
   for (int ch = 0; ch < 3; ++ch)
     for (int y = 0; y < h; ++y) {
       float* row = img.c[ch].row(y);
       const float* in_row = buf.data() + static_cast<std::size_t>(y) * w * n;
       for (int x = 0; x < w; ++x) {
         const float v = in_row[static_cast<std::size_t>(x) * n + src[ch]];
+        if (!std::isfinite(v) && accept_non_finite) {
+          ++non_finite;
+          row[x] = v;
+          continue;
+        }
         if (!std::isfinite(v))
           throw RuntimeError("colour file " + quoted(path) + " has a non-finite value (" +
                              value_name(v) + ") at " + pixel_name(x, y) +
@@ -171,6 +261,7 @@ postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInf
     }
   if (info) {
     info->channels_in_file = n;
+    info->non_finite = non_finite;
     info->grey = grey;
     info->decoded_srgb = decode;
     info->format = spec.format.c_str();
@@ -188,7 +279,8 @@ DepthSource parse_depth_source(const std::string& arg) {
   return s;
 }
 
-postfx::Plane read_depth(const DepthSource& src, std::string* channel_used) {
+postfx::Plane read_depth(const DepthSource& src, std::string* channel_used, bool accept_non_finite,
+                         long long* bad) {
   auto in = open_input(src.path, "depth");
   const OIIO::ImageSpec spec = in->spec();
   int ch = 0;
@@ -209,10 +301,13 @@ postfx::Plane read_depth(const DepthSource& src, std::string* channel_used) {
   const std::vector<float> buf = read_all(*in, src.path, "depth", ch, ch + 1);
   const int w = spec.width, h = spec.height;
   postfx::Plane depth(w, h);
+  if (bad) *bad = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const float v = buf[static_cast<std::size_t>(y) * w + x];
-      if (std::isnan(v) || v < 0)
+      if ((std::isnan(v) || v < 0) && accept_non_finite) {
+        if (bad) ++*bad;
+      } else if (std::isnan(v) || v < 0)
         throw RuntimeError("depth " + quoted(name) + " of " + quoted(src.path) + " is " +
                            value_name(v) + " at " + pixel_name(x, y) +
                            "; depth must be >= 0 m or +inf (sky)");
@@ -250,6 +345,7 @@ void check_output_path(const std::string& out, const std::string& flag,
       throw UsageError("--" + flag + " " + quoted(out) + " is the input file " + quoted(in) +
                        "; refusing to overwrite an input");
   if (fs::is_directory(out, ec)) throw RuntimeError("output " + quoted(out) + " is a folder");
+  if (fs::exists(out, ec) && !fs::is_regular_file(out, ec)) return;  // a device: written in place
   const fs::path dir = folder_of(out);
   if (!fs::is_directory(dir, ec))
     throw RuntimeError("output folder " + quoted(dir.string()) + " does not exist");
@@ -308,8 +404,17 @@ void write_plane_exr(const std::string& path, postfx::ConstImageView plane,
   write_atomically(path, spec, OIIO::TypeDesc::FLOAT, px.data());
 }
 
+std::string read_string_attribute(const std::string& path, const std::string& name) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    (void)OIIO::geterror();  // clear it
+    return {};
+  }
+  return in->spec().get_string_attribute(name);
+}
+
 void write_rgbz_exr(const std::string& path, const postfx::ConstRgbView& img,
-                    postfx::ConstImageView depth, bool half) {
+                    postfx::ConstImageView depth, bool half, const std::string& checksum) {
   if (lower_extension(path) != ".exr")
     throw UsageError("colour with a depth channel needs an .exr output, not " + quoted(path));
   const int w = img.width(), h = img.height();
@@ -333,6 +438,7 @@ void write_rgbz_exr(const std::string& path, const postfx::ConstRgbView& img,
     spec.channelformats = {OIIO::TypeDesc::HALF, OIIO::TypeDesc::HALF, OIIO::TypeDesc::HALF,
                            OIIO::TypeDesc::FLOAT};
   spec.attribute("oiio:ColorSpace", "Linear");
+  if (!checksum.empty()) spec.attribute("bokeh:checksum", checksum);
   spec.attribute("compression", "zip");
   write_atomically(path, spec, OIIO::TypeDesc::FLOAT, px.data());
 }

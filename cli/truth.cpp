@@ -93,7 +93,9 @@ int run_truth(std::span<const std::string> argv_in) {
       args.has("cache-dir") ? fs::path(args.text("cache-dir")) : default_truth_cache_dir();
   const fs::path cached = truth_cache_file(cache_dir, request);
   std::error_code ec;
-  if (use_cache && fs::exists(cached, ec)) {  // served without decoding where possible
+  // Served from the cache when the entry is whole (its checksum matches); a damaged one is
+  // rendered again below, with a warning.
+  if (use_cache && truth_cache_entry_intact(cached, request)) {
     if (kind == OutputKind::Ldr8)
       write_rgb(out, read_color(cached.string(), Encoding::Linear).view(), kind);
     else

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -79,6 +80,45 @@ fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
   return dir / name;
 }
 
+// FNV-1a over the frame's colour and depth as stored (float EXR keeps every bit), written
+// into the entry and checked on reading: a truncated or corrupted entry is re-rendered.
+std::string frame_checksum(const engine::Frame& frame) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (int y = 0; y < frame.height(); ++y)
+    for (int x = 0; x < frame.width(); ++x) {
+      const std::ptrdiff_t i = y * frame.stride() + x;
+      for (int c = 0; c < 4; ++c) {
+        const float v = c < 3 ? frame.plane(c)[i] : frame.depth()[i];
+        unsigned char b[4];
+        std::memcpy(b, &v, 4);
+        for (unsigned char byte : b) h = (h ^ byte) * 0x100000001b3ull;
+      }
+    }
+  char text[24];
+  std::snprintf(text, sizeof text, "fnv1a:%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+bool truth_cache_entry_intact(const fs::path& file, const TruthRequest& r) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return false;
+  try {
+    const postfx::RgbImage rgb = read_color(file.string(), Encoding::Linear);
+    const postfx::Plane depth = read_depth({file.string(), "Z"});
+    if (rgb.width() != r.settings.width || rgb.height() != r.settings.height) return false;
+    engine::Frame frame(rgb.width(), rgb.height());
+    for (int y = 0; y < rgb.height(); ++y)
+      for (int x = 0; x < rgb.width(); ++x) {
+        const std::ptrdiff_t i = y * frame.stride() + x;
+        for (int c = 0; c < 3; ++c) frame.plane(c)[i] = rgb.c[c].at(x, y);
+        frame.depth()[i] = depth.at(x, y);
+      }
+    return read_string_attribute(file.string(), "bokeh:checksum") == frame_checksum(frame);
+  } catch (const RuntimeError&) {
+    return false;
+  }
+}
+
 engine::Frame cached_truth(engine::Renderer& renderer, const TruthRequest& request,
                            const fs::path& cache_dir, bool use_cache, const std::string& label,
                            bool* from_cache) {
@@ -86,19 +126,32 @@ engine::Frame cached_truth(engine::Renderer& renderer, const TruthRequest& reque
   std::error_code ec;
   engine::Frame frame;
   if (use_cache && fs::exists(cached, ec)) {
-    const postfx::RgbImage rgb = read_color(cached.string(), Encoding::Linear);
-    const postfx::Plane depth = read_depth({cached.string(), "Z"});
-    if (rgb.width() == request.settings.width && rgb.height() == request.settings.height) {
-      frame = engine::Frame(rgb.width(), rgb.height());
-      for (int y = 0; y < rgb.height(); ++y)
-        for (int x = 0; x < rgb.width(); ++x) {
-          const std::ptrdiff_t i = y * frame.stride() + x;
-          for (int c = 0; c < 3; ++c) frame.plane(c)[i] = rgb.c[c].at(x, y);
-          frame.depth()[i] = depth.at(x, y);
+    std::string why;
+    try {
+      const postfx::RgbImage rgb = read_color(cached.string(), Encoding::Linear);
+      const postfx::Plane depth = read_depth({cached.string(), "Z"});
+      if (rgb.width() == request.settings.width && rgb.height() == request.settings.height) {
+        frame = engine::Frame(rgb.width(), rgb.height());
+        for (int y = 0; y < rgb.height(); ++y)
+          for (int x = 0; x < rgb.width(); ++x) {
+            const std::ptrdiff_t i = y * frame.stride() + x;
+            for (int c = 0; c < 3; ++c) frame.plane(c)[i] = rgb.c[c].at(x, y);
+            frame.depth()[i] = depth.at(x, y);
+          }
+        if (read_string_attribute(cached.string(), "bokeh:checksum") == frame_checksum(frame)) {
+          if (from_cache) *from_cache = true;
+          return frame;
         }
-      if (from_cache) *from_cache = true;
-      return frame;
+        why = "checksum mismatch";
+      } else {
+        why = "wrong size";
+      }
+    } catch (const RuntimeError& e) {
+      why = e.what();
     }
+    std::fprintf(stderr, "%s: warning: cache entry %s is damaged (%s); rendering it again\n",
+                 label.c_str(), cached.string().c_str(), why.c_str());
+    frame = engine::Frame();
   }
   const bool tty = ::isatty(2) != 0;
   int last_decile = -1;
@@ -117,7 +170,8 @@ engine::Frame cached_truth(engine::Renderer& renderer, const TruthRequest& reque
   if (use_cache) {
     try {
       fs::create_directories(cache_dir);
-      write_rgbz_exr(cached.string(), frame.color(), frame.depth_view(), false);
+      write_rgbz_exr(cached.string(), frame.color(), frame.depth_view(), false,
+                     frame_checksum(frame));
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: warning: not cached: %s\n", label.c_str(), e.what());
     }

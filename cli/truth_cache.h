@@ -34,6 +34,9 @@ engine::Frame cached_truth(engine::Renderer& renderer, const TruthRequest& reque
                            const std::filesystem::path& cache_dir, bool use_cache,
                            const std::string& label, bool* from_cache = nullptr);
 
+// Whether the cache file for `r` exists, reads back whole and matches its stored checksum.
+bool truth_cache_entry_intact(const std::filesystem::path& file, const TruthRequest& r);
+
 // Copies through a temporary name next to `to`, so a reader never sees half a file.
 void copy_atomically(const std::filesystem::path& from, const std::filesystem::path& to);
 
