@@ -1,13 +1,214 @@
-// The layered method's SIMD rows. The gather and the composite read at per-pixel radii with
-// point samples and branch per sample on its layer, which Highway would do with gathers and
-// masks; for now every target runs the reference rows (the passes' cost is measured in
-// postfx_bench), so each target's table is the reference's.
+// The layered method's SIMD rows: the gather and the composite's slight-blur gather, the same
+// math as layered_gather.glsl and layered_composite.glsl through layered.h's reference, a
+// vector of pixels at a time. A vector never crosses a tile (8 quarter-res or 16 full-res
+// pixels), so its lanes share the tile's reach and with it every sample offset: each sample is
+// a contiguous load, no gather. Vectors whose samples would leave the image, and the cheap
+// passes (downsample, tiles, dilate), use the reference rows.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "methods/layered/layered_simd.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+
+#include <hwy/highway.h>
+
+#include <cmath>
+
 #include "methods/layered/layered.h"
 
+HWY_BEFORE_NAMESPACE();
+namespace postfx {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// Mirrors common.glsl's sanitizeColor.
+template <class D>
+HWY_INLINE hn::Vec<D> SanitizeColor(D d, hn::Vec<D> v) {
+  const hn::Vec<D> max = hn::Set(d, glsl::kMaxColor);
+  return hn::IfThenZeroElse(hn::IsNaN(v), hn::Min(hn::Max(v, hn::Neg(max)), max));
+}
+
+// Mirrors layered_common.glsl's layeredReachRadius and layeredSampleWeight.
+template <class D>
+HWY_INLINE hn::Vec<D> SampleWeight(D d, hn::Vec<D> sample_coc, hn::Vec<D> centre_coc,
+                                   hn::Vec<D> centre_radius, float scale, float distance,
+                                   float area, float spacing) {
+  const hn::Vec<D> r = hn::Abs(sample_coc) * hn::Set(d, scale);
+  const hn::Vec<D> radius =
+      hn::IfThenElse(hn::Gt(sample_coc, centre_coc), hn::Min(r, centre_radius), r);
+  const hn::Vec<D> cover =
+      hn::Min(hn::Max((radius - hn::Set(d, distance)) / hn::Set(d, std::max(spacing, 1.0f)) +
+                          hn::Set(d, 0.5f),
+                      hn::Zero(d)),
+              hn::Set(d, 1.0f));
+  const hn::Vec<D> rr = hn::Max(radius, hn::Set(d, 0.5f));
+  return cover * hn::Set(d, area) / (hn::Set(d, 3.14159265f) * rr * rr);
+}
+
+void GatherRows(const LayeredTables& t, const ConstRgbView& half, ConstImageView half_coc,
+                ConstImageView share, ConstImageView reach, const LayeredHalf& out, int y0,
+                int y1) {
+  const hn::CappedTag<float, kLayeredTileHalf> d;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = half_coc.width, h = half_coc.height;
+  const int ring_count = static_cast<int>(t.ring_x.size());
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < w; x += n) {
+      const float r_half = 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf);
+      const int dense = static_cast<int>(std::floor(r_half + 0.5f));
+      const int side = 2 * dense + 1;
+      const bool texels = side * side <= ring_count;
+      const int extent = texels ? dense : static_cast<int>(std::ceil(r_half + 0.5f));
+      const bool inside = x + n <= w && x - extent >= 0 && x + n - 1 + extent < w &&
+                          y - extent >= 0 && y + extent < h;
+      if (r_half < 0.25f || !inside) {
+        for (int i = x; i < std::min(x + n, w); ++i)
+          ref::layered_gather(t, half, half_coc, share, reach, out, i, y);
+        continue;
+      }
+      const int count = texels ? side * side : ring_count;
+      const float spacing = texels ? 1.0f : r_half / static_cast<float>(t.rings);
+      const float area = texels ? 1.0f : glsl::layeredSampleArea(spacing);
+      const V centre = hn::LoadU(d, half_coc.row(y) + x);
+      const V centre_radius = hn::Abs(centre) * hn::Set(d, 0.25f);
+      V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
+      V hr = nr, hg = nr, hb = nr, hw = nr;
+      const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
+      for (int i = 0; i < count; ++i) {
+        int ox, oy;
+        if (texels) {
+          ox = i % side - dense;
+          oy = i / side - dense;
+        } else {
+          ox = static_cast<int>(std::floor(t.ring_x[static_cast<std::size_t>(i)] * r_half + 0.5f));
+          oy = static_cast<int>(std::floor(t.ring_y[static_cast<std::size_t>(i)] * r_half + 0.5f));
+        }
+        const float dist = std::sqrt(static_cast<float>(ox) * static_cast<float>(ox) +
+                                     static_cast<float>(oy) * static_cast<float>(oy));
+        const int qx = x + ox, qy = y + oy;
+        const V sc = hn::LoadU(d, half_coc.row(qy) + qx);
+        const V wt = hn::LoadU(d, share.row(qy) + qx) *
+                     SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area, spacing);
+        const V r = hn::LoadU(d, half.c[0].row(qy) + qx);
+        const V g = hn::LoadU(d, half.c[1].row(qy) + qx);
+        const V b = hn::LoadU(d, half.c[2].row(qy) + qx);
+        const auto is_near = hn::Le(sc, near_min);
+        const V wn = hn::IfThenElseZero(is_near, wt), wf = hn::IfThenZeroElse(is_near, wt);
+        nr = nr + wn * r;
+        ng = ng + wn * g;
+        nb = nb + wn * b;
+        nw = nw + wn;
+        fr = fr + wf * r;
+        fg = fg + wf * g;
+        fb = fb + wf * b;
+        fw = fw + wf;
+        hr = hr + hn::IfThenZeroElse(is_near, r);
+        hg = hg + hn::IfThenZeroElse(is_near, g);
+        hb = hb + hn::IfThenZeroElse(is_near, b);
+        hw = hw + hn::IfThenZeroElse(is_near, one);
+      }
+      const V alpha = hn::Min(nw, one);
+      const auto has_near = hn::Gt(nw, hn::Zero(d));
+      const V k = alpha / nw;
+      hn::StoreU(hn::IfThenElseZero(has_near, nr * k), d, out.near_rgb.c[0].row(y) + x);
+      hn::StoreU(hn::IfThenElseZero(has_near, ng * k), d, out.near_rgb.c[1].row(y) + x);
+      hn::StoreU(hn::IfThenElseZero(has_near, nb * k), d, out.near_rgb.c[2].row(y) + x);
+      hn::StoreU(hn::IfThenElseZero(has_near, alpha), d, out.near_alpha.row(y) + x);
+      const auto has_far = hn::Gt(fw, hn::Set(d, 1e-6f));
+      const auto has_hole = hn::Gt(hw, hn::Zero(d));
+      const V* far[3] = {&fr, &fg, &fb};
+      const V* hole[3] = {&hr, &hg, &hb};
+      for (int ch = 0; ch < 3; ++ch) {
+        const V c = hn::LoadU(d, half.c[ch].row(y) + x);
+        const V v =
+            hn::IfThenElse(has_far, *far[ch] / fw, hn::IfThenElse(has_hole, *hole[ch] / hw, c));
+        hn::StoreU(v, d, out.far_rgb.c[ch].row(y) + x);
+      }
+    }
+  }
+}
+
+void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
+                   ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out, int y0,
+                   int y1) {
+  const hn::CappedTag<float, 2 * kLayeredTileHalf> d;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = coc.width, h = coc.height;
+  glsl::LayeredCompositeShader s{t, color, coc, reach, layers};
+  HWY_ALIGN float slight[3][2 * kLayeredTileHalf];
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < w; x += n) {
+      const float r_full = reach.at(x / (2 * kLayeredTileHalf), y / (2 * kLayeredTileHalf));
+      const int dense =
+          static_cast<int>(std::floor(std::min(r_full, glsl::kLayeredSlightMaxRadius) + 0.5f));
+      const bool inside =
+          x + n <= w && x - dense >= 0 && x + n - 1 + dense < w && y - dense >= 0 && y + dense < h;
+      if (!inside) {
+        for (int i = x; i < std::min(x + n, w); ++i)
+          ref::layered_composite(t, color, coc, reach, layers, out, i, y);
+        continue;
+      }
+      if (r_full < 0.5f) {  // an in-focus tile: a copy, sanitised
+        for (int ch = 0; ch < 3; ++ch)
+          hn::StoreU(SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x)), d,
+                     out.c[ch].row(y) + x);
+        continue;
+      }
+      const V c = hn::LoadU(d, coc.row(y) + x);
+      const V c_radius = hn::Abs(c) * hn::Set(d, 0.5f);
+      // The full-res gather of slight blur, for every lane (the lanes that need none ignore it).
+      V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr;
+      const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
+      for (int dy = -dense; dy <= dense; ++dy)
+        for (int dx = -dense; dx <= dense; ++dx) {
+          const int qx = x + dx, qy = y + dy;
+          const V qc = hn::LoadU(d, coc.row(qy) + qx);
+          const float dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
+          const V wt = hn::IfThenZeroElse(hn::Le(qc, near_min),
+                                          SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, 1.0f));
+          sr = sr + wt * SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx));
+          sg = sg + wt * SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx));
+          sb = sb + wt * SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx));
+          sw = sw + wt;
+        }
+      const auto has = hn::Gt(sw, hn::Zero(d));
+      const V* sums[3] = {&sr, &sg, &sb};
+      for (int ch = 0; ch < 3; ++ch) {
+        const V sharp = SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x));
+        hn::Store(hn::IfThenElse(has, *sums[ch] / sw, sharp), d, slight[ch]);
+      }
+      // The layers' upsampling and the blend, per pixel as the reference does them.
+      for (int i = 0; i < n; ++i) {
+        const glm::ivec2 p(x + i, y);
+        const float ci = coc.at(p.x, p.y);
+        const float tt = glsl::clamp((std::abs(ci) - glsl::kLayeredSlightFrom) /
+                                         (glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom),
+                                     0.0f, 1.0f);
+        glm::vec3 base =
+            tt < 1.0f ? glm::vec3(slight[0][i], slight[1][i], slight[2][i]) : glm::vec3(0.0f);
+        if (tt > 0.0f) base = glsl::mix(base, s.layeredUpsampleFar(p, ci), tt);
+        const glm::vec4 near = s.layeredUpsampleNear(p);
+        glsl::store_rgb(out, p, glm::vec3(near) + (1.0f - near.w) * base);
+      }
+    }
+  }
+}
+
+const LayeredKernels kLayeredTable{layered_reference_kernels().downsample,
+                                   layered_reference_kernels().tiles,
+                                   layered_reference_kernels().dilate, GatherRows, CompositeRows};
+
+}  // namespace HWY_NAMESPACE
+}  // namespace postfx
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include "simd/targets.h"
 namespace postfx {
 
-const LayeredKernels* layered_simd_kernels(std::int64_t) {
-  return &layered_reference_kernels();
+const LayeredKernels* layered_simd_kernels(std::int64_t target) {
+  return pick_simd_table<LayeredKernels>(target, POSTFX_SIMD_TABLES(kLayeredTable));
 }
 
 }  // namespace postfx
+#endif  // HWY_ONCE
