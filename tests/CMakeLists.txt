@@ -8,7 +8,7 @@ gtest_discover_tests(postfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The dof command: runs the built executable on small generated inputs (ctest -R cli).
 add_executable(test_cli test_cli.cpp test_cli_render.cpp test_cli_faults.cpp cli_test_helpers.cpp)
-target_link_libraries(test_cli PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO)
+target_link_libraries(test_cli PRIVATE postfx GTest::gtest_main OpenImageIO::OpenImageIO)
 target_compile_definitions(test_cli PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\""
                                            "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
 add_dependencies(test_cli dof scenes)

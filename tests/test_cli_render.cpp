@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli_test_helpers.h"
+#include "postfx/methods.h"
 
 namespace {
 
@@ -148,7 +149,10 @@ TEST(CliEval, ScoresEveryPresetAndWritesTheChart) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("best under 10 ms"), std::string::npos) << r.out;
   const std::string csv = clitest::read_text(dir / "eval/eval.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 18) << csv;  // header + 18 presets
+  std::size_t presets = 0;
+  for (const postfx::MethodInfo* m : postfx::methods()) presets += m->presets.size();
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), 1 + presets)
+      << csv;  // header + a row per preset
   EXPECT_NE(csv.find("teapots,circular2,"), std::string::npos);
   EXPECT_NE(clitest::read_text(dir / "eval/chart_psnr.svg").find("<polyline"), std::string::npos);
   EXPECT_NE(clitest::read_text(dir / "eval/chart_ssim.svg").find("<polyline"), std::string::npos);

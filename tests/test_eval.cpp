@@ -348,16 +348,19 @@ TEST(Metrics, FlickerCatchesQuarterResShimmer) {
     postfx::RgbImage disc(kW, kH);  // full-res gather of each pixel's own CoC disc
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
+        // Each texel weighs the share of it inside the disc (a one-pixel ramp at the edge), so
+        // the kernel does not jump as the radius crosses a texel.
         const float r = std::max(0.5f * std::abs(coc.at(x, y)), 0.5f);
         glm::vec3 sum(0.0f);
         float n = 0;
-        const int ir = static_cast<int>(std::ceil(r));
+        const int ir = static_cast<int>(std::ceil(r + 0.5f));
         for (int dy = -ir; dy <= ir; ++dy)
           for (int dx = -ir; dx <= ir; ++dx) {
-            if (float(dx * dx + dy * dy) > r * r) continue;
+            const float w =
+                std::clamp(r - std::sqrt(static_cast<float>(dx * dx + dy * dy)) + 0.5f, 0.0f, 1.0f);
             const int qx = std::clamp(x + dx, 0, kW - 1), qy = std::clamp(y + dy, 0, kH - 1);
-            for (int c = 0; c < 3; ++c) sum[c] += sharp.color().c[c].at(qx, qy);
-            n += 1;
+            for (int c = 0; c < 3; ++c) sum[c] += w * sharp.color().c[c].at(qx, qy);
+            n += w;
           }
         for (int c = 0; c < 3; ++c) disc.c[c].at(x, y) = sum[c] / n;
       }
@@ -391,9 +394,9 @@ TEST(Metrics, EvalPresetsAreTheRegistrysPresets) {
     EXPECT_EQ(postfx::methods()[p.method_index], p.method);
   }
   // The gallery's crops: each method's medium tier, and the preset that turns a switch off.
-  EXPECT_EQ(
-      eval::crop_presets(presets),
-      (std::vector<std::string>{"poisson32", "poisson32-no-halo-fix", "gaussian13", "circular2"}));
+  EXPECT_EQ(eval::crop_presets(presets),
+            (std::vector<std::string>{"poisson32", "poisson32-no-halo-fix", "gaussian13",
+                                      "circular2", "layered4"}));
 }
 
 // One field table writes the CSV and the JSON: a pass one row lacks is an empty cell and no
