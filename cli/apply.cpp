@@ -96,7 +96,10 @@ std::vector<Flag> apply_flags() {
        "artist model instead of the thin lens: the CoC grows linearly from 0 at --focus to "
        "--max-coc at this many metres from it",
        lens},
-      {"max-coc", "PX", n(d.coc.max_coc_px), "clamp on the CoC diameter, full-res pixels (0..256)",
+      {"max-coc", "PX", "auto",
+       "clamp on the CoC diameter, full-res pixels (0..256); auto: with the thin lens, the "
+       "largest CoC the lens gives this depth image (nothing clamped), with --focal-range " +
+           n(d.coc.max_coc_px),
        lens},
       {"method", "NAME", d.method,
        "blur: " + postfx::method_names() + " (each with its flags below)", blur},
@@ -231,7 +234,8 @@ int run_apply(std::span<const std::string> argv) {
     s.coc.model = postfx::CocModelKind::FocalRange;
     s.coc.focal_range_m = args.number("focal-range");
   }
-  s.coc.max_coc_px = args.number("max-coc");
+  const bool auto_max_coc = args.text("max-coc") == "auto";
+  if (!auto_max_coc) s.coc.max_coc_px = args.number("max-coc");
   const postfx::MethodInfo& method = parse_method(args.text("method"));
   s.method = method.name;
   s.params = parse_params(args, method, args.has("method"));
@@ -276,6 +280,22 @@ int run_apply(std::span<const std::string> argv) {
                        std::to_string(color.height()) + " but depth is " +
                        std::to_string(depth.width()) + "x" + std::to_string(depth.height()) +
                        "; they must be the same size");
+
+  // The physical clamp: what this lens needs for this frame's depths, so no blur is cut.
+  const bool thin_lens = s.coc.model == postfx::CocModelKind::ThinLens;
+  if (auto_max_coc && thin_lens)
+    s.coc.max_coc_px = postfx::physical_max_coc(s.coc.lens, depth.view());
+  if (std::string err = postfx::validate(s); !err.empty()) throw UsageError(err);
+  const std::size_t clamped =
+      thin_lens ? postfx::clamped_pixels(s.coc.lens, depth.view(), s.coc.max_coc_px) : 0;
+  if (clamped > 0)
+    std::fprintf(
+        stderr,
+        "dof apply: warning: the CoC clamp of %s px cuts the blur of %zu pixels (%.1f %%); "
+        "--max-coc auto clamps nothing\n",
+        format_number(s.coc.max_coc_px).c_str(), clamped,
+        100.0 * static_cast<double>(clamped) /
+            (static_cast<double>(depth.width()) * depth.height()));
 
   postfx::RgbImage out(color.width(), color.height());
   postfx::PassTimes t;

@@ -68,7 +68,7 @@ fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
   const base::ThinLens& l = r.lens.lens;  // its sensor width is left out: yfov frames
   std::ostringstream key;
   key.precision(9);
-  key << "truth-v1 " << s.width << "x" << s.height << " "
+  key << "truth-v2 " << s.width << "x" << s.height << " "
       << (s.shading == engine::Shading::Lit ? "lit" : "unlit") << " " << s.environment.exposure
       << " " << c.position.x << "," << c.position.y << "," << c.position.z << " " << c.forward.x
       << "," << c.forward.y << "," << c.forward.z << " " << c.up.x << "," << c.up.y << "," << c.up.z

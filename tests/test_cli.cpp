@@ -358,6 +358,23 @@ TEST_F(CliApply, BlursOutOfFocusAndKeepsFocusSharp) {
   EXPECT_GT(img.at(42, 3, 0), in.at(42, 3, 0) + 0.1f);
 }
 
+// The clamp defaults to what the lens needs for the frame's depths: nothing is cut and nothing
+// is said; a smaller clamp given by hand says how many pixels it cuts.
+TEST_F(CliApply, ClampIsPhysicalByDefaultAndSaysWhenItBites) {
+  const std::vector<std::string> lens = {"--f-number", "1", "--sensor-width", "3"};
+  RunResult r = clitest::run_dof(apply(out, lens));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("cuts the blur"), std::string::npos) << r.err;
+  const std::size_t at = r.out.find("max CoC ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  EXPECT_GE(std::stod(r.out.substr(at + 8)), 7.0) << r.out;  // the sky's ~8 px, not a fixed 32
+  std::vector<std::string> clamped = lens;
+  clamped.insert(clamped.end(), {"--max-coc", "2"});
+  r = clitest::run_dof(apply(out, clamped));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("cuts the blur of"), std::string::npos) << r.err;
+}
+
 TEST_F(CliApply, AllInFocusIsTheIdentity) {
   clitest::write_exr(depth, kW, kH, {"Z"}, std::vector<float>(kW * kH, 5.0f));
   const RunResult r = clitest::run_dof(apply(out));
