@@ -9,6 +9,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "postfx/methods.h"
 
 namespace {
 
@@ -36,8 +37,9 @@ constexpr std::array<Subcommand, 8> kSubcommands = {{
 void print_help(std::FILE* to) {
   std::fprintf(to,
                "usage: dof SUBCOMMAND [flags]   (dof SUBCOMMAND --help for its flags)\n\n"
-               "Real-time depth of field (Poisson, Gaussian, circular separable) on any\n"
-               "linear HDR colour + depth pair.\n\nSubcommands:\n");
+               "Real-time depth of field (%s) on any linear HDR colour + depth pair.\n\n"
+               "Subcommands:\n",
+               postfx::method_names().c_str());
   for (const Subcommand& s : kSubcommands) std::fprintf(to, "  %-9s %s\n", s.name, s.summary);
   std::fprintf(to, "  %-9s %s\n", "help", "this list, or `dof help SUBCOMMAND` for its flags");
   std::fprintf(to, "\nExit status: 0 success, 1 runtime failure (files, data), 2 usage error.\n");
