@@ -203,7 +203,8 @@ TEST_F(CliApply, ValueGivenToSwitch) {
 
 TEST_F(CliApply, NotANumber) {
   expect_error(apply(out, {"--focus", "far"}), 2, {"--focus", "'far'"}, out);
-  expect_error(apply(out, {"--radius", "2.5"}), 2, {"--radius", "integer"}, out);
+  expect_error(apply(out, {"--method", "circular", "--radius", "2.5"}), 2, {"--radius", "integer"},
+               out);
   expect_error(apply(out, {"--method", "gaussian", "--sigma", "nan"}), 2, {"--sigma"}, out);
 }
 
@@ -270,10 +271,11 @@ TEST_P(CliQuality, OutOfRangeIsAUsageError) {
 
 INSTANTIATE_TEST_SUITE_P(
     Ranges, CliQuality,
-    ::testing::Values(QualityCase{"--components", "0", "components must be 1..6"},
-                      QualityCase{"--components", "7", "components must be 1..6"},
-                      QualityCase{"--radius", "0", "radius"},
-                      QualityCase{"--radius", "65", "radius"},
+    ::testing::Values(QualityCase{"--components", "0", "components must be 1..6", "circular"},
+                      QualityCase{"--components", "7", "components must be 1..6", "circular"},
+                      QualityCase{"--radius", "0", "radius", "circular"},
+                      QualityCase{"--radius", "65", "radius", "circular"},
+                      QualityCase{"--rings", "1", "rings"}, QualityCase{"--rings", "9", "rings"},
                       QualityCase{"--points", "11", "Poisson points", "poisson"},
                       QualityCase{"--points", "65", "Poisson points", "poisson"},
                       QualityCase{"--taps", "4", "Gaussian taps", "gaussian"},
@@ -320,7 +322,9 @@ TEST_F(CliApply, EveryMethodWritesExrOfTheRightSize) {
 }
 
 TEST_F(CliApply, AnotherMethodsFlagIsAUsageErrorNamingItsMethod) {
-  expect_error(apply(out, {"--taps", "7"}), 2, {"--taps", "gaussian", "circular"}, out);
+  expect_error(apply(out, {"--method", "circular", "--taps", "7"}), 2,
+               {"--taps", "gaussian", "circular"}, out);
+  expect_error(apply(out, {"--taps", "7"}), 2, {"--taps", "gaussian", "layered"}, out);  // default
   expect_error(apply(out, {"--method", "gaussian", "--radius", "4"}), 2, {"--radius", "circular"},
                out);
   expect_error(apply(out, {"--method", "circular", "--no-halo-fix"}), 2,
@@ -350,10 +354,13 @@ TEST_F(CliApply, BlursOutOfFocusAndKeepsFocusSharp) {
   const RunResult r = clitest::run_dof(apply(out, {"--f-number", "1", "--sensor-width", "3"}));
   ASSERT_EQ(r.status, 0) << r.err;
   const clitest::Image in = clitest::read_image(color), img = clitest::read_image(out);
-  // The 5 m column (x 16..31) is in focus: unchanged. The bright sky point spreads.
+  // The 5 m column (x 16..31) is in focus: unchanged beyond the reach of the 1.5 m column's
+  // blur (CoC about 19 px, so 9.3 px past x = 16: the default, layered, spreads it over the
+  // sharp pixels behind it, as a lens does). The bright sky point spreads.
   for (int y = 8; y < kH; ++y)
-    for (int x = 18; x < 30; ++x)
+    for (int x = 27; x < 30; ++x)
       for (int c = 0; c < 3; ++c) ASSERT_EQ(img.at(x, y, c), in.at(x, y, c)) << x << "," << y;
+  EXPECT_NE(img.at(17, 20, 0), in.at(17, 20, 0));  // the near blur's edge over the sharp column
   EXPECT_LT(img.at(40, 3, 0), 50.0f);
   EXPECT_GT(img.at(42, 3, 0), in.at(42, 3, 0) + 0.1f);
 }
@@ -495,8 +502,8 @@ TEST(CliHelp, ApplyHelpListsEveryFlagWithDefaults) {
                            "--exposure EV"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   for (const char* text :
-       {"[default: 50]", "[default: 2]", "[default: 5]", "[default: 36]", "[default: circular]",
-        "[default: 8]", "[default: 32]", "[default: 13]", "[default: 0.5]", "[default: best]",
+       {"[default: 50]", "[default: 2]", "[default: 5]", "[default: 36]", "[default: layered]",
+        "[default: 8]", "[default: auto]", "[default: 13]", "[default: 0.5]", "[default: best]",
         "poisson", "gaussian", "hwy-scalar", "avx512", "sRGB"})
     EXPECT_NE(r.out.find(text), std::string::npos) << text;
 }

@@ -411,7 +411,7 @@ TEST(DofChoice, QualityPicksTheMethodsTierPreset) {
   EXPECT_EQ(s.params.at("radius"), 12);
   EXPECT_EQ(postfx::validate(s), "");
   EXPECT_THROW(game::make_choice("hexagonal"), std::invalid_argument);
-  EXPECT_EQ(game::DofChoice{}.method, postfx::default_method().name);
+  EXPECT_EQ(game::DofChoice{}.method, postfx::default_realtime_method().name);
 }
 
 TEST(DofSetCoc, MatchesAFreshChainWithThatLens) {

@@ -32,6 +32,10 @@ const std::vector<const MethodInfo*>& methods() {
 }
 
 const MethodInfo& default_method() {
+  return *find_method("layered");
+}
+
+const MethodInfo& default_realtime_method() {
   return *find_method("circular");
 }
 

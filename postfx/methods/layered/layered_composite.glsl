@@ -44,6 +44,7 @@ vec3 layeredSlightPixel(ivec2 p, float centreCoc, float reach) {
   ivec2 size = fullSize();
   int dense = int(floor(min(reach, kLayeredSlightMaxRadius) + 0.5f));
   vec4 sum = vec4(0.0f);
+  float others = 0.0f;  // the weight of every sample but the pixel itself
   for (int dy = -dense; dy <= dense; ++dy)
     for (int dx = -dense; dx <= dense; ++dx) {
       ivec2 q = p + ivec2(dx, dy);
@@ -53,8 +54,10 @@ vec3 layeredSlightPixel(ivec2 p, float centreCoc, float reach) {
       float d = sqrt(float(dx * dx + dy * dy));
       float w = layeredSampleWeight(layeredReachRadius(c, centreCoc, 0.5f), d, 1.0f, 1.0f);
       sum += w * vec4(sanitizeColor3(sharpColor(q)), 1.0f);
+      if (dx != 0 || dy != 0) others += w;
     }
-  return sum.w > 0.0f ? vec3(sum) / sum.w : sanitizeColor3(sharpColor(p));
+  // Nothing else reaches the pixel: itself, exactly (w c / w need not round back to c).
+  return others > 0.0f ? vec3(sum) / sum.w : sanitizeColor3(sharpColor(p));
 }
 
 vec3 layeredCompositePixel(ivec2 p) {

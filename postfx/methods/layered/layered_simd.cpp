@@ -157,7 +157,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       const V c = hn::LoadU(d, coc.row(y) + x);
       const V c_radius = hn::Abs(c) * hn::Set(d, 0.5f);
       // The full-res gather of slight blur, for every lane (the lanes that need none ignore it).
-      V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr;
+      V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
       const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
       for (int dy = -dense; dy <= dense; ++dy)
         for (int dx = -dense; dx <= dense; ++dx) {
@@ -170,8 +170,10 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
           sg = sg + wt * SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx));
           sb = sb + wt * SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx));
           sw = sw + wt;
+          if (dx != 0 || dy != 0) others = others + wt;
         }
-      const auto has = hn::Gt(sw, hn::Zero(d));
+      // Nothing else reaches a lane's pixel: itself, exactly, as the reference.
+      const auto has = hn::Gt(others, hn::Zero(d));
       const V* sums[3] = {&sr, &sg, &sb};
       for (int ch = 0; ch < 3; ++ch) {
         const V sharp = SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x));
