@@ -17,6 +17,11 @@ option(BOKEH_BUILD_BENCH "Build the benchmarks" ON)
 option(BOKEH_GL "Build the optional GL path (GLSL passes on EGL or a GLFW window)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Floating point exactly as written: GCC otherwise fuses a * b + c into FMAs where it likes
+# (in C++ even in ISO mode), differently at -O0 and -O2, so a Debug or sanitizer build would
+# give other bits than Release. Fused multiply-adds stay wherever the code asks for them
+# (Highway's MulAdd).
+add_compile_options(-ffp-contract=off)
 if(BOKEH_WERROR)
   add_compile_options(-Werror)
 endif()
