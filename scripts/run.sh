@@ -10,10 +10,10 @@
 # The stills, in out/ (made once; kept while newer than the tool):
 #   out/example_color.exr, out/example_depth.exr   the example frame: linear HDR colour, depth in metres
 #   out/example_sharp.png                          the frame, tone-mapped (exposure 0, clamp, sRGB)
-#   out/example_<method>.exr / .png                depth of field: circular, gaussian, poisson
+#   out/example_<method>.exr / .png                depth of field: circular, gaussian, poisson, layered
 #   out/<scene>.exr, out/<scene>_sharp.png         the project scenes (teapots, bokeh, atrium,
 #   out/<scene>_circular.png                       fence) rendered by `dof render` at 1280x720,
-#                                                  then circular depth of field on each
+#                                                  then circular and layered depth of field on each
 #
 # Extra arguments go to dofgame, e.g. scripts/run.sh --scene bokeh --f-number 2.8 --headless
 # BUILD_DIR and OUT_DIR override build/ and out/.
@@ -49,8 +49,9 @@ declare -A method_flags=(
   [circular]="--method circular --components 2"
   [gaussian]="--method gaussian"
   [poisson]="--method poisson"
+  [layered]="--method layered"
 )
-for m in circular gaussian poisson; do
+for m in circular gaussian poisson layered; do
   echo "== dof apply: $m"
   # shellcheck disable=SC2086  # method_flags entries are word lists
   "$dof" apply --color "$color" --depth "$depth" --out "$out/example_$m.exr" \
@@ -71,13 +72,16 @@ for scene in teapots bokeh atrium fence; do
   "$dof" convert --in "$out/$scene.exr" --out "$out/${scene}_sharp.png"
   "$dof" apply --color "$out/$scene.exr" --depth "$out/$scene.exr" --out "$out/${scene}_circular.png" \
     --focal-length "$f" --f-number "$n" --focus "$focus" --method circular --components 2
+  "$dof" apply --color "$out/$scene.exr" --depth "$out/$scene.exr" --out "$out/${scene}_layered.png" \
+    --focal-length "$f" --f-number "$n" --focus "$focus" --method layered
 done
 
 echo
 echo "Stills in $(cd "$out" && pwd)/:"
 for f in example_color.exr example_depth.exr example_sharp.png \
          example_circular.{exr,png} example_gaussian.{exr,png} example_poisson.{exr,png} \
-         {teapots,bokeh,atrium,fence}.exr {teapots,bokeh,atrium,fence}_{sharp,circular}.png; do
+         example_layered.{exr,png} \
+         {teapots,bokeh,atrium,fence}.exr {teapots,bokeh,atrium,fence}_{sharp,circular,layered}.png; do
   echo "  $f"
 done
 
