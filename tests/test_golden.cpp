@@ -59,7 +59,8 @@ Frame generated_frame() {
   return f;
 }
 
-Frame scene_frame(const char* name, float focal_mm, float f_number, float focus_m) {
+[[maybe_unused]] Frame scene_frame(const char* name, float focal_mm, float f_number,
+                                   float focus_m) {
   const int w = 192, h = 108;
   const engine::Scene scene = engine::load_gltf(std::string(BOKEH_SCENE_DIR) + "/" + name + ".glb");
   engine::Camera camera = *scene.camera;
