@@ -27,12 +27,12 @@ cmake --build "$out" -j"$(nproc 2>/dev/null || echo 2)" >"$out.build.log" 2>&1 |
 mkdir -p "$out/seeds_gltf"
 scene=$(find build -maxdepth 3 -path '*/assets/teapots.glb' 2>/dev/null | head -1)
 [ -n "$scene" ] && cp "$scene" "$out/seeds_gltf/"
-seeds_for() {  # target: its seed folders
-  echo "fuzz/seeds/$1"
-  case "$1" in
-    gltf) echo "$out/seeds_gltf" ;;
-    script) echo assets/game ;;
-  esac
+seeds_for() {  # target: its seed folders that exist (git keeps no empty folder; libFuzzer
+  # stops at a missing one)
+  local d
+  for d in "fuzz/seeds/$1" $(case "$1" in gltf) echo "$out/seeds_gltf" ;; script) echo assets/game ;; esac); do
+    if [ -d "$d" ]; then echo "$d"; fi
+  done
 }
 
 # Leaks are findings too, but OpenImageIO's plugin registry and libpng keep what they allocate
