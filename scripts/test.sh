@@ -36,7 +36,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
   LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_mesa.supp" \
   build_and_test asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DBOKEH_SANITIZE=ON -DBOKEH_BUILD_BENCH=OFF
 # TSan: the threaded code: the post-FX suite (its pool at 1, 2 and 7 threads) and the renderer.
-TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Raster)\.' \
+TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Layered|Raster)\.' \
   BUILD_TARGETS="postfx_tests engine_tests" \
   build_and_test tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOKEH_TSAN=ON -DBOKEH_BUILD_BENCH=OFF
 # Fuzzing: every past finding replayed, then each target fuzzed 12 s from the seeds (about a
