@@ -2,6 +2,7 @@
 add_executable(dof
   main.cpp
   args.cpp
+  aperture_flags.cpp
   image_io.cpp
   apply.cpp
   kernel.cpp

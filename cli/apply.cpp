@@ -4,6 +4,7 @@
 #include <string>
 #include <thread>
 
+#include "aperture_flags.h"
 #include "args.h"
 #include "commands.h"
 #include "gl_commands.h"
@@ -113,6 +114,7 @@ std::vector<Flag> apply_flags() {
        "EGL; pass times from GPU timer queries)",
        run},
   };
+  for (const Flag& f : aperture_flags(lens)) flags.push_back(f);
   add_method_flags(flags);
   return flags;
 }
@@ -230,6 +232,7 @@ int run_apply(std::span<const std::string> argv) {
   s.coc.lens.f_number = args.number("f-number");
   s.coc.lens.focus_m = args.number("focus");
   s.coc.lens.sensor_width_mm = args.number("sensor-width");
+  s.coc.lens.aperture = parse_aperture(args);
   if (args.has("focal-range")) {
     s.coc.model = postfx::CocModelKind::FocalRange;
     s.coc.focal_range_m = args.number("focal-range");

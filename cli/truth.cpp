@@ -8,6 +8,7 @@
 #include <system_error>
 #include <vector>
 
+#include "aperture_flags.h"
 #include "args.h"
 #include "commands.h"
 #include "engine/renderer.h"
@@ -46,6 +47,7 @@ int run_truth(std::span<const std::string> argv_in) {
             run},
        })
     flags.push_back(f);
+  for (const Flag& f : aperture_flags(lens_group)) flags.push_back(f);
   Args args(flags);
   args.parse(argv);
   if (args.help_requested()) {
@@ -76,7 +78,7 @@ int run_truth(std::span<const std::string> argv_in) {
   check_output_path(out, "out", {scene_path});
   SceneView view = load_scene_view(args, scene_path, "dof truth");
   const base::ThinLens lens{lens_focal_length_mm(args, view), f_number, focus,
-                            args.number("sensor-width")};
+                            args.number("sensor-width"), parse_aperture(args)};
   if (!(focus > lens.focal_length_mm * 1e-3f))
     throw UsageError("--focus must be beyond the focal length (" +
                      format_number(lens.focal_length_mm) + " mm)");
@@ -117,9 +119,10 @@ int run_truth(std::span<const std::string> argv_in) {
   else
     write_rgbz_exr(out, frame.color(), frame.depth_view(), false);
   const int rendered = static_cast<int>(engine::thin_lens_samples(request.lens).size());
-  std::printf("%d lens samples (%.1f mm f/%s, focus %s m) in %.1f s; wrote %s\n", rendered,
-              lens.focal_length_mm, format_number(lens.f_number).c_str(),
-              format_number(lens.focus_m).c_str(), seconds, out.c_str());
+  std::printf("%d lens samples (%.1f mm f/%s, focus %s m, aperture %s) in %.1f s; wrote %s\n",
+              rendered, lens.focal_length_mm, format_number(lens.f_number).c_str(),
+              format_number(lens.focus_m).c_str(), describe_aperture(lens.aperture).c_str(),
+              seconds, out.c_str());
   return 0;
 }
 

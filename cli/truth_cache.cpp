@@ -74,6 +74,10 @@ fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
       << "," << c.forward.y << "," << c.forward.z << " " << c.up.x << "," << c.up.y << "," << c.up.z
       << " " << c.yfov << " " << c.znear << " " << c.zfar << " " << l.focal_length_mm << " "
       << l.f_number << " " << l.focus_m << " " << r.lens.samples;
+  // A round aperture adds nothing, so the entries made before apertures had shapes stay valid.
+  if (!l.aperture.is_round())
+    key << " aperture " << l.aperture.blades << " " << l.aperture.rotation_deg << " "
+        << l.aperture.ratio;
   char name[32];
   std::snprintf(name, sizeof name, "%016llx.exr",
                 static_cast<unsigned long long>(fnv1a(key.str(), r.scene_hash)));

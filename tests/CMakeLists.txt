@@ -2,9 +2,12 @@
 include(GoogleTest)
 
 add_executable(postfx_tests test_postfx.cpp test_kernels.cpp test_simd.cpp test_nonfinite.cpp
-                            test_layered.cpp)
+                            test_layered.cpp test_aperture.cpp)
 target_link_libraries(postfx_tests PRIVATE postfx GTest::gtest_main)
 gtest_discover_tests(postfx_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+if(BOKEH_POSTFX_ONLY)  # the cross-build: nothing else of ours is built
+  return()
+endif()
 
 # The dof command: runs the built executable on small generated inputs (ctest -R cli).
 add_executable(test_cli test_cli.cpp test_cli_render.cpp test_cli_faults.cpp cli_test_helpers.cpp)

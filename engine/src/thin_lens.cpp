@@ -32,6 +32,32 @@ glm::vec2 concentric_disc(float u, float v) {
   return b * glm::vec2(std::cos(phi), std::sin(phi));
 }
 
+// The unit square onto a regular polygon of `corners` corners on the unit circle, turned by
+// `rotation` (radians), as Cycles samples a bladed aperture: u picks one of the triangles
+// between the centre and a side (and is reused within it), then a uniform point in that
+// triangle. At rotation 0 triangle 0's side is vertical, facing +x.
+glm::vec2 polygon_point(int corners, float rotation, float u, float v) {
+  const float n = static_cast<float>(corners);
+  const float corner = std::min(std::floor(u * n), n - 1.0f);
+  const float su = std::sqrt(u * n - corner);
+  const float a = 1.0f - su, b = v * su;  // barycentric weights of the side's two corners
+  const float half = 3.14159265f / n;
+  const glm::vec2 p((a + b) * std::cos(half), (a - b) * std::sin(half));
+  const float turn = rotation + corner * 2.0f * half;
+  const float c = std::cos(turn), s = std::sin(turn);
+  return glm::vec2(c * p.x - s * p.y, s * p.x + c * p.y);
+}
+
+// A point of the unit aperture (its circle of radius 1) for a point of the unit square.
+glm::vec2 aperture_point(const base::Aperture& aperture, float u, float v) {
+  glm::vec2 p =
+      aperture.blades >= 3
+          ? polygon_point(aperture.blades, aperture.rotation_deg * (3.14159265f / 180.0f), u, v)
+          : concentric_disc(u, v);
+  p.x /= aperture.ratio;  // anamorphic: squeezed horizontally
+  return p;
+}
+
 }  // namespace
 
 std::vector<LensSample> thin_lens_samples(const ThinLensSettings& settings) {
@@ -49,7 +75,7 @@ std::vector<LensSample> thin_lens_samples(const ThinLensSettings& settings) {
       const float u = (static_cast<float>(i) + rng.uniform()) / static_cast<float>(side);
       const float v = (static_cast<float>(j) + rng.uniform()) / static_cast<float>(side);
       LensSample s;
-      s.offset = aperture_radius * concentric_disc(u, v);
+      s.offset = aperture_radius * aperture_point(lens.aperture, u, v);
       s.jitter = glm::vec2(rng.uniform() - 0.5f, rng.uniform() - 0.5f);
       samples.push_back(s);
     }

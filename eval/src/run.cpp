@@ -278,6 +278,9 @@ void run(const Options& o, const Services& services) {
       const EvalPreset& preset = all[pi];
       postfx::DofSettings s = preset.settings;
       s.coc.lens = lens;
+      // A method that draws round discs only runs with the round aperture of the same f-number:
+      // its best attempt at a shaped truth, which the shape scores then show.
+      if (!postfx::find_method(s.method)->shapes_aperture) s.coc.lens.aperture = {};
       s.coc.max_coc_px =
           auto_max_coc ? postfx::physical_max_coc(s.coc.lens, sharp.depth_view()) : o.max_coc_px;
       s.threads = o.threads;

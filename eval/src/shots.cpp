@@ -203,6 +203,15 @@ std::vector<Shot> make_shots() {
         {50.0f, 1.4f, 3.6f, kSensorMm}, look_at({-0.35f, 0.2f, -0.3f}, {0.35f, 0.15f, -3.985f}),
         teapots_low_props);
   default_view("bokeh", "the scene's view: a sharp teapot before far HDR lights");
+  {
+    // The same view through a lens with six blades, turned 15 degrees: the far lights' discs
+    // are hexagons (methods that draw round discs only are run with the round aperture).
+    Shot shot = s.back();
+    shot.name = "bokeh-blades";
+    shot.what = "the scene's view through six aperture blades turned 15 degrees: hexagonal discs";
+    shot.lens.aperture = {6, 15.0f, 1.0f};
+    s.push_back(shot);
+  }
   posed("bokeh-grille", "bokeh",
         "through a window grille 1 m away: the far lights' discs cut by blurred bars; beads of "
         "light before the focus",

@@ -7,3 +7,7 @@ float u_scalePx;      // thin lens: the CoC of a point at infinity, full-res px 
 float u_focusM;       // focus distance, m
 float u_focalRangeM;  // focal range: distance from the focus plane to full blur, m
 float u_maxCocPx;     // CoC diameter clamp, full-res px
+// The aperture's shape (base::Aperture; aperture.glsl draws it)
+int u_apertureBlades;      // 0 a circle, else a regular polygon of this many corners
+float u_apertureRotation;  // radians, counter-clockwise
+float u_apertureRatio;     // the horizontal squeeze, >= 1

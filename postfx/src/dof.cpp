@@ -49,6 +49,11 @@ std::string validate(const DofSettings& s) {
       e << "focus distance must be >= 0 m";
   }
   if (!e.str().empty()) return e.str();
+  const base::Aperture& a = c.lens.aperture;
+  if (a.blades != 0 && (a.blades < 3 || a.blades > 16))
+    return "aperture blades must be 0 (a circle) or 3..16";
+  if (!std::isfinite(a.rotation_deg)) return "aperture rotation must be finite";
+  if (!(a.ratio >= 1.0f && a.ratio <= 4.0f)) return "aperture ratio must be 1..4";
   if (!std::isfinite(c.max_coc_px) || c.max_coc_px < 0 || c.max_coc_px > 256)
     return "max CoC must be 0..256 px";
   const MethodInfo* method = find_method(s.method);
@@ -58,6 +63,13 @@ std::string validate(const DofSettings& s) {
     std::string known;
     for (const ParamSpec& p : method->params) known += (known.empty() ? "" : ", ") + p.name;
     return method->name + " has no parameter '" + name + "' (its parameters: " + known + ")";
+  }
+  if (!a.is_round() && !method->shapes_aperture) {
+    std::string shaping;
+    for (const MethodInfo* m : methods())
+      if (m->shapes_aperture) shaping += (shaping.empty() ? "" : ", ") + m->name;
+    return method->name + " draws round discs only: an aperture with blades or a ratio needs " +
+           (shaping.empty() ? std::string("a method that shapes its discs") : shaping);
   }
   if (std::string err = method_module(s.method).validate(s.params); !err.empty()) return err;
   for (const ParamSpec& p : method->params) {
@@ -127,8 +139,15 @@ double PassTimes::ms(std::string_view name) const {
 }
 
 CocParams make_coc_params(const CocSettings& c, int image_width) {
-  return {c.model == CocModelKind::ThinLens ? 0 : 1, thin_lens_scale_px(c.lens, image_width),
-          c.lens.focus_m, c.focal_range_m, c.max_coc_px};
+  const base::Aperture& a = c.lens.aperture;
+  return {c.model == CocModelKind::ThinLens ? 0 : 1,
+          thin_lens_scale_px(c.lens, image_width),
+          c.lens.focus_m,
+          c.focal_range_m,
+          c.max_coc_px,
+          a.blades,
+          a.rotation_deg * (3.14159265f / 180.0f),
+          a.ratio};
 }
 
 const char* to_string(Target t) {

@@ -19,7 +19,7 @@ namespace postfx {
 struct CocParams {
 #include "../shaders/coc_params.glsl"
 };
-static_assert(sizeof(CocParams) == 5 * 4, "CocParams must match its std140 block");
+static_assert(sizeof(CocParams) == 8 * 4, "CocParams must match its std140 block");
 
 // The CoC pass's parameters for a frame this wide.
 CocParams make_coc_params(const CocSettings& coc, int image_width);

@@ -19,11 +19,24 @@
 
 namespace base {
 
+// The aperture's shape, named and laid out as Blender Cycles names and lays out its camera's:
+// a circle (blades 0) or a regular polygon of `blades` corners (3 to 16) on the circle of the
+// aperture's radius, turned by rotation_deg counter-clockwise (camera right towards camera up);
+// at rotation 0 a flat side faces camera right, its corners at +-180/blades degrees. Then
+// squeezed horizontally by `ratio` (Cycles' aperture_ratio: x divided by it; 1 is round).
+struct Aperture {
+  int blades = 0;
+  float rotation_deg = 0.0f;
+  float ratio = 1.0f;
+  constexpr bool is_round() const { return blades == 0 && ratio == 1.0f; }
+};
+
 struct ThinLens {
   float focal_length_mm = 50.0f;
   float f_number = 2.0f;          // +inf: a pinhole (see pinhole())
   float focus_m = 5.0f;           // must be beyond the focal length
   float sensor_width_mm = 36.0f;  // Blender's default (full frame)
+  Aperture aperture{};            // its shape; the f-number sets the circle it is inscribed in
 
   // A pinhole with this framing: the f-number +inf, so the aperture is exactly 0 (every CoC 0,
   // every ground-truth lens sample at the lens centre), not a tiny one faked by a huge N.

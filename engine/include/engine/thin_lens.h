@@ -1,6 +1,7 @@
 // The thin-lens ground truth: the accumulation-buffer method. The scene is rendered from K
-// points stratified over the aperture disc, each with the frustum sheared so the focus plane
-// stays fixed and a sub-pixel jitter, and the renders are averaged in linear HDR.
+// points stratified over the aperture (its disc or polygon, as Cycles samples them), each with the
+// frustum sheared so the focus plane stays fixed and a sub-pixel jitter, and the renders are
+// averaged in linear HDR.
 #pragma once
 
 #include <functional>

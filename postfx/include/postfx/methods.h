@@ -40,6 +40,9 @@ struct MethodInfo {
   std::string summary;  // one line for --help
   std::vector<ParamSpec> params;
   std::vector<Preset> presets;
+  // Draws its discs in the lens's aperture shape (base::Aperture: blades, rotation, ratio);
+  // the others draw round discs only, and validate() refuses a shaped aperture for them.
+  bool shapes_aperture = false;
 };
 
 // Every method, in a fixed order (the order of --help, the eval report and the M key).

@@ -33,12 +33,12 @@ void dilate_rows(ConstImageView tile_min, ConstImageView tile_max, int tile_radi
     for (int x = 0; x < reach.width; ++x) reach.at(x, y) = s.layeredDilatePixel(glm::ivec2(x, y));
 }
 
-void gather_rows(const LayeredTables& t, const ConstRgbView& half, ConstImageView half_coc,
-                 ConstImageView share, ConstImageView reach, const LayeredHalf& out, int y0,
-                 int y1) {
+void gather_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
+                 ConstImageView half_coc, ConstImageView share, ConstImageView reach,
+                 const LayeredHalf& out, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
     for (int x = 0; x < half_coc.width; ++x)
-      ref::layered_gather(t, half, half_coc, share, reach, out, x, y);
+      ref::layered_gather(t, lens, half, half_coc, share, reach, out, x, y);
 }
 
 void composite_rows(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
@@ -74,7 +74,11 @@ MethodInfo info() {
   m.params = {
       {"rings", ParamKind::Integer, 2, 8, 4,
        "rings of the quarter-res gather, 1 + 4N(N+1) samples (49 at 3, 81 at 4)"},
+      {"lens-inversion", ParamKind::Switch, 0, 1, 0,
+       "discs before the focus plane upright and those behind it turned 180 degrees, as a thin "
+       "lens images them (shows with an odd blade count); off: every disc as a far one"},
   };
+  m.shapes_aperture = true;
   const char* tiers[] = {"low", "medium", "high"};
   int i = 0;
   for (int n : {3, 4, 5})
@@ -129,8 +133,8 @@ class LayeredChain final : public MethodChain {
          th},
         {"gather",
          [this, half, layers](int y0, int y1) {
-           kernels_->gather(tables_, half.color, half.coc, share_.view(), reach_.view(), layers, y0,
-                            y1);
+           kernels_->gather(tables_, *half.coc_params, half.color, half.coc, share_.view(),
+                            reach_.view(), layers, y0, y1);
          },
          hh},
         {"composite",
@@ -164,6 +168,7 @@ LayeredTables make_layered_tables(const MethodParams& params) {
   LayeredTables t;
   t.rings = static_cast<int>(param_value(m, params, "rings"));
   disc_points(t.rings, t.ring_x, t.ring_y);
+  t.lens_inversion = static_cast<int>(param_value(m, params, "lens-inversion"));
   return t;
 }
 

@@ -19,6 +19,7 @@ inline constexpr int kLayeredTileHalf = 8;  // quarter-res pixels per tile side
 struct LayeredTables {
   int rings = 0;
   std::vector<float> ring_x, ring_y;  // the quarter-res gather's larger discs
+  int lens_inversion = 0;  // 1: discs before the focus plane upright, as a thin lens images them
 };
 LayeredTables make_layered_tables(const MethodParams& params);
 // Tiles searched either side when dilating, enough for the largest CoC the clamp allows.
@@ -45,9 +46,9 @@ struct LayeredKernels {
   void (*tiles)(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y0, int y1);
   void (*dilate)(ConstImageView tile_min, ConstImageView tile_max, int tile_radius, ImageView reach,
                  int y0, int y1);
-  void (*gather)(const LayeredTables& t, const ConstRgbView& half, ConstImageView half_coc,
-                 ConstImageView share, ConstImageView reach, const LayeredHalf& out, int y0,
-                 int y1);
+  void (*gather)(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
+                 ConstImageView half_coc, ConstImageView share, ConstImageView reach,
+                 const LayeredHalf& out, int y0, int y1);
   void (*composite)(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
                     ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out,
                     int y0, int y1);
@@ -84,13 +85,13 @@ struct LayeredDilateShader {
 #include "layered_dilate.glsl"
 };
 
-struct LayeredGatherShader {
+struct LayeredGatherShader : CocParams {  // the aperture's members, for aperture.glsl
   const LayeredTables& tables;
   ConstRgbView in;
   ConstImageView coc;
   ConstImageView share;
   ConstImageView reach;
-  int u_rings, u_ringCount;
+  int u_rings, u_ringCount, u_lensInversion;
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
   float halfShare(ivec2 p) const { return share.at(p.x, p.y); }
@@ -102,6 +103,7 @@ struct LayeredGatherShader {
                 tables.ring_y[static_cast<std::size_t>(i)]);
   }
 #include "layered_gather.glsl"
+#include "shaders/aperture.glsl"
 };
 
 struct LayeredCompositeShader {
@@ -138,11 +140,26 @@ inline void layered_downsample(const ConstRgbView& color, ConstImageView coc, co
   share.at(x, y) = t.share;
 }
 
-inline void layered_gather(const LayeredTables& t, const ConstRgbView& half,
+inline glsl::LayeredGatherShader layered_gather_shader(const LayeredTables& t,
+                                                       const CocParams& lens,
+                                                       const ConstRgbView& half,
+                                                       ConstImageView half_coc,
+                                                       ConstImageView share, ConstImageView reach) {
+  return {lens,
+          t,
+          half,
+          half_coc,
+          share,
+          reach,
+          t.rings,
+          static_cast<int>(t.ring_x.size()),
+          t.lens_inversion};
+}
+
+inline void layered_gather(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
                            ConstImageView half_coc, ConstImageView share, ConstImageView reach,
                            const LayeredHalf& out, int x, int y) {
-  glsl::LayeredGatherShader s{
-      t, half, half_coc, share, reach, t.rings, static_cast<int>(t.ring_x.size())};
+  glsl::LayeredGatherShader s = layered_gather_shader(t, lens, half, half_coc, share, reach);
   const glsl::LayeredLayers l = s.layeredGatherPixel(glm::ivec2(x, y));
   glsl::store_rgb(out.near_rgb, {x, y}, glm::vec3(l.nearLayer));
   out.near_alpha.at(x, y) = l.nearLayer.w;

@@ -4,7 +4,9 @@
 //
 // Every sample is treated as the disc it scatters (scatter as you gather): a sample at
 // distance d reaches the pixel when its own CoC radius r exceeds d, with a one-pixel ramp,
-// and then weighs its disc's density, the sampled area over pi r^2. A near layer summing
+// and then weighs its disc's density, the sampled area over the disc's area (pi r^2 for a
+// round aperture). The quarter-res discs take the aperture's shape (aperture.glsl); the slight
+// blur's, a few pixels wide, stay round. A near layer summing
 // those weights is its coverage: a blurred foreground that covers the whole disc is opaque, a
 // bar thinner than its disc lets what is behind it show through, and its edge is as wide as
 // its CoC. A sample behind the pixel cannot spread over it (the pixel occludes it), so its
@@ -31,12 +33,13 @@ float layeredReachRadius(float sampleCoc, float centreCoc, float scale) {
 }
 
 // A sample's weight: its disc's density over `area`, the area the sample stands for, times how
-// much of that area its disc covers at distance d: a ramp as wide as the samples' spacing (at
-// least a pixel), centred on the disc's edge.
-float layeredSampleWeight(float radius, float d, float area, float spacing) {
+// much of that area its disc covers at distance d (in the disc's own shape, apertureDistance):
+// a ramp as wide as the samples' spacing (at least a pixel), centred on the disc's edge.
+// unitArea is the area of the disc's shape at radius 1 (pi for a circle).
+float layeredSampleWeight(float radius, float d, float area, float spacing, float unitArea) {
   float cover = clamp((radius - d) / max(spacing, 1.0f) + 0.5f, 0.0f, 1.0f);
   float r = max(radius, 0.5f);
-  return cover * area / (3.14159265f * r * r);
+  return cover * area / (unitArea * r * r);
 }
 
 // The gathers' rings: the centre, then ring k of 8k points at k spacings. Each point stands

@@ -52,7 +52,8 @@ vec3 layeredSlightPixel(ivec2 p, float centreCoc, float reach) {
       float c = fullCoc(q);
       if (c <= -kLayeredNearMinCoc) continue;  // the near layer's
       float d = sqrt(float(dx * dx + dy * dy));
-      float w = layeredSampleWeight(layeredReachRadius(c, centreCoc, 0.5f), d, 1.0f, 1.0f);
+      float w =
+          layeredSampleWeight(layeredReachRadius(c, centreCoc, 0.5f), d, 1.0f, 1.0f, 3.14159265f);
       sum += w * vec4(sanitizeColor3(sharpColor(q)), 1.0f);
       if (dx != 0 || dy != 0) others += w;
     }

@@ -1,5 +1,6 @@
 // GL path, the layered method's gather: layered_gather.glsl per quarter-res pixel, the near
-// layer and the far layer into two images; the ring points from the CPU as an SSBO.
+// layer and the far layer into two images; the ring points from the CPU as an SSBO, the lens
+// (its aperture) as the CoC pass's uniform block.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -13,8 +14,13 @@ layout(std430, binding = 0) readonly buffer RingPoints {
 };
 uniform int u_rings;
 uniform int u_ringCount;
+uniform int u_lensInversion;
+layout(std140, binding = 0) uniform CocParams {
+#include "coc_params.glsl"
+};
 #include "common.glsl"
 #include "sampling.glsl"
+#include "aperture.glsl"
 #include "layered_common.glsl"
 
 ivec2 halfSize() {

@@ -3,7 +3,9 @@
 // Expects halfSize(), halfTexel(ivec2) (rgb colour, w CoC), halfShare(ivec2) (the share of
 // its block the texel stands for), pixelReach(ivec2) (the dilated
 // tile reach, full-res px), u_rings, u_ringCount (1 + 4 u_rings (u_rings + 1) samples),
-// ringPoint(int) (the unit disc's points, the centre first).
+// ringPoint(int) (the unit disc's points, the centre first), u_lensInversion (1: discs
+// before the focus plane upright, as a thin lens images them; 0: every disc as a far one),
+// and aperture.glsl with its uniforms.
 
 LayeredLayers layeredGatherPixel(ivec2 p) {
   vec4 centre = halfTexel(p);
@@ -22,6 +24,7 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
   int count = texels ? side * side : u_ringCount;
   float spacing = texels ? 1.0f : reach / float(u_rings);
   float area = texels ? 1.0f : layeredSampleArea(spacing);
+  float unitArea = apertureArea();
   vec4 nearSum = vec4(0.0f);
   vec4 farSum = vec4(0.0f);
   vec4 holeSum = vec4(0.0f);
@@ -30,10 +33,9 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
                      : p + ivec2(floor(ringPoint(i) * reach + 0.5f));
     if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
     vec4 s = halfTexel(q);
-    vec2 dq = vec2(q - p);
-    float d = sqrt(dq.x * dq.x + dq.y * dq.y);
-    float w = halfShare(q) *
-              layeredSampleWeight(layeredReachRadius(s.w, centre.w, 0.25f), d, area, spacing);
+    float d = apertureDistance(vec2(q - p), u_lensInversion != 0 && s.w < 0.0f);
+    float w = halfShare(q) * layeredSampleWeight(layeredReachRadius(s.w, centre.w, 0.25f), d, area,
+                                                 spacing, unitArea);
     if (s.w <= -kLayeredNearMinCoc) {
       nearSum += w * vec4(vec3(s), 1.0f);
     } else {

@@ -29,6 +29,7 @@ class LayeredGl final : public GlMethodChain {
     rings_ = glpath::buffer(points);
     glpath::set_uniform(gather_.get(), "u_rings", t.rings);
     glpath::set_uniform(gather_.get(), "u_ringCount", static_cast<int>(points.size()));
+    glpath::set_uniform(gather_.get(), "u_lensInversion", t.lens_inversion);
     passes_ = {
         {"downsample",
          [this](const GlHalfRes& h) {
@@ -59,6 +60,7 @@ class LayeredGl final : public GlMethodChain {
          [this](const GlHalfRes& h) {
            glUseProgram(gather_.get());
            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, rings_.get());
+           glBindBufferBase(GL_UNIFORM_BUFFER, 0, h.coc_params);
            glBindTextureUnit(0, h.half);
            glBindTextureUnit(1, share_.get());
            glBindTextureUnit(2, reach_.get());

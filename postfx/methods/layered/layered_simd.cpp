@@ -3,7 +3,8 @@
 // vector of pixels at a time. A vector never crosses a tile (8 quarter-res or 16 full-res
 // pixels), so its lanes share the tile's reach and with it every sample offset: each sample is
 // a contiguous load, no gather. Vectors whose samples would leave the image, and the cheap
-// passes (downsample, tiles, dilate), use the reference rows.
+// passes (downsample, tiles, dilate), use the reference rows. Arithmetic is hn::Add, hn::Mul
+// and so on, not operators, which SVE's sizeless vectors lack (see simd/common-inl.h).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "methods/layered/layered_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -29,23 +30,28 @@ HWY_INLINE hn::Vec<D> SanitizeColor(D d, hn::Vec<D> v) {
 // Mirrors layered_common.glsl's layeredReachRadius and layeredSampleWeight.
 template <class D>
 HWY_INLINE hn::Vec<D> SampleWeight(D d, hn::Vec<D> sample_coc, hn::Vec<D> centre_coc,
-                                   hn::Vec<D> centre_radius, float scale, float distance,
-                                   float area, float spacing) {
-  const hn::Vec<D> r = hn::Abs(sample_coc) * hn::Set(d, scale);
+                                   hn::Vec<D> centre_radius, float scale, hn::Vec<D> distance,
+                                   float area, float spacing, float unit_area) {
+  const hn::Vec<D> r = hn::Mul(hn::Abs(sample_coc), hn::Set(d, scale));
   const hn::Vec<D> radius =
       hn::IfThenElse(hn::Gt(sample_coc, centre_coc), hn::Min(r, centre_radius), r);
-  const hn::Vec<D> cover =
-      hn::Min(hn::Max((radius - hn::Set(d, distance)) / hn::Set(d, std::max(spacing, 1.0f)) +
-                          hn::Set(d, 0.5f),
-                      hn::Zero(d)),
-              hn::Set(d, 1.0f));
+  const hn::Vec<D> cover = hn::Min(
+      hn::Max(hn::Add(hn::Div(hn::Sub(radius, distance), hn::Set(d, std::max(spacing, 1.0f))),
+                      hn::Set(d, 0.5f)),
+              hn::Zero(d)),
+      hn::Set(d, 1.0f));
   const hn::Vec<D> rr = hn::Max(radius, hn::Set(d, 0.5f));
-  return cover * hn::Set(d, area) / (hn::Set(d, 3.14159265f) * rr * rr);
+  return hn::Div(hn::Mul(cover, hn::Set(d, area)), hn::Mul(hn::Mul(hn::Set(d, unit_area), rr), rr));
 }
 
-void GatherRows(const LayeredTables& t, const ConstRgbView& half, ConstImageView half_coc,
-                ConstImageView share, ConstImageView reach, const LayeredHalf& out, int y0,
-                int y1) {
+void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
+                ConstImageView half_coc, ConstImageView share, ConstImageView reach,
+                const LayeredHalf& out, int y0, int y1) {
+  // The shader's aperture functions, which depend on the offset alone: scalar, once a sample.
+  glsl::LayeredGatherShader shape =
+      ref::layered_gather_shader(t, lens, half, half_coc, share, reach);
+  const float unit_area = shape.apertureArea();
+  const bool inverts = t.lens_inversion != 0;
   const hn::CappedTag<float, kLayeredTileHalf> d;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -62,14 +68,14 @@ void GatherRows(const LayeredTables& t, const ConstRgbView& half, ConstImageView
                           y - extent >= 0 && y + extent < h;
       if (r_half < 0.25f || !inside) {
         for (int i = x; i < std::min(x + n, w); ++i)
-          ref::layered_gather(t, half, half_coc, share, reach, out, i, y);
+          ref::layered_gather(t, lens, half, half_coc, share, reach, out, i, y);
         continue;
       }
       const int count = texels ? side * side : ring_count;
       const float spacing = texels ? 1.0f : r_half / static_cast<float>(t.rings);
       const float area = texels ? 1.0f : glsl::layeredSampleArea(spacing);
       const V centre = hn::LoadU(d, half_coc.row(y) + x);
-      const V centre_radius = hn::Abs(centre) * hn::Set(d, 0.25f);
+      const V centre_radius = hn::Mul(hn::Abs(centre), hn::Set(d, 0.25f));
       V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
       V hr = nr, hg = nr, hb = nr, hw = nr;
       const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
@@ -82,36 +88,41 @@ void GatherRows(const LayeredTables& t, const ConstRgbView& half, ConstImageView
           ox = static_cast<int>(std::floor(t.ring_x[static_cast<std::size_t>(i)] * r_half + 0.5f));
           oy = static_cast<int>(std::floor(t.ring_y[static_cast<std::size_t>(i)] * r_half + 0.5f));
         }
-        const float dist = std::sqrt(static_cast<float>(ox) * static_cast<float>(ox) +
-                                     static_cast<float>(oy) * static_cast<float>(oy));
+        const glm::vec2 offset(static_cast<float>(ox), static_cast<float>(oy));
+        const V far_dist = hn::Set(d, shape.apertureDistance(offset, false));
         const int qx = x + ox, qy = y + oy;
         const V sc = hn::LoadU(d, half_coc.row(qy) + qx);
-        const V wt = hn::LoadU(d, share.row(qy) + qx) *
-                     SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area, spacing);
+        const V dist =
+            inverts ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)),
+                                     hn::Set(d, shape.apertureDistance(offset, true)), far_dist)
+                    : far_dist;
+        const V wt = hn::Mul(
+            hn::LoadU(d, share.row(qy) + qx),
+            SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area, spacing, unit_area));
         const V r = hn::LoadU(d, half.c[0].row(qy) + qx);
         const V g = hn::LoadU(d, half.c[1].row(qy) + qx);
         const V b = hn::LoadU(d, half.c[2].row(qy) + qx);
         const auto is_near = hn::Le(sc, near_min);
         const V wn = hn::IfThenElseZero(is_near, wt), wf = hn::IfThenZeroElse(is_near, wt);
-        nr = nr + wn * r;
-        ng = ng + wn * g;
-        nb = nb + wn * b;
-        nw = nw + wn;
-        fr = fr + wf * r;
-        fg = fg + wf * g;
-        fb = fb + wf * b;
-        fw = fw + wf;
-        hr = hr + hn::IfThenZeroElse(is_near, r);
-        hg = hg + hn::IfThenZeroElse(is_near, g);
-        hb = hb + hn::IfThenZeroElse(is_near, b);
-        hw = hw + hn::IfThenZeroElse(is_near, one);
+        nr = hn::Add(nr, hn::Mul(wn, r));
+        ng = hn::Add(ng, hn::Mul(wn, g));
+        nb = hn::Add(nb, hn::Mul(wn, b));
+        nw = hn::Add(nw, wn);
+        fr = hn::Add(fr, hn::Mul(wf, r));
+        fg = hn::Add(fg, hn::Mul(wf, g));
+        fb = hn::Add(fb, hn::Mul(wf, b));
+        fw = hn::Add(fw, wf);
+        hr = hn::Add(hr, hn::IfThenZeroElse(is_near, r));
+        hg = hn::Add(hg, hn::IfThenZeroElse(is_near, g));
+        hb = hn::Add(hb, hn::IfThenZeroElse(is_near, b));
+        hw = hn::Add(hw, hn::IfThenZeroElse(is_near, one));
       }
       const V alpha = hn::Min(nw, one);
       const auto has_near = hn::Gt(nw, hn::Zero(d));
-      const V k = alpha / nw;
-      hn::StoreU(hn::IfThenElseZero(has_near, nr * k), d, out.near_rgb.c[0].row(y) + x);
-      hn::StoreU(hn::IfThenElseZero(has_near, ng * k), d, out.near_rgb.c[1].row(y) + x);
-      hn::StoreU(hn::IfThenElseZero(has_near, nb * k), d, out.near_rgb.c[2].row(y) + x);
+      const V k = hn::Div(alpha, nw);
+      hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nr, k)), d, out.near_rgb.c[0].row(y) + x);
+      hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(ng, k)), d, out.near_rgb.c[1].row(y) + x);
+      hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nb, k)), d, out.near_rgb.c[2].row(y) + x);
       hn::StoreU(hn::IfThenElseZero(has_near, alpha), d, out.near_alpha.row(y) + x);
       const auto has_far = hn::Gt(fw, hn::Set(d, 1e-6f));
       const auto has_hole = hn::Gt(hw, hn::Zero(d));
@@ -119,8 +130,8 @@ void GatherRows(const LayeredTables& t, const ConstRgbView& half, ConstImageView
       const V* hole[3] = {&hr, &hg, &hb};
       for (int ch = 0; ch < 3; ++ch) {
         const V c = hn::LoadU(d, half.c[ch].row(y) + x);
-        const V v =
-            hn::IfThenElse(has_far, *far[ch] / fw, hn::IfThenElse(has_hole, *hole[ch] / hw, c));
+        const V v = hn::IfThenElse(has_far, hn::Div(*far[ch], fw),
+                                   hn::IfThenElse(has_hole, hn::Div(*hole[ch], hw), c));
         hn::StoreU(v, d, out.far_rgb.c[ch].row(y) + x);
       }
     }
@@ -155,7 +166,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
         continue;
       }
       const V c = hn::LoadU(d, coc.row(y) + x);
-      const V c_radius = hn::Abs(c) * hn::Set(d, 0.5f);
+      const V c_radius = hn::Mul(hn::Abs(c), hn::Set(d, 0.5f));
       // The full-res gather of slight blur, for every lane (the lanes that need none ignore it).
       V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
       const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
@@ -163,21 +174,22 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
         for (int dx = -dense; dx <= dense; ++dx) {
           const int qx = x + dx, qy = y + dy;
           const V qc = hn::LoadU(d, coc.row(qy) + qx);
-          const float dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
-          const V wt = hn::IfThenZeroElse(hn::Le(qc, near_min),
-                                          SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, 1.0f));
-          sr = sr + wt * SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx));
-          sg = sg + wt * SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx));
-          sb = sb + wt * SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx));
-          sw = sw + wt;
-          if (dx != 0 || dy != 0) others = others + wt;
+          const V dist = hn::Set(d, std::sqrt(static_cast<float>(dx * dx + dy * dy)));
+          const V wt = hn::IfThenZeroElse(
+              hn::Le(qc, near_min),
+              SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, 1.0f, 3.14159265f));
+          sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx))));
+          sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx))));
+          sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx))));
+          sw = hn::Add(sw, wt);
+          if (dx != 0 || dy != 0) others = hn::Add(others, wt);
         }
       // Nothing else reaches a lane's pixel: itself, exactly, as the reference.
       const auto has = hn::Gt(others, hn::Zero(d));
       const V* sums[3] = {&sr, &sg, &sb};
       for (int ch = 0; ch < 3; ++ch) {
         const V sharp = SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x));
-        hn::Store(hn::IfThenElse(has, *sums[ch] / sw, sharp), d, slight[ch]);
+        hn::Store(hn::IfThenElse(has, hn::Div(*sums[ch], sw), sharp), d, slight[ch]);
       }
       // The layers' upsampling and the blend, per pixel as the reference does them.
       for (int i = 0; i < n; ++i) {

@@ -1,0 +1,167 @@
+// Discs in the aperture's shape: a single bright point through the layered method against the
+// analytic polygon (blades, rotation, anamorphic ratio), the lens's inversion between a point
+// before and one behind the focus plane, the energy a disc keeps, and which methods refuse a
+// shaped aperture.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "aperture_shape.h"
+#include "postfx/dof.h"
+
+using namespace postfx;
+
+namespace {
+
+constexpr int kW = 192, kH = 128;
+constexpr float kPoint = 100.0f;  // the point's linear colour, each of its 2x2 pixels
+
+// A lens whose CoC at infinity is `coc_px` wide at kW pixels, focused at 5 m, with this aperture.
+ThinLens shaped_lens(float coc_px, const base::Aperture& aperture) {
+  ThinLens l;
+  l.focal_length_mm = 50;
+  l.focus_m = 5;
+  l.sensor_width_mm = 36;
+  l.f_number = static_cast<float>(0.05 * 0.05 / 5.0 / 0.036 * kW / coc_px);
+  l.aperture = aperture;
+  return l;
+}
+
+struct Disc {
+  double iou = 0;  // of the pixels above half the plateau against the thin lens's disc
+  double iou_upright = 0, iou_turned = 0;  // against the aperture upright, and turned
+  double energy = 0;                       // the output's total over the point's
+};
+
+// A 2x2 point (on one quarter-res texel) at signed CoC `coc_px` on a black background of the
+// same depth, through the layered method; its disc against the analytic one.
+Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversion,
+                Target target = Target::Best) {
+  const ThinLens lens = shaped_lens(40.0f, aperture);
+  const float scale = thin_lens_scale_px(lens, kW);
+  const float depth = lens.focus_m / (1.0f - coc_px / scale);
+  const int px = 96, py = 64;  // the point's top-left pixel; its centre is at (96, 64) + 0.5
+  RgbImage color(kW, kH);
+  Plane depth_plane(kW, kH);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const bool on = (x == px || x == px + 1) && (y == py || y == py + 1);
+      for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = on ? kPoint : 0.0f;
+      depth_plane.at(x, y) = depth;
+    }
+  DofSettings s;
+  s.method = "layered";
+  s.params = {{"lens-inversion", lens_inversion ? 1 : 0}};
+  s.coc.lens = lens;
+  s.coc.max_coc_px = 64;
+  s.target = target;
+  s.threads = 2;
+  DepthOfField dof(s);
+  RgbImage out(kW, kH);
+  dof.apply(color.view(), depth_plane.view(), out.view());
+
+  const double r = 0.5 * std::abs(coc_px), cx = px + 1.0, cy = py + 1.0;
+  double total = 0, peak = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      total += out.c[1].at(x, y);
+      if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) < 0.4 * r)
+        peak = std::max<double>(peak, out.c[1].at(x, y));
+    }
+  auto iou = [&](bool upright) {
+    double both = 0, either = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const bool lit = out.c[1].at(x, y) > 0.5 * peak;
+        const bool in =
+            testutil::inside_disc(aperture, (x + 0.5 - cx) / r, (y + 0.5 - cy) / r, upright);
+        both += lit && in;
+        either += lit || in;
+      }
+    return either > 0 ? both / either : 0.0;
+  };
+  Disc d;
+  d.iou_upright = iou(true);
+  d.iou_turned = iou(false);
+  d.iou = coc_px < 0 && lens_inversion ? d.iou_upright : d.iou_turned;
+  d.energy = total / (4.0 * kPoint);
+  return d;
+}
+
+}  // namespace
+
+// 5 and 6 blades at two rotations, and an anamorphic ratio of 1.5: the far point's disc is the
+// aperture turned 180 degrees, at the CoC's size.
+TEST(Aperture, FarPointDiscIsTheTurnedPolygon) {
+  for (const base::Aperture a :
+       {base::Aperture{5, 0, 1}, base::Aperture{5, 20, 1}, base::Aperture{6, 0, 1},
+        base::Aperture{6, 15, 1}, base::Aperture{0, 0, 1.5f}, base::Aperture{0, 0, 1}}) {
+    const Disc d = point_disc(a, 16.0f, false);
+    std::printf("%d blades at %.0f deg, ratio %.1f: IoU %.3f, energy %.3f\n", a.blades,
+                a.rotation_deg, a.ratio, d.iou, d.energy);
+    EXPECT_GE(d.iou, 0.85) << a.blades << " blades at " << a.rotation_deg;
+    EXPECT_NEAR(d.energy, 1.0, 0.05) << a.blades << " blades at " << a.rotation_deg;
+  }
+}
+
+// A 5-bladed polygon is not symmetric under a half turn, so the disc tells which way it
+// points: with the lens's inversion on, a point before the focus plane shows the aperture
+// upright and one behind it turned; with it off (the default) both show it turned. A pentagon
+// and its half turn overlap by 0.82 (IoU), so the wrong orientation scores that much.
+TEST(Aperture, OddBladesInvertBetweenNearAndFarOnlyWithLensInversion) {
+  const base::Aperture five{5, 0, 1};
+  for (bool inversion : {false, true}) {
+    const Disc near_disc = point_disc(five, -16.0f, inversion);
+    const Disc far_disc = point_disc(five, 16.0f, inversion);
+    std::printf("inversion %d: near upright %.3f turned %.3f, far upright %.3f turned %.3f\n",
+                inversion, near_disc.iou_upright, near_disc.iou_turned, far_disc.iou_upright,
+                far_disc.iou_turned);
+    EXPECT_GE(far_disc.iou_turned, 0.85);
+    EXPECT_LT(far_disc.iou_upright, far_disc.iou_turned - 0.05);
+    if (inversion) {
+      EXPECT_GE(near_disc.iou_upright, 0.85);
+      EXPECT_LT(near_disc.iou_turned, near_disc.iou_upright - 0.05);
+    } else {
+      EXPECT_GE(near_disc.iou_turned, 0.85);
+      EXPECT_LT(near_disc.iou_upright, near_disc.iou_turned - 0.05);
+    }
+  }
+}
+
+TEST(Aperture, TargetsAgreeOnShapedDiscs) {
+  const base::Aperture a{6, 10, 1.25f};
+  const Disc reference = point_disc(a, 16.0f, true, Target::Scalar);
+  for (Target t : available_targets()) {
+    const Disc d = point_disc(a, 16.0f, true, t);
+    EXPECT_NEAR(d.iou, reference.iou, 1e-3) << to_string(t);
+    EXPECT_NEAR(d.energy, reference.energy, 1e-4) << to_string(t);
+  }
+}
+
+TEST(Aperture, MethodsThatDrawRoundDiscsRefuseAShapedAperture) {
+  DofSettings s;
+  s.coc.lens.aperture = base::Aperture{6, 0, 1};
+  for (const MethodInfo* m : methods()) {
+    s.method = m->name;
+    const std::string err = validate(s);
+    if (m->shapes_aperture) {
+      EXPECT_EQ(err, "") << m->name;
+    } else {
+      EXPECT_NE(err.find("round discs only"), std::string::npos) << m->name << ": " << err;
+      EXPECT_NE(err.find("layered"), std::string::npos) << err;
+    }
+  }
+  s.method = "layered";
+  s.coc.lens.aperture = base::Aperture{2, 0, 1};
+  EXPECT_NE(validate(s), "");
+  s.coc.lens.aperture = base::Aperture{0, 0, 0.5f};
+  EXPECT_NE(validate(s), "");
+  // A round aperture turned is still round: every method takes it.
+  s.coc.lens.aperture = base::Aperture{0, 30, 1};
+  for (const MethodInfo* m : methods()) {
+    s.method = m->name;
+    EXPECT_EQ(validate(s), "") << m->name;
+  }
+}
