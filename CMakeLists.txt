@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)  # install paths: cmake/package.cmake and the libraries' include dirs
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -52,6 +53,12 @@ target_link_libraries(OpenImageIO::OpenImageIO INTERFACE "${OIIO_LIBRARY}" "${OI
 
 # Sets BOKEH_HAVE_GL, which every folder below reads.
 include(glpath/cmake/find_gl.cmake)
+# postfx_gl and engine_gl use internals of postfx and engine, which shared libraries do not export.
+if(BUILD_SHARED_LIBS AND BOKEH_HAVE_GL)
+  message(WARNING "GL path not built with BUILD_SHARED_LIBS: it uses postfx's and engine's "
+                  "internals, which the shared libraries do not export")
+  set(BOKEH_HAVE_GL OFF)
+endif()
 
 add_subdirectory(base)
 add_subdirectory(postfx)
@@ -78,3 +85,5 @@ if(BOKEH_BUILD_BENCH)
   find_package(benchmark CONFIG REQUIRED)
   add_subdirectory(bench)
 endif()
+
+include(cmake/package.cmake)  # cmake --install: headers, libraries, CMake package, pkg-config

@@ -29,7 +29,8 @@ add_library(postfx
   ${_method_sources}
 )
 target_include_directories(postfx
-  PUBLIC include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bokeh>
   PRIVATE src ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(postfx PUBLIC base glm::glm PRIVATE hwy::hwy Threads::Threads)
 # Compile the SIMD passes for Highway's portable fallback, SSE4, AVX2 and AVX-512 only.

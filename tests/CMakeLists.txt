@@ -55,11 +55,14 @@ if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
   gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
 
-# GL path tests. The light pass's shared-source reference needs no GL.
-add_executable(light_reference_tests test_gl_light_reference.cpp)
-target_include_directories(light_reference_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
-target_link_libraries(light_reference_tests PRIVATE engine GTest::gtest_main)
-gtest_discover_tests(light_reference_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# GL path tests. The light pass's shared-source reference needs no GL, but it calls engine's
+# internals, which a shared engine does not export.
+if(NOT BUILD_SHARED_LIBS)
+  add_executable(light_reference_tests test_gl_light_reference.cpp)
+  target_include_directories(light_reference_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
+  target_link_libraries(light_reference_tests PRIVATE engine GTest::gtest_main)
+  gtest_discover_tests(light_reference_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 # The GL path against the CPU paths on headless EGL (llvmpipe in CI).
 if(BOKEH_HAVE_GL)
   add_executable(gl_tests test_gl_postfx.cpp test_gl_renderer.cpp)

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <memory>
 
+#include "base/export.h"
+
 namespace base {
 
 // Rows are padded to a multiple of this many floats (64 bytes) so every row starts aligned.
@@ -39,7 +41,7 @@ struct ConstImageView {
 };
 
 // An owning, 64-byte-aligned float plane.
-class Plane {
+class BOKEH_API Plane {
  public:
   Plane() = default;
   Plane(int width, int height);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "base/export.h"
 #include "base/image.h"
 #include "engine/scene.h"
 
@@ -44,7 +45,7 @@ struct RenderSettings {
 
 // Planar float32 frame; rows padded to base::kRowAlignFloats. depth is metres along the view
 // axis, +inf where only sky is seen.
-class Frame {
+class BOKEH_API Frame {
  public:
   Frame() = default;
   Frame(int width, int height);
@@ -84,7 +85,7 @@ struct RenderStats {
   std::size_t tiles = 0;
 };
 
-class Renderer {
+class BOKEH_API Renderer {
  public:
   // threads <= 0: one per hardware thread. Decodes textures and builds their mipmaps once.
   // The scene is read, not copied: it must outlive the renderer and not change under it.
@@ -106,6 +107,7 @@ class Renderer {
 };
 
 // A camera looking from position at target; yfov in radians.
-Camera look_at(const glm::vec3& position, const glm::vec3& target, const glm::vec3& up, float yfov);
+BOKEH_API Camera look_at(const glm::vec3& position, const glm::vec3& target, const glm::vec3& up,
+                         float yfov);
 
 }  // namespace engine

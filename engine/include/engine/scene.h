@@ -12,10 +12,12 @@
 
 #include <glm/glm.hpp>
 
+#include "base/export.h"
+
 namespace engine {
 
 // A bad or unreadable scene file. The message names the problem (and the glTF object).
-class SceneError : public std::runtime_error {
+class BOKEH_API SceneError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -132,6 +134,6 @@ struct LoadOptions {
 // Loads a .gltf (with external or data-URI buffers and images) or .glb file. Throws
 // SceneError with a message naming the problem on any malformed or inconsistent input; every
 // index and accessor range is checked before it is read.
-Scene load_gltf(const std::string& path, const LoadOptions& options = {});
+BOKEH_API Scene load_gltf(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace engine

@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "base/export.h"
 #include "base/lens.h"
 #include "engine/renderer.h"
 
@@ -26,12 +27,12 @@ struct ThinLensSettings {
 struct LensSample {
   glm::vec2 offset, jitter;
 };
-std::vector<LensSample> thin_lens_samples(const ThinLensSettings& lens);
+BOKEH_API std::vector<LensSample> thin_lens_samples(const ThinLensSettings& lens);
 
 // Renders and averages; frame receives the mean colour and the pinhole depth (the centre of
 // the lens, no jitter). progress(done, total) is called after each sample, if given.
-void render_thin_lens(Renderer& renderer, const Camera& camera, const RenderSettings& settings,
-                      const ThinLensSettings& lens, Frame& frame,
-                      const std::function<void(int, int)>& progress = {});
+BOKEH_API void render_thin_lens(Renderer& renderer, const Camera& camera,
+                                const RenderSettings& settings, const ThinLensSettings& lens,
+                                Frame& frame, const std::function<void(int, int)>& progress = {});
 
 }  // namespace engine

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "base/export.h"
 #include "base/lens.h"
 #include "postfx/image.h"
 #include "postfx/methods.h"
@@ -37,38 +38,39 @@ struct DofSettings {
 };
 
 // Empty when the settings are usable, else one sentence saying what is wrong.
-std::string validate(const DofSettings& settings);
+BOKEH_API std::string validate(const DofSettings& settings);
 
 // CoC of a point at infinity for the thin lens, full-res pixels, for an image this wide
 // (ThinLens::coc_at_infinity_px as a float: the CoC pass's scale).
-float thin_lens_scale_px(const ThinLens& lens, int image_width);
+BOKEH_API float thin_lens_scale_px(const ThinLens& lens, int image_width);
 
 // The CoC clamp a thin lens needs for this depth image: the largest |CoC| (full-res px) of
 // any pixel, sky (and bad depth) counting as infinity, rounded up, at most the 256 px that
 // validate() allows. A clamp below it cuts the blur of what is nearest or farthest.
-float physical_max_coc(const ThinLens& lens, ConstImageView depth);
+BOKEH_API float physical_max_coc(const ThinLens& lens, ConstImageView depth);
 // How many pixels of this depth image a clamp of max_coc_px cuts (their |CoC| exceeds it).
-std::size_t clamped_pixels(const ThinLens& lens, ConstImageView depth, float max_coc_px);
+BOKEH_API std::size_t clamped_pixels(const ThinLens& lens, ConstImageView depth, float max_coc_px);
 
 // The settings with a preset's values applied over their parameters (the method is set too).
-DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset);
+BOKEH_API DofSettings with_preset(DofSettings settings, const MethodInfo& method,
+                                  const Preset& preset);
 
 // Each pass's time, in the order the passes ran; which passes there are depends on the method.
 struct PassTime {
   std::string name;
   double ms = 0;
 };
-struct PassTimes {
+struct BOKEH_API PassTimes {
   std::vector<PassTime> passes;
   double total_ms() const;
   double ms(std::string_view name) const;  // 0 when no pass has this name
 };
 
-const char* to_string(Target t);
+BOKEH_API const char* to_string(Target t);
 // Targets this build compiled and this CPU runs (Scalar always; Best excluded).
-std::vector<Target> available_targets();
+BOKEH_API std::vector<Target> available_targets();
 // The concrete target Best resolves to here.
-Target best_target();
+BOKEH_API Target best_target();
 
 class ThreadPool;
 class MethodChain;
@@ -76,7 +78,7 @@ struct MethodPass;
 
 // The whole chain: CoC, quarter-res downsample, blur, composite. Buffers are kept between
 // frames of the same size. Not safe to call from two threads at once.
-class DepthOfField {
+class BOKEH_API DepthOfField {
  public:
   // Throws std::invalid_argument with validate()'s message on bad settings, or when the
   // requested target is not available on this machine.

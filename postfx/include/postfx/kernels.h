@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "base/export.h"
+
 namespace postfx {
 
 struct CircularComponentCoeffs {
@@ -13,7 +15,7 @@ struct CircularComponentCoeffs {
 };
 
 // The published sets (postfx/data/circular_kernels.csv, compiled in), components 1..6.
-const std::vector<CircularComponentCoeffs>& circular_coefficients(int components);
+BOKEH_API const std::vector<CircularComponentCoeffs>& circular_coefficients(int components);
 
 struct CircularKernel {
   int components = 0;
@@ -26,20 +28,20 @@ struct CircularKernel {
   double normalisation = 0;  // the S of Garcia's 1/sqrt(S), before scaling
 };
 
-CircularKernel make_circular_kernel(int components, int radius);
+BOKEH_API CircularKernel make_circular_kernel(int components, int radius);
 
 // The discrete 2-D kernel the two passes apply, (2r+1)^2 values, row-major.
-std::vector<double> circular_kernel_2d(const CircularKernel& k);
+BOKEH_API std::vector<double> circular_kernel_2d(const CircularKernel& k);
 
 struct KernelQuality {
   double ripple = 0;      // std / mean of the continuous kernel inside r < 0.8
   double disc_error = 0;  // sum |K/mean - disc| / sum disc over the grid (disc: r <= 1)
 };
 // Measured on a 401 x 401 grid over [-1, 1]^2, the way the data file's header states.
-KernelQuality measure_circular_quality(int components);
+BOKEH_API KernelQuality measure_circular_quality(int components);
 
 // Normalised 1-D Gaussian weights at offsets t = i / ((taps - 1) / 2).
-std::vector<float> gaussian_weights(int taps, float sigma);
+BOKEH_API std::vector<float> gaussian_weights(int taps, float sigma);
 
 struct Point2 {
   float x, y;
@@ -50,6 +52,6 @@ struct PoissonDisc {
   std::vector<Point2> points;
   float min_distance = 0;
 };
-PoissonDisc make_poisson_disc(int count);
+BOKEH_API PoissonDisc make_poisson_disc(int count);
 
 }  // namespace postfx

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "base/export.h"
+
 namespace postfx {
 
 // A method's quality parameters, by name; a missing entry takes the parameter's default.
@@ -46,27 +48,28 @@ struct MethodInfo {
 };
 
 // Every method, in a fixed order (the order of --help, the eval report and the M key).
-const std::vector<const MethodInfo*>& methods();
+BOKEH_API const std::vector<const MethodInfo*>& methods();
 // nullptr when no method has this name.
-const MethodInfo* find_method(std::string_view name);
+BOKEH_API const MethodInfo* find_method(std::string_view name);
 // "poisson, gaussian or circular": for messages.
-std::string method_names();
+BOKEH_API std::string method_names();
 // The method a front end starts with: the most realistic (dof apply, dof truth's comparisons).
-const MethodInfo& default_method();
+BOKEH_API const MethodInfo& default_method();
 // The method a front end that must hold a frame rate starts with (the game): the most
 // realistic one that fits a frame on the CPU today. The layered method does not yet.
-const MethodInfo& default_realtime_method();
+BOKEH_API const MethodInfo& default_realtime_method();
 // The next method after `name` in registry order, wrapping (the game's M key).
-const MethodInfo& next_method(std::string_view name);
+BOKEH_API const MethodInfo& next_method(std::string_view name);
 
-const ParamSpec* find_param(const MethodInfo& m, std::string_view name);
-const Preset* find_preset(const MethodInfo& m, std::string_view name);
+BOKEH_API const ParamSpec* find_param(const MethodInfo& m, std::string_view name);
+BOKEH_API const Preset* find_preset(const MethodInfo& m, std::string_view name);
 // The preset of this tier ("low", "medium", "high"); nullptr when the method has none.
-const Preset* find_tier(const MethodInfo& m, std::string_view tier);
+BOKEH_API const Preset* find_tier(const MethodInfo& m, std::string_view tier);
 // A parameter's value in `params`, or its default when absent. Throws std::invalid_argument
 // when the method has no such parameter.
-double param_value(const MethodInfo& m, const MethodParams& params, std::string_view name);
+BOKEH_API double param_value(const MethodInfo& m, const MethodParams& params,
+                             std::string_view name);
 // "circular (components 2, radius 8)": every parameter with its value.
-std::string describe(const MethodInfo& m, const MethodParams& params);
+BOKEH_API std::string describe(const MethodInfo& m, const MethodParams& params);
 
 }  // namespace postfx
