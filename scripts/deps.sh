@@ -12,6 +12,7 @@ set -euo pipefail
 
 packages=(
   cmake make g++               # toolchain (CMake >= 3.22, C++20)
+  pkg-config                   # the GL and game packages' flags; the package's bokeh-postfx.pc
   libglm-dev libhwy-dev        # postfx: vector maths, Highway SIMD
   libopenimageio-dev           # dof: reading and writing EXR, PNG, JPEG, TIFF
   libtinygltf-dev              # engine: glTF 2.0 scenes (load, and write for the generator)

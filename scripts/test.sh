@@ -2,7 +2,7 @@
 # The README's test command: installs what is missing (as root), then builds and runs the
 # whole test suite three ways: Release with warnings as errors, Debug with ASan+UBSan, and
 # ThreadSanitizer for the threaded code (post-FX passes, renderer); a short fuzzing run
-# (scripts/fuzz.sh). Also checks formatting.
+# (scripts/fuzz.sh). Also checks formatting, and builds examples/ against the installed package.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -30,6 +30,10 @@ if command -v clang-format >/dev/null; then
 fi
 
 build_and_test release -DCMAKE_BUILD_TYPE=Release
+# The package as another project takes it: installed, examples/ built against it and run, and
+# pkg-config's flags (scripts/test_package.sh, well under a minute).
+step "package (cmake --install, examples/ against it, pkg-config)"
+bash scripts/test_package.sh build/release
 # LSan: Mesa's GL driver (the GL path's tests) keeps allocations it never frees; suppressed by
 # library name only (scripts/lsan_mesa.supp).
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
