@@ -411,7 +411,9 @@ TEST(DofChoice, QualityPicksTheMethodsTierPreset) {
   EXPECT_EQ(s.params.at("radius"), 12);
   EXPECT_EQ(postfx::validate(s), "");
   EXPECT_THROW(game::make_choice("hexagonal"), std::invalid_argument);
-  EXPECT_EQ(game::DofChoice{}.method, postfx::default_realtime_method().name);
+  // The game starts with the default method: layered (issue 11).
+  EXPECT_EQ(game::DofChoice{}.method, postfx::default_method().name);
+  EXPECT_EQ(game::DofChoice{}.method, "layered");
 }
 
 TEST(DofSetCoc, MatchesAFreshChainWithThatLens) {

@@ -53,7 +53,7 @@ const char* kUsage =
     "                       shaders; headless through EGL); G switches while playing (cpu)\n"
     "\n"
     "Lens and depth of field:\n"
-    "  --method NAME        the blur, one of those below (default: the first)\n"
+    "  --method NAME        the blur, one of those below (default: layered)\n"
     "  --quality low|medium|high  the method's preset of that tier (medium)\n"
     "  --PARAMETER VALUE    a parameter of the method, over the tier's (those below)\n"
     "  --fov DEG            vertical field of view from the hip (60)\n"

@@ -35,10 +35,6 @@ const MethodInfo& default_method() {
   return *find_method("layered");
 }
 
-const MethodInfo& default_realtime_method() {
-  return *find_method("circular");
-}
-
 const MethodModule& method_module(std::string_view name) {
   for (const MethodModule* m : method_modules())
     if (m->info.name == name) return *m;

@@ -36,7 +36,7 @@ const char* to_string(FramePathKind p);
 // The depth of field the player chose: a method of the postfx registry, its quality tier
 // ("low", "medium", "high": the method's tier preset) and any parameters set over it.
 struct DofChoice {
-  std::string method = postfx::default_realtime_method().name;
+  std::string method = postfx::default_method().name;
   std::string quality = "medium";
   postfx::MethodParams params;  // the tier preset's values, then the player's; missing: default
   postfx::Target target = postfx::Target::Best;

@@ -53,11 +53,9 @@ BOKEH_API const std::vector<const MethodInfo*>& methods();
 BOKEH_API const MethodInfo* find_method(std::string_view name);
 // "poisson, gaussian or circular": for messages.
 BOKEH_API std::string method_names();
-// The method a front end starts with: the most realistic (dof apply, dof truth's comparisons).
+// The method a front end starts with: the most realistic (dof apply, dof truth's comparisons,
+// the game).
 BOKEH_API const MethodInfo& default_method();
-// The method a front end that must hold a frame rate starts with (the game): the most
-// realistic one that fits a frame on the CPU today. The layered method does not yet.
-BOKEH_API const MethodInfo& default_realtime_method();
 // The next method after `name` in registry order, wrapping (the game's M key).
 BOKEH_API const MethodInfo& next_method(std::string_view name);
 
