@@ -9,8 +9,8 @@ std::vector<Flag> aperture_flags(const std::string& group) {
       {"aperture-blades", "N", "0",
        "aperture shape: 0 a circle, 3..16 a regular polygon of N blades (Blender's blades)", group},
       {"aperture-rotation", "DEG", "0",
-       "the polygon turned counter-clockwise; at 0 a flat side faces right in the aperture, so a "
-       "far highlight's disc (the aperture turned 180 deg) has a flat side on its left",
+       "the polygon turned counter-clockwise; at 0 a flat side faces right: a far highlight's "
+       "disc shows the aperture upright, a near one's turned 180 deg",
        group},
       {"aperture-ratio", "R", "1",
        "anamorphic: the aperture squeezed horizontally by R (Blender's aperture ratio), 1..4",

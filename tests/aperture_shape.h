@@ -26,10 +26,11 @@ inline bool inside_aperture(const base::Aperture& a, double x, double y) {
 }
 
 // Whether an image pixel offset (x right, y down) from a disc's centre, over its radius, lies
-// in the disc a thin lens images: the aperture upright for a point before the focus plane,
-// turned 180 degrees for one behind it.
-inline bool inside_disc(const base::Aperture& a, double dx, double dy, bool before_focus) {
-  return before_focus ? inside_aperture(a, dx, -dy) : inside_aperture(a, -dx, dy);
+// in the aperture upright, or turned 180 degrees (`turned`). A thin lens images a point behind
+// the focus plane upright (its rays cross before the sensor, whose image is viewed turned
+// back) and one before it turned.
+inline bool inside_disc(const base::Aperture& a, double dx, double dy, bool turned) {
+  return turned ? inside_aperture(a, -dx, dy) : inside_aperture(a, dx, -dy);
 }
 
 }  // namespace testutil

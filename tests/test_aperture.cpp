@@ -83,9 +83,9 @@ Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversio
     return either > 0 ? both / either : 0.0;
   };
   Disc d;
-  d.iou_upright = iou(true);
-  d.iou_turned = iou(false);
-  d.iou = coc_px < 0 && lens_inversion ? d.iou_upright : d.iou_turned;
+  d.iou_upright = iou(false);
+  d.iou_turned = iou(true);
+  d.iou = coc_px < 0 && lens_inversion ? d.iou_turned : d.iou_upright;
   d.energy = total / (4.0 * kPoint);
   return d;
 }
@@ -93,8 +93,8 @@ Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversio
 }  // namespace
 
 // 5 and 6 blades at two rotations, and an anamorphic ratio of 1.5: the far point's disc is the
-// aperture turned 180 degrees, at the CoC's size.
-TEST(Aperture, FarPointDiscIsTheTurnedPolygon) {
+// aperture upright, at the CoC's size.
+TEST(Aperture, FarPointDiscIsTheUprightPolygon) {
   for (const base::Aperture a :
        {base::Aperture{5, 0, 1}, base::Aperture{5, 20, 1}, base::Aperture{6, 0, 1},
         base::Aperture{6, 15, 1}, base::Aperture{0, 0, 1.5f}, base::Aperture{0, 0, 1}}) {
@@ -108,7 +108,7 @@ TEST(Aperture, FarPointDiscIsTheTurnedPolygon) {
 
 // A 5-bladed polygon is not symmetric under a half turn, so the disc tells which way it
 // points: with the lens's inversion on, a point before the focus plane shows the aperture
-// upright and one behind it turned; with it off (the default) both show it turned. A pentagon
+// turned and one behind it upright; with it off (the default) both show it upright. A pentagon
 // and its half turn overlap by 0.82 (IoU), so the wrong orientation scores that much.
 TEST(Aperture, OddBladesInvertBetweenNearAndFarOnlyWithLensInversion) {
   const base::Aperture five{5, 0, 1};
@@ -118,14 +118,14 @@ TEST(Aperture, OddBladesInvertBetweenNearAndFarOnlyWithLensInversion) {
     std::printf("inversion %d: near upright %.3f turned %.3f, far upright %.3f turned %.3f\n",
                 inversion, near_disc.iou_upright, near_disc.iou_turned, far_disc.iou_upright,
                 far_disc.iou_turned);
-    EXPECT_GE(far_disc.iou_turned, 0.85);
-    EXPECT_LT(far_disc.iou_upright, far_disc.iou_turned - 0.05);
+    EXPECT_GE(far_disc.iou_upright, 0.85);
+    EXPECT_LT(far_disc.iou_turned, far_disc.iou_upright - 0.05);
     if (inversion) {
-      EXPECT_GE(near_disc.iou_upright, 0.85);
-      EXPECT_LT(near_disc.iou_turned, near_disc.iou_upright - 0.05);
-    } else {
       EXPECT_GE(near_disc.iou_turned, 0.85);
       EXPECT_LT(near_disc.iou_upright, near_disc.iou_turned - 0.05);
+    } else {
+      EXPECT_GE(near_disc.iou_upright, 0.85);
+      EXPECT_LT(near_disc.iou_turned, near_disc.iou_upright - 0.05);
     }
   }
 }

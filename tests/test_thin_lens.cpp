@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "aperture_shape.h"
 #include "base/lens.h"
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
@@ -60,6 +61,77 @@ double measured_disc_px(float f_mm, float n, float focus, float distance) {
   plateau /= plateau_n;
   // Energy / plateau is the disc's area whatever the light's size and the pixel filter.
   return 2.0 * std::sqrt(energy / (3.14159265358979 * plateau));
+}
+
+// A small light's disc through a shaped aperture against the analytic one (the aperture
+// upright behind the focus plane, turned 180 degrees before it, at the CoC's diameter): the
+// IoU of the pixels above half the plateau.
+double bladed_disc_iou(const base::Aperture& aperture, float distance) {
+  constexpr int kSize = 256;
+  constexpr float kSensor = 36.0f, kF = 50.0f, kN = 1.4f, kFocus = 2.0f;
+  const float metres_per_px = distance * kSensor / (kSize * kF);
+  const float h = 0.5f * metres_per_px;
+  engine::Scene scene;
+  engine::Material light;
+  light.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+  light.emissive = glm::vec3(50.0f);
+  scene.materials.push_back(light);
+  engine::Mesh m;
+  m.positions = {{-h, -h, -distance}, {h, -h, -distance}, {h, h, -distance}, {-h, h, -distance}};
+  m.normals.assign(4, glm::vec3(0, 0, 1));
+  m.indices = {0, 1, 2, 0, 2, 3};
+  m.material = 0;
+  scene.meshes.push_back(m);
+  engine::Camera camera;
+  camera.forward = {0, 0, -1};
+  camera.up = {0, 1, 0};
+  camera.yfov = 2.0f * std::atan(kSensor / (2.0f * kF));
+  engine::RenderSettings settings;
+  settings.width = settings.height = kSize;
+  settings.shading = engine::Shading::Unlit;
+  base::ThinLens lens{kF, kN, kFocus, kSensor};
+  lens.aperture = aperture;
+  engine::Renderer renderer(scene, 2);
+  engine::Frame frame;
+  engine::render_thin_lens(renderer, camera, settings, {lens, 1024}, frame);
+
+  const double r = 0.5 * lens.coc_at_infinity_px(kSize) * std::abs(1.0 - kFocus / distance);
+  const double c = kSize / 2.0;
+  double plateau = 0;
+  int plateau_n = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
+      if (std::hypot(x + 0.5 - c, y + 0.5 - c) < 0.3 * r) {
+        plateau += frame.red()[y * frame.stride() + x];
+        ++plateau_n;
+      }
+  plateau /= plateau_n;
+  double both = 0, either = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const bool lit = frame.red()[y * frame.stride() + x] > 0.5 * plateau;
+      const bool in =
+          testutil::inside_disc(aperture, (x + 0.5 - c) / r, (y + 0.5 - c) / r, distance < kFocus);
+      both += lit && in;
+      either += lit || in;
+    }
+  return both / either;
+}
+
+TEST(ThinLens, BladedPointLightDiscIsTheAperturePolygon) {
+  struct Case {
+    base::Aperture aperture;
+    float distance;
+  };
+  // A far light (disc upright) and a near one (turned 180 degrees), an odd blade count so the
+  // two differ, and an anamorphic round aperture.
+  for (const Case& k : {Case{{5, 0, 1}, 20.0f}, Case{{5, 0, 1}, 1.0f}, Case{{6, 15, 1}, 20.0f},
+                        Case{{0, 0, 1.5f}, 20.0f}}) {
+    const double iou = bladed_disc_iou(k.aperture, k.distance);
+    std::printf("%d blades at %.0f deg, ratio %.1f, light at %.0f m: IoU %.3f\n", k.aperture.blades,
+                k.aperture.rotation_deg, k.aperture.ratio, k.distance, iou);
+    EXPECT_GE(iou, 0.9) << k.aperture.blades << " blades, light at " << k.distance << " m";
+  }
 }
 
 TEST(ThinLens, PointLightDiscHasTheCocOfAFramingKeepingCamera) {

@@ -3,8 +3,8 @@
 // squeezed horizontally by u_apertureRatio. Reads coc_params.glsl's aperture members.
 //
 // A thin lens images an out-of-focus point as the aperture scaled by its CoC: upright for a
-// point before the focus plane, turned 180 degrees for one behind it. Image y points down,
-// aperture y up.
+// point behind the focus plane (its rays cross before the sensor, and the sensor's image is
+// viewed turned back), turned 180 degrees for one before it. Image y points down, aperture y up.
 
 // The radius r at which the aperture scaled by r passes through u (aperture coordinates, x
 // right, y up): u lies inside the aperture of radius r when apertureRadiusAt(u) <= r. A
@@ -28,8 +28,8 @@ float apertureArea() {
 }
 
 // How far (in units of the disc's radius) a disc centred at c reaches pixel p, where d = c - p
-// (image px): the aperture point its offset p - c shows, upright when `upright` (a point
-// before the focus plane, when the lens inverts), else turned 180 degrees.
-float apertureDistance(vec2 d, bool upright) {
-  return upright ? apertureRadiusAt(vec2(-d.x, d.y)) : apertureRadiusAt(vec2(d.x, -d.y));
+// (image px): the aperture point its offset p - c shows, the aperture upright, or turned 180
+// degrees when `turned` (a point before the focus plane).
+float apertureDistance(vec2 d, bool turned) {
+  return turned ? apertureRadiusAt(vec2(d.x, -d.y)) : apertureRadiusAt(vec2(-d.x, d.y));
 }

@@ -75,8 +75,8 @@ MethodInfo info() {
       {"rings", ParamKind::Integer, 2, 8, 4,
        "rings of the quarter-res gather, 1 + 4N(N+1) samples (49 at 3, 81 at 4)"},
       {"lens-inversion", ParamKind::Switch, 0, 1, 0,
-       "discs before the focus plane upright and those behind it turned 180 degrees, as a thin "
-       "lens images them (shows with an odd blade count); off: every disc as a far one"},
+       "discs before the focus plane turned 180 degrees against those behind it, as a thin "
+       "lens images them (shows with an odd blade count); off: every disc upright, as a far one"},
   };
   m.shapes_aperture = true;
   const char* tiers[] = {"low", "medium", "high"};

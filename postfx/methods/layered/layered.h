@@ -19,7 +19,7 @@ inline constexpr int kLayeredTileHalf = 8;  // quarter-res pixels per tile side
 struct LayeredTables {
   int rings = 0;
   std::vector<float> ring_x, ring_y;  // the quarter-res gather's larger discs
-  int lens_inversion = 0;  // 1: discs before the focus plane upright, as a thin lens images them
+  int lens_inversion = 0;  // 1: discs before the focus plane turned, as a thin lens images them
 };
 LayeredTables make_layered_tables(const MethodParams& params);
 // Tiles searched either side when dilating, enough for the largest CoC the clamp allows.

@@ -4,7 +4,8 @@
 // its block the texel stands for), pixelReach(ivec2) (the dilated
 // tile reach, full-res px), u_rings, u_ringCount (1 + 4 u_rings (u_rings + 1) samples),
 // ringPoint(int) (the unit disc's points, the centre first), u_lensInversion (1: discs
-// before the focus plane upright, as a thin lens images them; 0: every disc as a far one),
+// before the focus plane turned 180 degrees, as a thin lens images them; 0: every disc upright,
+// as a far one),
 // and aperture.glsl with its uniforms.
 
 LayeredLayers layeredGatherPixel(ivec2 p) {
