@@ -46,12 +46,16 @@ if cmp -s "$work/blurred.png" "$work/frame.png"; then fail "postfx_exr's output 
 # pkg-config: the flags it gives compile and link a program against the installed library.
 pc=$(find "$prefix" -name bokeh-postfx.pc)
 [[ -n $pc ]] || fail "no bokeh-postfx.pc under $prefix"
-flags=$(PKG_CONFIG_PATH=$(dirname "$pc") pkg-config --cflags --libs bokeh-postfx)
+export PKG_CONFIG_PATH=$(dirname "$pc")
+flags=$(pkg-config --cflags --libs bokeh-postfx)
 printf '%s\n' '#include "postfx/dof.h"' \
   'int main() { return postfx::validate(postfx::DofSettings{}).empty() ? 0 : 1; }' >"$work/pc.cpp"
 # shellcheck disable=SC2086  # flags is a list
 c++ -std=c++20 "$work/pc.cpp" -o "$work/pc" $flags || fail "pkg-config's flags do not build: $flags"
-"$work/pc" || fail "the pkg-config program failed"
+# A shared build's library is found at run time through its folder, as for any prefix off the
+# loader's path.
+LD_LIBRARY_PATH=$(pkg-config --variable=libdir bokeh-postfx) "$work/pc" ||
+  fail "the pkg-config program failed"
 # docs/integration.md quotes the examples: each of its cpp blocks must be a run of whole lines
 # of one of them, so the guide cannot drift from the code that is built and run here.
 awk -v doc=docs/integration.md '
