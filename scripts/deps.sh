@@ -42,9 +42,18 @@ if ! command -v dpkg >/dev/null 2>&1; then
   exit 0  # not a Debian system: let CMake report whatever is really missing
 fi
 
+# A name without :ARCH means the native or the architecture-independent build: once arm64
+# builds are installed beside them, dpkg -s refuses such a name as ambiguous.
+native=$(dpkg --print-architecture)
+installed() {
+  local name=${1%%:*} arch=${1#*:}
+  [ "$arch" != "$1" ] || arch=$native
+  dpkg-query -W -f='${db:Status-Abbrev} ${Architecture}\n' "$name" 2>/dev/null |
+    grep -qE "^ii +($arch|all)\$"
+}
 missing=()
 for p in "${packages[@]}"; do
-  dpkg -s "$p" 2>/dev/null | grep -q '^Status: install ok installed' || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 [ ${#missing[@]} -eq 0 ] && exit 0
 
