@@ -105,7 +105,7 @@ Script parse_script(const std::string& text, const std::string& name) {
       } else if (what == "press" || what == "release") {
         const std::string key = r.word("key name");
         const auto k = key_from_name(key);
-        if (!k) r.fail("unknown key '" + key + "'");
+        if (!k) r.fail("unknown key '" + key + "' (" + key_names() + ")");
         s.events.push_back({t,
                             what == "press" ? ScriptEvent::Type::Press : ScriptEvent::Type::Release,
                             *k, glm::vec2(0.0f)});
@@ -118,9 +118,20 @@ Script parse_script(const std::string& text, const std::string& name) {
         s.events.push_back({t, ScriptEvent::Type::Scroll, Key::W, glm::vec2(n, 0.0f)});
       } else if (what == "screenshot") {
         s.events.push_back({t, ScriptEvent::Type::Screenshot, Key::W, glm::vec2(0.0f)});
+      } else if (what == "axis") {
+        const std::string name = r.word("axis name");
+        const auto a = axis_from_name(name);
+        if (!a)
+          r.fail("unknown axis '" + name +
+                 "' (left_x, left_y, right_x, right_y, left_trigger or right_trigger)");
+        const float v = static_cast<float>(r.number("axis value"));
+        const bool trigger = *a == Axis::LeftTrigger || *a == Axis::RightTrigger;
+        if (trigger ? !(v >= 0 && v <= 1) : !(v >= -1 && v <= 1))
+          r.fail(name + (trigger ? " must be 0..1" : " must be -1..1"));
+        s.events.push_back({t, ScriptEvent::Type::Axis, Key::W, glm::vec2(v, 0.0f), *a});
       } else {
         r.fail("unknown command '" + what +
-               "' (pose, press, release, mouse, scroll or screenshot)");
+               "' (pose, press, release, mouse, scroll, axis or screenshot)");
       }
     } else {
       r.fail("unknown command '" + command + "' (fps, duration, set or at)");
@@ -175,6 +186,7 @@ int ScriptPlayer::feed(double t1, InputState& input) {
       case ScriptEvent::Type::Mouse: input.add_mouse(e.value); break;
       case ScriptEvent::Type::Scroll: input.add_scroll(e.value.x); break;
       case ScriptEvent::Type::Screenshot: ++screenshots; break;
+      case ScriptEvent::Type::Axis: input.set_axis(e.axis, e.value.x); break;
     }
   }
   return screenshots;

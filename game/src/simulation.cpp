@@ -86,7 +86,7 @@ void Game::advance(double elapsed_s, InputState& input, ScriptPlayer* script) {
   for (int i = 0; i < steps; ++i) {
     const double step_end = clock_.sim_time_s() - (steps - i - 1) * clock_.step_s();
     if (script) requests_.screenshots += script->feed(step_end, input);
-    step(map_input(input, settings_.bindings));
+    step(map_input(input, settings_.bindings, static_cast<float>(clock_.step_s())));
     input.consume();
     if (script) {
       // The path owns the camera while it lasts; events (aim, scroll, keys) still apply.

@@ -58,9 +58,9 @@ void DownsampleRows(const ConstRgbView& color, ConstImageView coc, const RgbView
         };
         const V a0 = load(ra), a1 = load(ra + n);
         const V b0 = load(rb), b1 = load(rb + n);
-        const V top = hn::ConcatEven(d, a1, a0) + hn::ConcatOdd(d, a1, a0);
-        const V bottom = hn::ConcatEven(d, b1, b0) + hn::ConcatOdd(d, b1, b0);
-        return (top + bottom) * quarter;
+        const V top = hn::Add(hn::ConcatEven(d, a1, a0), hn::ConcatOdd(d, a1, a0));
+        const V bottom = hn::Add(hn::ConcatEven(d, b1, b0), hn::ConcatOdd(d, b1, b0));
+        return hn::Mul(hn::Add(top, bottom), quarter);
       };
       for (int ch = 0; ch < 3; ++ch) hn::StoreU(box(color.c[ch], true), d, half.c[ch].row(y) + x);
       hn::StoreU(box(coc, false), d, half_coc.row(y) + x);
@@ -91,7 +91,7 @@ void LerpRowsPadded(const float* top, const float* bottom, float fy, int hw,
   int i = 0;
   for (; i + n <= hw; i += n) {
     const V t = hn::LoadU(d, top + i), b = hn::LoadU(d, bottom + i);
-    hn::StoreU(hn::MulAdd(f, b - t, t), d, padded.data() + 1 + i);
+    hn::StoreU(hn::MulAdd(f, hn::Sub(b, t), t), d, padded.data() + 1 + i);
   }
   for (; i < hw; ++i) padded[1 + i] = top[i] + fy * (bottom[i] - top[i]);
   padded[0] = padded[1];
@@ -105,7 +105,8 @@ void UpsampleRow(const std::vector<float>& padded, int hw, float* full) {
   for (int i = 0; i < hw; i += n) {
     const float* p = padded.data() + i;
     const V l = hn::LoadU(d, p), c = hn::LoadU(d, p + 1), r = hn::LoadU(d, p + 2);
-    const V even = hn::MulAdd(three_quarters, c - l, l), odd = hn::MulAdd(quarter, r - c, c);
+    const V even = hn::MulAdd(three_quarters, hn::Sub(c, l), l);
+    const V odd = hn::MulAdd(quarter, hn::Sub(r, c), c);
     hn::StoreInterleaved2(even, odd, d, full + 2 * i);
   }
 }
@@ -131,10 +132,10 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
     int x = 0;
     for (; x + n <= coc.width; x += n) {
       const V a = DofBlendFactor(hn::LoadU(d, coc.row(y) + x));
-      const V keep = one - a;
+      const V keep = hn::Sub(one, a);
       for (int ch = 0; ch < 3; ++ch) {
         const V sharp = SanitizeColor(hn::LoadU(d, color.c[ch].row(y) + x));
-        hn::StoreU(hn::MulAdd(hn::LoadU(d, up[ch].data() + x), a, sharp * keep), d,
+        hn::StoreU(hn::MulAdd(hn::LoadU(d, up[ch].data() + x), a, hn::Mul(sharp, keep)), d,
                    out.c[ch].row(y) + x);
       }
     }

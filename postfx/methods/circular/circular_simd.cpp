@@ -15,25 +15,6 @@ HWY_BEFORE_NAMESPACE();
 namespace postfx {
 namespace HWY_NAMESPACE {
 
-// Accumulators as nested structs rather than arrays, which the compiler keeps in registers:
-// one per component, part (real, imaginary) and channel, so the FMA chains stay short.
-template <int C>
-struct Acc {
-  V re0, re1, re2, im0, im1, im2;
-  Acc<C - 1> rest;
-};
-template <>
-struct Acc<0> {};
-
-template <int C>
-HWY_INLINE void ZeroAcc(Acc<C>& acc) {
-  if constexpr (C > 0) {
-    const D d;
-    acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
-    ZeroAcc(acc.rest);
-  }
-}
-
 // Weights broadcast once per call into whole vectors, so FMAs take them straight from memory.
 class WeightTable {
  public:
@@ -60,34 +41,58 @@ class WeightTable {
   std::size_t lanes_;
 };
 
-// x pass: the three channels' samples of tap i feed every component's two weights.
-template <int C, int K = 0>
-HWY_INLINE void AccumulateX(Acc<C>& acc, const WeightTable& w, int i, V s0, V s1, V s2) {
-  if constexpr (C > 0) {
-    const V wr = w.get(i, 2 * K), wi = w.get(i, 2 * K + 1);
-    acc.re0 = hn::MulAdd(wr, s0, acc.re0);
-    acc.re1 = hn::MulAdd(wr, s1, acc.re1);
-    acc.re2 = hn::MulAdd(wr, s2, acc.re2);
-    acc.im0 = hn::MulAdd(wi, s0, acc.im0);
-    acc.im1 = hn::MulAdd(wi, s1, acc.im1);
-    acc.im2 = hn::MulAdd(wi, s2, acc.im2);
-    AccumulateX<C - 1, K + 1>(acc.rest, w, i, s0, s1, s2);
-  }
+// x pass: the three channels' samples of tap i feed every component's two weights, component
+// K's into the first six accumulators, the later components' into rest.
+template <int K = 0, class... Rest>
+HWY_INLINE void AccumulateX(const WeightTable& w, int i, V s0, V s1, V s2, V& re0, V& re1, V& re2,
+                            V& im0, V& im1, V& im2, Rest&... rest) {
+  const V wr = w.get(i, 2 * K), wi = w.get(i, 2 * K + 1);
+  re0 = hn::MulAdd(wr, s0, re0);
+  re1 = hn::MulAdd(wr, s1, re1);
+  re2 = hn::MulAdd(wr, s2, re2);
+  im0 = hn::MulAdd(wi, s0, im0);
+  im1 = hn::MulAdd(wi, s1, im1);
+  im2 = hn::MulAdd(wi, s2, im2);
+  if constexpr (sizeof...(Rest) > 0) AccumulateX<K + 1>(w, i, s0, s1, s2, rest...);
 }
 // Stores one block: per component re R, re G, re B, im R, im G, im B, one vector each.
-template <int C, int K = 0>
-HWY_INLINE void StoreX(const Acc<C>& acc, float* block) {
-  if constexpr (C > 0) {
-    const D d;
-    const std::size_t n = hn::Lanes(d);
-    float* b = block + 6 * K * n;
-    hn::Store(acc.re0, d, b);
-    hn::Store(acc.re1, d, b + n);
-    hn::Store(acc.re2, d, b + 2 * n);
-    hn::Store(acc.im0, d, b + 3 * n);
-    hn::Store(acc.im1, d, b + 4 * n);
-    hn::Store(acc.im2, d, b + 5 * n);
-    StoreX<C - 1, K + 1>(acc.rest, block);
+template <int K = 0, class... Rest>
+HWY_INLINE void StoreX(float* block, V re0, V re1, V re2, V im0, V im1, V im2,
+                       const Rest&... rest) {
+  const D d;
+  const std::size_t n = hn::Lanes(d);
+  float* b = block + 6 * K * n;
+  hn::Store(re0, d, b);
+  hn::Store(re1, d, b + n);
+  hn::Store(re2, d, b + 2 * n);
+  hn::Store(im0, d, b + 3 * n);
+  hn::Store(im1, d, b + 4 * n);
+  hn::Store(im2, d, b + 5 * n);
+  if constexpr (sizeof...(Rest) > 0) StoreX<K + 1>(block, rest...);
+}
+
+// One vector of the x pass (radius r at pixels x..), into its block. The accumulators, one per
+// component, part (real, imaginary) and channel so that the FMA chains stay short, are locals,
+// which the compiler keeps in registers (SVE allows no struct or array of vectors): each level
+// of the recursion declares one component's six, zeroed, and the last runs the taps with all
+// 6 C of them.
+template <int C, class... Acc>
+HWY_INLINE void CircXVector(const CircularParams& p, const WeightTable& w, const float* r0,
+                            const float* r1, const float* r2, V r, int x, int width, float* block,
+                            Acc&... acc) {
+  const D d;
+  if constexpr (sizeof...(Acc) < 6 * C) {
+    V re0 = hn::Zero(d), re1 = re0, re2 = re0, im0 = re0, im1 = re0, im2 = re0;
+    CircXVector<C>(p, w, r0, r1, r2, r, x, width, block, acc..., re0, re1, re2, im0, im1, im2);
+  } else {
+    for (int i = 0; i < p.taps; ++i) {
+      VI k;
+      V f;
+      const RowFetch t = PlanRow(hn::Mul(hn::Set(d, p.offsets[i]), r), x, width, k, f);
+      AccumulateX(w, i, FetchRow(r0, t, k, f), FetchRow(r1, t, k, f), FetchRow(r2, t, k, f),
+                  acc...);
+    }
+    StoreX(block, acc...);
   }
 }
 
@@ -95,35 +100,26 @@ HWY_INLINE void StoreX(const Acc<C>& acc, float* block) {
 // on the x pass's real and imaginary values of each channel, six accumulators. In the fast
 // case the interpolation moves into the weights, w (a + f (b - a)) = (w - w f) a + (w f) b,
 // computed once per tap for all three channels.
-struct YAcc {
-  V re0, re1, re2, im0, im1, im2;
-};
-HWY_INLINE void AccumulateYFast(YAcc& acc, V wr, V wi, const float* const* pl, V f,
-                                std::ptrdiff_t a, std::ptrdiff_t b) {
+HWY_INLINE void AccumulateYFast(V& re0, V& re1, V& re2, V& im0, V& im1, V& im2, V wr, V wi,
+                                const float* const* pl, V f, std::ptrdiff_t a, std::ptrdiff_t b) {
   const D d;
-  const V wrb = wr * f, wib = wi * f;
-  const V wra = wr - wrb, wia = wi - wib;
-  acc.re0 =
-      hn::MulAdd(wrb, hn::LoadU(d, pl[0] + b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + a), acc.re0));
-  acc.re1 =
-      hn::MulAdd(wrb, hn::LoadU(d, pl[1] + b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + a), acc.re1));
-  acc.re2 =
-      hn::MulAdd(wrb, hn::LoadU(d, pl[2] + b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + a), acc.re2));
-  acc.im0 =
-      hn::MulAdd(wib, hn::LoadU(d, pl[3] + b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + a), acc.im0));
-  acc.im1 =
-      hn::MulAdd(wib, hn::LoadU(d, pl[4] + b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + a), acc.im1));
-  acc.im2 =
-      hn::MulAdd(wib, hn::LoadU(d, pl[5] + b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + a), acc.im2));
+  const V wrb = hn::Mul(wr, f), wib = hn::Mul(wi, f);
+  const V wra = hn::Sub(wr, wrb), wia = hn::Sub(wi, wib);
+  re0 = hn::MulAdd(wrb, hn::LoadU(d, pl[0] + b), hn::MulAdd(wra, hn::LoadU(d, pl[0] + a), re0));
+  re1 = hn::MulAdd(wrb, hn::LoadU(d, pl[1] + b), hn::MulAdd(wra, hn::LoadU(d, pl[1] + a), re1));
+  re2 = hn::MulAdd(wrb, hn::LoadU(d, pl[2] + b), hn::MulAdd(wra, hn::LoadU(d, pl[2] + a), re2));
+  im0 = hn::MulAdd(wib, hn::LoadU(d, pl[3] + b), hn::MulAdd(wia, hn::LoadU(d, pl[3] + a), im0));
+  im1 = hn::MulAdd(wib, hn::LoadU(d, pl[4] + b), hn::MulAdd(wia, hn::LoadU(d, pl[4] + a), im1));
+  im2 = hn::MulAdd(wib, hn::LoadU(d, pl[5] + b), hn::MulAdd(wia, hn::LoadU(d, pl[5] + a), im2));
 }
-HWY_INLINE void AccumulateYGeneral(YAcc& acc, V wr, V wi, const float* const* pl,
-                                   const ColFetch& f) {
-  acc.re0 = hn::MulAdd(wr, FetchCol(pl[0], f), acc.re0);
-  acc.re1 = hn::MulAdd(wr, FetchCol(pl[1], f), acc.re1);
-  acc.re2 = hn::MulAdd(wr, FetchCol(pl[2], f), acc.re2);
-  acc.im0 = hn::MulAdd(wi, FetchCol(pl[3], f), acc.im0);
-  acc.im1 = hn::MulAdd(wi, FetchCol(pl[4], f), acc.im1);
-  acc.im2 = hn::MulAdd(wi, FetchCol(pl[5], f), acc.im2);
+HWY_INLINE void AccumulateYGeneral(V& re0, V& re1, V& re2, V& im0, V& im1, V& im2, V wr, V wi,
+                                   const float* const* pl, const ColFetch& c, VI k, V f) {
+  re0 = hn::MulAdd(wr, FetchCol(pl[0], c, k, f), re0);
+  re1 = hn::MulAdd(wr, FetchCol(pl[1], c, k, f), re1);
+  re2 = hn::MulAdd(wr, FetchCol(pl[2], c, k, f), re2);
+  im0 = hn::MulAdd(wi, FetchCol(pl[3], c, k, f), im0);
+  im1 = hn::MulAdd(wi, FetchCol(pl[4], c, k, f), im1);
+  im2 = hn::MulAdd(wi, FetchCol(pl[5], c, k, f), im2);
 }
 
 // The circular passes run whole vectors up to the padded width: their buffers are ours and
@@ -152,13 +148,7 @@ void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView 
     const float* r2 = in.c[2].row(y);
     for (int x = 0; x < coc.width; x += n) {
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      Acc<C> acc;
-      ZeroAcc(acc);
-      for (int i = 0; i < p.taps; ++i) {
-        const RowFetch t = PlanRow(hn::Set(d, p.offsets[i]) * r, x, coc.width);
-        AccumulateX(acc, w, i, FetchRow(r0, t), FetchRow(r1, t), FetchRow(r2, t));
-      }
-      StoreX(acc, out.blocked.row(y) + 6 * C * x);
+      CircXVector<C>(p, w, r0, r1, r2, r, x, coc.width, out.blocked.row(y) + 6 * C * x);
     }
   }
 }
@@ -189,9 +179,11 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       const int block = 6 * C * x;  // the block's first float within a row
       for (int i = 0; i < p.taps; ++i) {
-        const V offset = hn::Set(d, p.offsets[i]) * r;
-        const Offsets o = SplitOffsets(offset);
-        hn::Store(o.f, d, plan_f.get() + i * n);
+        const V offset = hn::Mul(hn::Set(d, p.offsets[i]), r);
+        VI k;
+        V f;
+        const Spread o = SplitOffsets(offset, k, f);
+        hn::Store(f, d, plan_f.get() + i * n);
         hn::Store(offset, d, plan_offset.get() + i * n);
         plan_a[i] = std::clamp(y + o.kmin, 0, h - 1) * stride + block;
         plan_b[i] = std::clamp(y + o.kmin + 1, 0, h - 1) * stride + block;
@@ -202,21 +194,23 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
         // Within a block, component c holds re R, re G, re B, im R, im G, im B.
         const float* pl[6];
         for (int k = 0; k < 6; ++k) pl[k] = in.blocked.data + (6 * c + k) * n;
-        YAcc acc;
-        acc.re0 = acc.re1 = acc.re2 = acc.im0 = acc.im1 = acc.im2 = hn::Zero(d);
+        V re0 = hn::Zero(d), re1 = re0, re2 = re0, im0 = re0, im1 = re0, im2 = re0;
         for (int i = 0; i < p.taps; ++i) {
           const V wr = w.get(i, 2 * c), wi = w.get(i, 2 * c + 1);
           if (HWY_LIKELY(plan_fast[i])) {
-            AccumulateYFast(acc, wr, wi, pl, hn::Load(d, plan_f.get() + i * n), plan_a[i],
-                            plan_b[i]);
+            AccumulateYFast(re0, re1, re2, im0, im1, im2, wr, wi, pl,
+                            hn::Load(d, plan_f.get() + i * n), plan_a[i], plan_b[i]);
           } else {
-            const ColFetch f = PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride);
-            AccumulateYGeneral(acc, wr, wi, pl, f);
+            VI k;
+            V f;
+            const ColFetch plan =
+                PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride, k, f);
+            AccumulateYGeneral(re0, re1, re2, im0, im1, im2, wr, wi, pl, plan, k, f);
           }
         }
-        o0 = o0 + (acc.re0 + acc.im0);
-        o1 = o1 + (acc.re1 + acc.im1);
-        o2 = o2 + (acc.re2 + acc.im2);
+        o0 = hn::Add(o0, hn::Add(re0, im0));
+        o1 = hn::Add(o1, hn::Add(re1, im1));
+        o2 = hn::Add(o2, hn::Add(re2, im2));
       }
       hn::StoreU(hn::Max(o0, hn::Zero(d)), d, out.c[0].row(y) + x);
       hn::StoreU(hn::Max(o1, hn::Zero(d)), d, out.c[1].row(y) + x);

@@ -17,20 +17,48 @@ namespace HWY_NAMESPACE {
 // Gaussian: one weight per tap. In the fast case the interpolation moves into the weight,
 // w (a + f (b - a)) = (w - w f) a + (w f) b, computed once per tap for all three channels.
 // Even and odd taps accumulate apart to keep the FMA chains short.
-struct Rgb {
-  V c0, c1, c2;
-};
-HWY_INLINE void AccumulateSplit(Rgb& acc, V w, V f, const float* p0, const float* p1,
+HWY_INLINE void AccumulateSplit(V& c0, V& c1, V& c2, V w, V f, const float* p0, const float* p1,
                                 const float* p2, std::ptrdiff_t a, std::ptrdiff_t b) {
   const D d;
-  const V wb = w * f, wa = w - wb;
-  acc.c0 = hn::MulAdd(wb, hn::LoadU(d, p0 + b), hn::MulAdd(wa, hn::LoadU(d, p0 + a), acc.c0));
-  acc.c1 = hn::MulAdd(wb, hn::LoadU(d, p1 + b), hn::MulAdd(wa, hn::LoadU(d, p1 + a), acc.c1));
-  acc.c2 = hn::MulAdd(wb, hn::LoadU(d, p2 + b), hn::MulAdd(wa, hn::LoadU(d, p2 + a), acc.c2));
+  const V wb = hn::Mul(w, f), wa = hn::Sub(w, wb);
+  c0 = hn::MulAdd(wb, hn::LoadU(d, p0 + b), hn::MulAdd(wa, hn::LoadU(d, p0 + a), c0));
+  c1 = hn::MulAdd(wb, hn::LoadU(d, p1 + b), hn::MulAdd(wa, hn::LoadU(d, p1 + a), c1));
+  c2 = hn::MulAdd(wb, hn::LoadU(d, p2 + b), hn::MulAdd(wa, hn::LoadU(d, p2 + a), c2));
 }
-HWY_INLINE Rgb ZeroRgb() {
+
+// Tap i of the x pass (radius r at the vector's pixels) into one set of accumulators.
+HWY_INLINE void GaussXTap(const GaussParams& p, int i, V r, int x, int w, const float* r0,
+                          const float* r1, const float* r2, V& c0, V& c1, V& c2) {
   const D d;
-  return {hn::Zero(d), hn::Zero(d), hn::Zero(d)};
+  const V wt = hn::Set(d, p.weights[i]);
+  VI k;
+  V f;
+  const RowFetch plan = PlanRow(hn::Mul(hn::Set(d, p.offsets[i]), r), x, w, k, f);
+  if (HWY_LIKELY(plan.fast)) {
+    AccumulateSplit(c0, c1, c2, wt, f, r0, r1, r2, plan.a, plan.b);
+  } else {
+    c0 = hn::MulAdd(wt, FetchRow(r0, plan, k, f), c0);
+    c1 = hn::MulAdd(wt, FetchRow(r1, plan, k, f), c1);
+    c2 = hn::MulAdd(wt, FetchRow(r2, plan, k, f), c2);
+  }
+}
+
+// Tap i of the y pass, the same way down the columns.
+HWY_INLINE void GaussYTap(const GaussParams& p, int i, V r, int x, int y, int h,
+                          std::ptrdiff_t stride, const float* p0, const float* p1, const float* p2,
+                          V& c0, V& c1, V& c2) {
+  const D d;
+  const V wt = hn::Set(d, p.weights[i]);
+  VI k;
+  V f;
+  const ColFetch plan = PlanCol(hn::Mul(hn::Set(d, p.offsets[i]), r), x, y, h, stride, k, f);
+  if (HWY_LIKELY(plan.fast)) {
+    AccumulateSplit(c0, c1, c2, wt, f, p0, p1, p2, plan.rows[0], plan.rows[1]);
+  } else {
+    c0 = hn::MulAdd(wt, FetchCol(p0, plan, k, f), c0);
+    c1 = hn::MulAdd(wt, FetchCol(p1, plan, k, f), c1);
+    c2 = hn::MulAdd(wt, FetchCol(p2, plan, k, f), c2);
+  }
 }
 
 void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
@@ -45,22 +73,16 @@ void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
     int x = 0;
     for (; x + n <= w; x += n) {
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      Rgb acc[2] = {ZeroRgb(), ZeroRgb()};
-      for (int i = 0; i < p.taps; ++i) {
-        Rgb& a = acc[i & 1];
-        const V wt = hn::Set(d, p.weights[i]);
-        const RowFetch f = PlanRow(hn::Set(d, p.offsets[i]) * r, x, w);
-        if (HWY_LIKELY(f.fast)) {
-          AccumulateSplit(a, wt, f.o.f, r0, r1, r2, f.a, f.b);
-        } else {
-          a.c0 = hn::MulAdd(wt, FetchRow(r0, f), a.c0);
-          a.c1 = hn::MulAdd(wt, FetchRow(r1, f), a.c1);
-          a.c2 = hn::MulAdd(wt, FetchRow(r2, f), a.c2);
-        }
+      V e0 = hn::Zero(d), e1 = e0, e2 = e0, o0 = e0, o1 = e0, o2 = e0;  // even and odd taps
+      int i = 0;
+      for (; i + 1 < p.taps; i += 2) {
+        GaussXTap(p, i, r, x, w, r0, r1, r2, e0, e1, e2);
+        GaussXTap(p, i + 1, r, x, w, r0, r1, r2, o0, o1, o2);
       }
-      hn::StoreU(acc[0].c0 + acc[1].c0, d, out.c[0].row(y) + x);
-      hn::StoreU(acc[0].c1 + acc[1].c1, d, out.c[1].row(y) + x);
-      hn::StoreU(acc[0].c2 + acc[1].c2, d, out.c[2].row(y) + x);
+      if (i < p.taps) GaussXTap(p, i, r, x, w, r0, r1, r2, e0, e1, e2);
+      hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(y) + x);
+      hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(y) + x);
+      hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(y) + x);
     }
     for (; x < w; ++x) ref::gauss(p, in, coc, out, x, y, true);
   }
@@ -80,22 +102,16 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < vec_end; x += n) {
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      Rgb acc[2] = {ZeroRgb(), ZeroRgb()};
-      for (int i = 0; i < p.taps; ++i) {
-        Rgb& a = acc[i & 1];
-        const V wt = hn::Set(d, p.weights[i]);
-        const ColFetch f = PlanCol(hn::Set(d, p.offsets[i]) * r, x, y, h, stride);
-        if (HWY_LIKELY(f.fast)) {
-          AccumulateSplit(a, wt, f.o.f, p0, p1, p2, f.rows[0], f.rows[1]);
-        } else {
-          a.c0 = hn::MulAdd(wt, FetchCol(p0, f), a.c0);
-          a.c1 = hn::MulAdd(wt, FetchCol(p1, f), a.c1);
-          a.c2 = hn::MulAdd(wt, FetchCol(p2, f), a.c2);
-        }
+      V e0 = hn::Zero(d), e1 = e0, e2 = e0, o0 = e0, o1 = e0, o2 = e0;  // even and odd taps
+      int i = 0;
+      for (; i + 1 < p.taps; i += 2) {
+        GaussYTap(p, i, r, x, y, h, stride, p0, p1, p2, e0, e1, e2);
+        GaussYTap(p, i + 1, r, x, y, h, stride, p0, p1, p2, o0, o1, o2);
       }
-      hn::StoreU(acc[0].c0 + acc[1].c0, d, out.c[0].row(y) + x);
-      hn::StoreU(acc[0].c1 + acc[1].c1, d, out.c[1].row(y) + x);
-      hn::StoreU(acc[0].c2 + acc[1].c2, d, out.c[2].row(y) + x);
+      if (i < p.taps) GaussYTap(p, i, r, x, y, h, stride, p0, p1, p2, e0, e1, e2);
+      hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(y) + x);
+      hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(y) + x);
+      hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(y) + x);
     }
   }
   for (int y = y0; y < y1; ++y) {

@@ -15,41 +15,45 @@ namespace postfx {
 namespace HWY_NAMESPACE {
 
 // Bilinear fetch at (x + l + ox_l, y + oy_l): loads when every lane's integer offsets agree
-// and stay inside the image, gathers otherwise.
+// and stay inside the image, gathers otherwise. The plan holds the scalars; its vectors, the
+// fractions and (when gathering) the four corners' flat indices, are the caller's.
 struct Bilinear {
-  Offsets ox, oy;
   bool loads;
   std::ptrdiff_t base0, base1;  // loads: flat index of the top-left sample, rows y0 and y1
-  VI i00, i01, i10, i11;        // gathers
 };
-HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h,
-                                 std::ptrdiff_t stride) {
+struct BilinearVectors {  // not a struct of vectors, which SVE forbids: references to them
+  V& fx;
+  V& fy;
+  VI &i00, &i01, &i10, &i11;  // gathers
+};
+HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std::ptrdiff_t stride,
+                                 const BilinearVectors& v) {
   const D d;
   const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
+  VI kx, ky;
+  const Spread ox = SplitOffsets(offx, kx, v.fx), oy = SplitOffsets(offy, ky, v.fy);
+  const int x0 = x + ox.kmin;
   Bilinear b;
-  b.ox = SplitOffsets(offx);
-  b.oy = SplitOffsets(offy);
-  const int x0 = x + b.ox.kmin;
-  b.loads = b.ox.spread == 0 && b.oy.spread == 0 && x0 >= 0 && x0 + 1 + n <= w;
+  b.loads = ox.spread == 0 && oy.spread == 0 && x0 >= 0 && x0 + 1 + n <= w;
   if (b.loads) {
-    const int y0 = std::clamp(y + b.oy.kmin, 0, h - 1),
-              y1 = std::clamp(y + b.oy.kmin + 1, 0, h - 1);
+    const int y0 = std::clamp(y + oy.kmin, 0, h - 1), y1 = std::clamp(y + oy.kmin + 1, 0, h - 1);
     b.base0 = y0 * stride + x0;
     b.base1 = y1 * stride + x0;
   } else {
-    const VI ix = hn::Iota(di, x) + b.ox.k, iy = hn::Set(di, y) + b.oy.k;
+    const VI ix = hn::Add(hn::Iota(di, x), kx), iy = hn::Add(hn::Set(di, y), ky);
     const VI s = hn::Set(di, static_cast<int>(stride));
-    const VI c0 = ClampIndex(ix, w), c1 = ClampIndex(ix + hn::Set(di, 1), w);
-    const VI r0 = ClampIndex(iy, h) * s, r1 = ClampIndex(iy + hn::Set(di, 1), h) * s;
-    b.i00 = r0 + c0;
-    b.i01 = r0 + c1;
-    b.i10 = r1 + c0;
-    b.i11 = r1 + c1;
+    const VI c0 = ClampIndex(ix, w), c1 = ClampIndex(hn::Add(ix, hn::Set(di, 1)), w);
+    const VI r0 = hn::Mul(ClampIndex(iy, h), s),
+             r1 = hn::Mul(ClampIndex(hn::Add(iy, hn::Set(di, 1)), h), s);
+    v.i00 = hn::Add(r0, c0);
+    v.i01 = hn::Add(r0, c1);
+    v.i10 = hn::Add(r1, c0);
+    v.i11 = hn::Add(r1, c1);
   }
   return b;
 }
-HWY_INLINE V SampleBilinear(const float* plane, const Bilinear& b) {
+HWY_INLINE V SampleBilinear(const float* plane, const Bilinear& b, const BilinearVectors& v) {
   const D d;
   V a0, b0, a1, b1;
   if (b.loads) {
@@ -58,18 +62,20 @@ HWY_INLINE V SampleBilinear(const float* plane, const Bilinear& b) {
     a1 = hn::LoadU(d, plane + b.base1);
     b1 = hn::LoadU(d, plane + b.base1 + 1);
   } else {
-    a0 = hn::GatherIndex(d, plane, b.i00);
-    b0 = hn::GatherIndex(d, plane, b.i01);
-    a1 = hn::GatherIndex(d, plane, b.i10);
-    b1 = hn::GatherIndex(d, plane, b.i11);
+    a0 = hn::GatherIndex(d, plane, v.i00);
+    b0 = hn::GatherIndex(d, plane, v.i01);
+    a1 = hn::GatherIndex(d, plane, v.i10);
+    b1 = hn::GatherIndex(d, plane, v.i11);
   }
-  const V top = hn::MulAdd(b.ox.f, b0 - a0, a0), bottom = hn::MulAdd(b.ox.f, b1 - a1, a1);
-  return hn::MulAdd(b.oy.f, bottom - top, top);
+  const V top = hn::MulAdd(v.fx, hn::Sub(b0, a0), a0);
+  const V bottom = hn::MulAdd(v.fx, hn::Sub(b1, a1), a1);
+  return hn::MulAdd(v.fy, hn::Sub(bottom, top), top);
 }
 
 void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
                  const RgbView& out, int y0, int y1) {
   const D d;
+  const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
   const bool simd =
       SameLayout(in.c[0], coc) && SameLayout(in.c[1], coc) && SameLayout(in.c[2], coc);
@@ -81,27 +87,33 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
       const V r = CocRadiusQuarterRes(centre);
       V sum0 = hn::Zero(d), sum1 = hn::Zero(d), sum2 = hn::Zero(d), wsum = hn::Zero(d);
       for (int i = 0; i < p.count; ++i) {
-        const Bilinear b = PlanBilinear(hn::Set(d, p.px[i]) * r, hn::Set(d, p.py[i]) * r, x, y,
-                                        coc.width, coc.height, coc.stride);
+        V fx, fy;
+        // Set by the plan when it gathers; zeroed so that no path reads an unset vector.
+        VI i00 = hn::Zero(di), i01 = i00, i10 = i00, i11 = i00;
+        const BilinearVectors v{fx, fy, i00, i01, i10, i11};
+        const Bilinear b =
+            PlanBilinear(hn::Mul(hn::Set(d, p.px[i]), r), hn::Mul(hn::Set(d, p.py[i]), r), x, y,
+                         coc.width, coc.height, coc.stride, v);
         V w = one;
         if (p.depth_aware) {  // mirrors poisson.glsl's poissonSampleWeight
-          const V s_coc = SampleBilinear(coc.data, b);
+          const V s_coc = SampleBilinear(coc.data, b, v);
           const V radius = CocRadiusQuarterRes(s_coc);
           const V full = hn::Max(radius, one);
-          const V dist = hn::Set(d, p.length[i]) * r;
-          const V reach = hn::Min(hn::Max(radius - dist + hn::Set(d, 0.5f), hn::Zero(d)), one);
+          const V dist = hn::Mul(hn::Set(d, p.length[i]), r);
+          const V reach =
+              hn::Min(hn::Max(hn::Add(hn::Sub(radius, dist), hn::Set(d, 0.5f)), hn::Zero(d)), one);
           // mix(1, full, reach) as GLM computes it: 1 * (1 - reach) + full * reach.
-          const V front = hn::MulAdd(full, reach, one - reach);
+          const V front = hn::MulAdd(full, reach, hn::Sub(one, reach));
           w = hn::IfThenElse(hn::Lt(s_coc, centre), front, full);
         }
-        sum0 = hn::MulAdd(w, SampleBilinear(in.c[0].data, b), sum0);
-        sum1 = hn::MulAdd(w, SampleBilinear(in.c[1].data, b), sum1);
-        sum2 = hn::MulAdd(w, SampleBilinear(in.c[2].data, b), sum2);
-        wsum = wsum + w;
+        sum0 = hn::MulAdd(w, SampleBilinear(in.c[0].data, b, v), sum0);
+        sum1 = hn::MulAdd(w, SampleBilinear(in.c[1].data, b, v), sum1);
+        sum2 = hn::MulAdd(w, SampleBilinear(in.c[2].data, b, v), sum2);
+        wsum = hn::Add(wsum, w);
       }
-      hn::StoreU(sum0 / wsum, d, out.c[0].row(y) + x);
-      hn::StoreU(sum1 / wsum, d, out.c[1].row(y) + x);
-      hn::StoreU(sum2 / wsum, d, out.c[2].row(y) + x);
+      hn::StoreU(hn::Div(sum0, wsum), d, out.c[0].row(y) + x);
+      hn::StoreU(hn::Div(sum1, wsum), d, out.c[1].row(y) + x);
+      hn::StoreU(hn::Div(sum2, wsum), d, out.c[2].row(y) + x);
     }
   }
   for (int y = y0; y < y1; ++y) {
