@@ -1,6 +1,7 @@
 # game: the sample. game_core is everything testable without a window (clock, input mapping,
-# movement and collision, aim down sights and focus, scripts, the CPU frame path, the headless
-# runner); dofgame adds the GLFW window, the Dear ImGui UI and the iron sights.
+# movement and collision, aim down sights and focus, scripts, the CPU frame path with the iron
+# sights, the headless runner); dofgame adds the GLFW window (keyboard, mouse, gamepad), the
+# Dear ImGui UI and the hip crosshair.
 add_library(game_core STATIC
   src/clock.cpp
   src/input.cpp
@@ -10,6 +11,7 @@ add_library(game_core STATIC
   src/script.cpp
   src/simulation.cpp
   src/frame_path.cpp
+  src/sights.cpp
   src/headless.cpp
 )
 target_include_directories(game_core PUBLIC include)

@@ -1,5 +1,6 @@
-// The game sample without a window: focus pull, crosshair probe, input mapping, aim down
-// sights, the fixed-step clock, collision, scripts, and a headless scripted run.
+// The game sample without a window: focus pull, crosshair probe, input mapping (keys, mouse and
+// gamepad), aim down sights, the fixed-step clock, collision, scripts, the iron sights in the
+// frame, and headless scripted runs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -141,18 +142,18 @@ TEST(Input, MovementKeysMapToANormalisedMoveVector) {
   game::Bindings b;
   in.press(game::Key::W);
   in.press(game::Key::D);
-  game::Actions a = game::map_input(in, b);
+  game::Actions a = game::map_input(in, b, kDt);
   EXPECT_NEAR(a.move.x, std::sqrt(0.5f), 1e-6f);
   EXPECT_NEAR(a.move.y, std::sqrt(0.5f), 1e-6f);
   in.press(game::Key::S);  // forward and back cancel
-  a = game::map_input(in, b);
+  a = game::map_input(in, b, kDt);
   EXPECT_FLOAT_EQ(a.move.y, 0.0f);
   EXPECT_FLOAT_EQ(a.move.x, 1.0f);
   in.press(game::Key::Shift);
   in.press(game::Key::MouseRight);
-  a = game::map_input(in, b);
+  a = game::map_input(in, b, kDt);
   EXPECT_TRUE(a.sprint);
-  EXPECT_TRUE(a.aim);
+  EXPECT_EQ(a.aim, 1.0f);
 }
 
 TEST(Input, TogglesFireOnceAndHeldKeysStay) {
@@ -160,15 +161,15 @@ TEST(Input, TogglesFireOnceAndHeldKeysStay) {
   game::Bindings b;
   in.press(game::Key::F1);
   in.press(game::Key::F);
-  EXPECT_TRUE(game::map_input(in, b).toggle_ui);
-  EXPECT_TRUE(game::map_input(in, b).toggle_fly);
+  EXPECT_TRUE(game::map_input(in, b, kDt).toggle_ui);
+  EXPECT_TRUE(game::map_input(in, b, kDt).toggle_fly);
   in.consume();
   in.press(game::Key::F1);  // still held: a repeat is not a new press
-  EXPECT_FALSE(game::map_input(in, b).toggle_ui);
+  EXPECT_FALSE(game::map_input(in, b, kDt).toggle_ui);
   EXPECT_TRUE(in.down(game::Key::F1));
   in.release(game::Key::F1);
   in.press(game::Key::F1);
-  EXPECT_TRUE(game::map_input(in, b).toggle_ui);
+  EXPECT_TRUE(game::map_input(in, b, kDt).toggle_ui);
 }
 
 TEST(Input, MouseLooksAndWheelFocuses) {
@@ -177,22 +178,172 @@ TEST(Input, MouseLooksAndWheelFocuses) {
   b.look_deg_per_px = 0.1f;
   in.add_mouse({50, 20});  // right and down
   in.add_scroll(2);
-  game::Actions a = game::map_input(in, b);
+  game::Actions a = game::map_input(in, b, kDt);
   EXPECT_FLOAT_EQ(a.look_deg.x, 5.0f);
   EXPECT_FLOAT_EQ(a.look_deg.y, -2.0f);  // down on screen looks down
   EXPECT_FLOAT_EQ(a.focus_notches, 2.0f);
   b.invert_y = true;
-  EXPECT_FLOAT_EQ(game::map_input(in, b).look_deg.y, 2.0f);
+  EXPECT_FLOAT_EQ(game::map_input(in, b, kDt).look_deg.y, 2.0f);
   in.consume();
-  a = game::map_input(in, b);
+  a = game::map_input(in, b, kDt);
   EXPECT_FLOAT_EQ(a.look_deg.x, 0.0f);
   EXPECT_FLOAT_EQ(a.focus_notches, 0.0f);
   // Rebinding moves the action.
   b.aim = game::Key::MouseLeft;
   in.press(game::Key::MouseRight);
-  EXPECT_FALSE(game::map_input(in, b).aim);
+  EXPECT_EQ(game::map_input(in, b, kDt).aim, 0.0f);
   EXPECT_EQ(game::key_from_name("mouse_right"), game::Key::MouseRight);
   EXPECT_FALSE(game::key_from_name("hyperspace").has_value());
+}
+
+// --- gamepad ----------------------------------------------------------------------------
+
+TEST(Gamepad, SticksInsideTheDeadZoneDoNothing) {
+  game::InputState in;
+  const game::Bindings b;
+  const float dz = b.pad.dead_zone;
+  // A stick at rest drifts a little, in any direction: inside the radius, nothing.
+  for (const glm::vec2 drift : {glm::vec2(0.9f * dz, 0), glm::vec2(0, -0.9f * dz),
+                                glm::vec2(0.6f * dz, 0.6f * dz), glm::vec2(-0.05f, 0.07f)}) {
+    in.set_axis(game::Axis::LeftX, drift.x);
+    in.set_axis(game::Axis::LeftY, drift.y);
+    in.set_axis(game::Axis::RightX, drift.x);
+    in.set_axis(game::Axis::RightY, drift.y);
+    const game::Actions a = game::map_input(in, b, kDt);
+    EXPECT_EQ(a.move, glm::vec2(0.0f)) << drift.x << ", " << drift.y;
+    EXPECT_EQ(a.look_deg, glm::vec2(0.0f)) << drift.x << ", " << drift.y;
+  }
+  // Just past it, a little; a trigger resting near 0 is not aiming.
+  in.set_axis(game::Axis::RightX, 1.1f * dz);
+  in.set_axis(game::Axis::RightY, 0);
+  in.set_axis(game::Axis::LeftTrigger, 0.5f * b.pad.trigger_dead_zone);
+  const game::Actions a = game::map_input(in, b, kDt);
+  EXPECT_GT(a.look_deg.x, 0.0f);
+  EXPECT_LT(a.look_deg.x, 0.001f * b.pad.look_deg_per_s * kDt);
+  EXPECT_EQ(a.aim, 0.0f);
+}
+
+TEST(Gamepad, LookFollowsTheResponseCurve) {
+  game::Bindings b;
+  b.pad.dead_zone = 0.2f;
+  b.pad.look_exponent = 2;
+  b.pad.look_deg_per_s = 100;
+  // Half the travel past the dead zone gives a quarter of the speed (squared); the rim, all.
+  const struct {
+    float raw, speed;
+  } cases[] = {{0.2f, 0}, {0.6f, 0.25f}, {0.8f, 0.5625f}, {1.0f, 1}};
+  for (const auto& c : cases) {
+    EXPECT_NEAR(glm::length(game::stick_response({c.raw, 0}, 0.2f, 2)), c.speed, 1e-6f) << c.raw;
+    game::InputState in;
+    in.set_axis(game::Axis::RightX, c.raw);
+    EXPECT_NEAR(game::map_input(in, b, kDt).look_deg.x, c.speed * 100 * kDt, 1e-6f) << c.raw;
+  }
+  // Radial: a diagonal keeps its direction, and the rim is the rim in every direction.
+  const glm::vec2 d = game::stick_response({0.5f, -0.5f}, 0.2f, 2);
+  EXPECT_NEAR(d.x, -d.y, 1e-6f);
+  EXPECT_NEAR(glm::length(game::stick_response({0.7071f, 0.7071f}, 0.2f, 2)), 1.0f, 1e-3f);
+  // Stick up (y = -1) looks up, as the mouse moved up does; inverted, down.
+  game::InputState in;
+  in.set_axis(game::Axis::RightY, -1);
+  EXPECT_NEAR(game::map_input(in, b, kDt).look_deg.y, 100 * kDt, 1e-6f);
+  b.invert_y = true;
+  EXPECT_NEAR(game::map_input(in, b, kDt).look_deg.y, -100 * kDt, 1e-6f);
+  // The left stick moves, linearly past the dead zone, and adds to the keys up to length 1.
+  in = {};
+  in.set_axis(game::Axis::LeftY, -0.6f);
+  EXPECT_NEAR(game::map_input(in, b, kDt).move.y, 0.5f, 1e-6f);
+  in.set_axis(game::Axis::LeftY, -1);
+  in.press(game::Key::D);
+  const glm::vec2 move = game::map_input(in, b, kDt).move;
+  EXPECT_NEAR(glm::length(move), 1.0f, 1e-6f);
+  EXPECT_NEAR(move.x, move.y, 1e-6f);
+}
+
+TEST(Gamepad, HalfTriggerGivesTheHalfWayZoomAndAperture) {
+  game::AimTuning t;  // 60 degrees, zoom 2, f/8 to f/1.4
+  game::InputState in;
+  in.set_axis(game::Axis::LeftTrigger, 0.5f);
+  const game::Actions a = game::map_input(in, game::Bindings{}, kDt);
+  EXPECT_FLOAT_EQ(a.aim, 0.5f);
+  game::AimDownSights ads(t, 0.3f, 6.0f);
+  for (int i = 0; i < 120; ++i) ads.step(a.aim, 2.5f, 0, kDt);
+  EXPECT_FLOAT_EQ(ads.blend(), 0.5f);  // the sights stop half way up
+  EXPECT_TRUE(ads.aiming());           // and the focus follows the crosshair
+  EXPECT_NEAR(ads.focus_m(), 2.5f, 0.01f);
+  // Half way: tan(fov / 2) shrunk by 1.5 (of 2), the aperture half way in stops.
+  const float hip = t.hip_fov_y_deg * 3.14159265f / 180;
+  EXPECT_NEAR(std::tan(ads.fov_y_rad() / 2), std::tan(hip / 2) / 1.5f, 1e-5f);
+  EXPECT_NEAR(ads.f_number(), std::sqrt(t.hip_f_number * t.aim_f_number), 1e-4f);
+  // Pulled the rest of the way: fully aimed; let go: back to the hip.
+  for (int i = 0; i < 120; ++i) ads.step(1.0f, 2.5f, 0, kDt);
+  EXPECT_NEAR(ads.f_number(), t.aim_f_number, 1e-4f);
+  for (int i = 0; i < 120; ++i) ads.step(0.0f, 2.5f, 0, kDt);
+  EXPECT_FLOAT_EQ(ads.blend(), 0.0f);
+  EXPECT_FALSE(ads.aiming());
+}
+
+TEST(Gamepad, RightBumperIsTheManualFocusWheel) {
+  // Held, the bumper turns the right stick into the wheel: a second at the rim is
+  // focus_notches_per_s notches, as that many wheel notches would be; the view does not turn.
+  const game::Bindings b;
+  game::InputState in;
+  in.press(game::Key::PadRightBumper);
+  in.set_axis(game::Axis::RightY, -1);  // up: nearer, as the wheel up
+  in.set_axis(game::Axis::RightX, 0.3f);
+  const game::Actions a = game::map_input(in, b, kDt);
+  EXPECT_EQ(a.look_deg, glm::vec2(0.0f));
+  EXPECT_NEAR(a.focus_notches, b.pad.focus_notches_per_s * kDt, 1e-6f);
+  game::AimDownSights pad({}, 0.3f, 8.0f), wheel({}, 0.3f, 8.0f);
+  for (int i = 0; i < 120; ++i) pad.step(0, 8.0f, game::map_input(in, b, kDt).focus_notches, kDt);
+  game::InputState scrolled;
+  scrolled.add_scroll(b.pad.focus_notches_per_s);
+  wheel.step(0, 8.0f, game::map_input(scrolled, b, kDt).focus_notches, kDt);
+  EXPECT_NEAR(pad.manual_focus_m(), wheel.manual_focus_m(), 1e-3f);
+  EXPECT_NEAR(pad.manual_focus_m(), 8.0f * std::exp2(-8 * 0.25f), 1e-3f);  // 2 stops: 2 m
+  // Let go of the bumper: the stick looks again.
+  in.release(game::Key::PadRightBumper);
+  EXPECT_GT(game::map_input(in, b, kDt).look_deg.y, 0.0f);
+  EXPECT_EQ(game::map_input(in, b, kDt).focus_notches, 0.0f);
+}
+
+TEST(Gamepad, ButtonsDoWhatTheKeysDo) {
+  const game::Bindings b;
+  using K = game::Key;
+  auto mapped = [&](K key) {
+    game::InputState in;
+    in.press(key);
+    return game::map_input(in, b, kDt);
+  };
+  const std::pair<K, K> same[] = {
+      {K::Space, K::PadA}, {K::Ctrl, K::PadB},   {K::Shift, K::PadLeftStick},
+      {K::F, K::PadY},     {K::M, K::PadX},      {K::V, K::PadUp},
+      {K::G, K::PadRight}, {K::F1, K::PadStart}, {K::F12, K::PadBack}};
+  for (const auto& [key, button] : same) {
+    const game::Actions k = mapped(key), p = mapped(button);
+    EXPECT_EQ(p.vertical, k.vertical) << game::key_name(button);
+    EXPECT_EQ(p.jump, k.jump) << game::key_name(button);
+    EXPECT_EQ(p.sprint, k.sprint) << game::key_name(button);
+    EXPECT_EQ(p.toggle_fly, k.toggle_fly) << game::key_name(button);
+    EXPECT_EQ(p.next_method, k.next_method) << game::key_name(button);
+    EXPECT_EQ(p.next_view, k.next_view) << game::key_name(button);
+    EXPECT_EQ(p.toggle_path, k.toggle_path) << game::key_name(button);
+    EXPECT_EQ(p.toggle_ui, k.toggle_ui) << game::key_name(button);
+    EXPECT_EQ(p.screenshot, k.screenshot) << game::key_name(button);
+  }
+  EXPECT_TRUE(mapped(K::PadA).jump);
+  EXPECT_EQ(mapped(K::PadB).vertical, -1.0f);
+  EXPECT_TRUE(mapped(K::PadBack).screenshot);
+  // Axis values out of range or not numbers are held to the range.
+  game::InputState in;
+  in.set_axis(game::Axis::LeftTrigger, -1);
+  EXPECT_EQ(in.axis(game::Axis::LeftTrigger), 0.0f);
+  in.set_axis(game::Axis::LeftX, 3);
+  EXPECT_EQ(in.axis(game::Axis::LeftX), 1.0f);
+  in.set_axis(game::Axis::LeftY, std::nanf(""));
+  EXPECT_EQ(in.axis(game::Axis::LeftY), 0.0f);
+  EXPECT_EQ(game::key_from_name("pad_rb"), K::PadRightBumper);
+  EXPECT_EQ(game::axis_from_name("left_trigger"), game::Axis::LeftTrigger);
+  EXPECT_FALSE(game::axis_from_name("throttle").has_value());
 }
 
 // --- aim down sights --------------------------------------------------------------------
@@ -360,7 +511,13 @@ TEST(Script, BadScriptsSayWhereAndWhat) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message("fps 30\nat 1 press hyperspace\n"), "bad.txt:2: unknown key 'hyperspace'");
+  EXPECT_EQ(message("fps 30\nat 1 press hyperspace\n")
+                .rfind("bad.txt:2: unknown key 'hyperspace' (w a s d", 0),
+            0u);
+  EXPECT_EQ(message("at 1 axis left_trigger 2\n"), "bad.txt:1: left_trigger must be 0..1");
+  EXPECT_EQ(message("at 1 axis left_y -1.5\n"), "bad.txt:1: left_y must be -1..1");
+  EXPECT_EQ(message("at 1 axis throttle 1\n").rfind("bad.txt:1: unknown axis 'throttle'", 0), 0u);
+  EXPECT_EQ(message("at 1 axis left_x\n"), "bad.txt:1: missing axis value");
   EXPECT_EQ(message("at x press w\n"), "bad.txt:1: time must be a number, not 'x'");
   EXPECT_EQ(message("at 1 pose 1 2\n"), "bad.txt:1: missing eye coordinate");
   EXPECT_EQ(message("jump 3\n"), "bad.txt:1: unknown command 'jump' (fps, duration, set or at)");
@@ -385,6 +542,23 @@ TEST(Script, EventsReachTheInputInTheirStep) {
   EXPECT_TRUE(in.down(game::Key::W));
   EXPECT_EQ(player.feed(0.25, in), 1);
   EXPECT_FALSE(in.down(game::Key::W));
+  // Gamepad buttons and axes: an axis holds its value until set again.
+  const game::Script pad = game::parse_script(
+      "at 0.1 press pad_rb\nat 0.1 axis right_y -0.5\nat 0.3 axis left_trigger 0.75\n"
+      "at 0.4 axis right_y 0\nat 0.4 release pad_rb\n",
+      "pad");
+  game::ScriptPlayer pad_player(pad);
+  game::InputState pin;
+  pad_player.feed(0.2, pin);
+  EXPECT_TRUE(pin.down(game::Key::PadRightBumper));
+  EXPECT_EQ(pin.axis(game::Axis::RightY), -0.5f);
+  pin.consume();
+  EXPECT_EQ(pin.axis(game::Axis::RightY), -0.5f);
+  pad_player.feed(0.35, pin);
+  EXPECT_EQ(pin.axis(game::Axis::LeftTrigger), 0.75f);
+  pad_player.feed(0.5, pin);
+  EXPECT_EQ(pin.axis(game::Axis::RightY), 0.0f);
+  EXPECT_FALSE(pin.down(game::Key::PadRightBumper));
 }
 
 // --- the lens changes every frame ------------------------------------------------------
@@ -458,7 +632,7 @@ TEST(FramePath, DisplayPixelsDoNotDependOnTheThreadCount) {
     game::FramePath path(scene, threads);
     for (int v = 0; v < 2; ++v) {
       settings.view = v == 0 ? game::DebugView::Final : game::DebugView::Coc;
-      path.render(game.camera(), settings, game.coc());
+      path.render(game.camera(), settings, game.coc(), 1.0f);
       if (threads == 1) first[v] = path.rgba();
       EXPECT_EQ(path.rgba(), first[v]) << threads << " threads, view " << v;
     }
@@ -467,6 +641,118 @@ TEST(FramePath, DisplayPixelsDoNotDependOnTheThreadCount) {
   EXPECT_NE(first[0], first[1]);
   EXPECT_NE(std::count(first[0].begin(), first[0].end(), std::uint8_t{0}),
             static_cast<std::ptrdiff_t>(first[0].size()));  // not blank
+}
+
+// --- the iron sights in the frame --------------------------------------------------------
+
+// A frame of sky only (an empty scene) with the sights fully up, at 1280x720, through the CPU
+// path with the layered method, twice with the same lens: with the sights and without.
+struct SightsShot {
+  int w = 1280, h = 720;
+  postfx::CocSettings coc;
+  engine::Frame frame;               // the sharp frame the depth of field read, sights in
+  std::vector<float> with, without;  // the output's green channel
+  float probe_m = 0;
+
+  explicit SightsShot(float focus_m) {
+    const engine::Scene sky;
+    game::GameSettings settings;
+    settings.width = w;
+    settings.height = h;
+    settings.threads = 2;
+    game::Game game(sky, settings);
+    game::FramePath path(sky, 2);
+    // A lens whose blur at the sights stays under the clamp (24 px): 35 mm at f/8.
+    coc = game.coc();
+    coc.lens = {35.0f, 8.0f, focus_m, settings.sensor_width_mm};
+    coc.max_coc_px = settings.max_coc_px;
+    auto green = [&] {
+      std::vector<float> g(static_cast<std::size_t>(w) * h);
+      for (int y = 0; y < h; ++y)
+        std::copy_n(path.blurred().c[1].row(y), w, g.begin() + static_cast<std::ptrdiff_t>(y) * w);
+      return g;
+    };
+    path.render(game.camera(), settings, coc, 0.0f);
+    without = green();
+    path.render(game.camera(), settings, coc, 1.0f);
+    with = green();
+    frame = path.frame();
+    probe_m = path.probe(game::ProbeSettings{});
+  }
+  // How opaque the sights are at a pixel: the output's step from the sky without them to the
+  // sights' metal (so the sky's gradient cancels).
+  float opacity(int x, int y) const {
+    const std::size_t i = static_cast<std::size_t>(y) * w + x;
+    const float sky = without[i], metal = game::SightsLook{}.metal.g;
+    return (sky - with[i]) / (sky - metal);
+  }
+  // The 10 %-90 % width of the opacity's rise along row y, left to right from x0 to x1.
+  float edge_width(int y, int x0, int x1) const {
+    float at10 = -1, at90 = -1;
+    for (int x = x0; x < x1 && at90 < 0; ++x) {
+      const float a = opacity(x, y), b = opacity(x + 1, y);
+      auto cross = [&](float level, float& at) {
+        if (at < 0 && a < level && b >= level) at = static_cast<float>(x) + (level - a) / (b - a);
+      };
+      cross(0.1f, at10);
+      cross(0.9f, at90);
+    }
+    return at10 >= 0 && at90 >= 0 ? at90 - at10 : -1;
+  }
+  // The CoC there (full-res px), as postfx's thin lens gives it.
+  float coc_px(float depth_m) const {
+    const float scale = postfx::thin_lens_scale_px(coc.lens, w);
+    return std::min(coc.max_coc_px, std::abs(scale * (1 - coc.lens.focus_m / depth_m)));
+  }
+};
+
+// A disc's edge across a straight boundary rises from 10 % to 90 % over 0.687 of its diameter
+// (the chord's segment area is 10 % of the disc's at 0.687 of the radius from its centre).
+constexpr float kDiscEdge10To90 = 0.687f;
+
+TEST(Sights, AreInTheDepthBufferAndNotInTheProbe) {
+  const SightsShot shot(50.0f);
+  const game::SightsLook look;
+  const int cx = shot.w / 2, cy = shot.h / 2;  // 720 lines: the sights' pixels are 1:1
+  auto depth = [&](int x, int y) { return shot.frame.depth()[y * shot.frame.stride() + x]; };
+  EXPECT_EQ(depth(cx - 50, cy + 60), look.rear_m);  // a rear block
+  EXPECT_EQ(depth(cx + 50, cy + 60), look.rear_m);  // the other
+  EXPECT_EQ(depth(cx, cy + 30), look.front_m);      // the front post
+  EXPECT_EQ(depth(cx - 7, cy + 60), kInf);          // the notch: sky
+  EXPECT_EQ(depth(cx - 150, cy + 60), kInf);
+  EXPECT_LT(shot.frame.green()[(cy + 60) * shot.frame.stride() + cx - 50], 0.01f);  // metal
+  // The post's tip is the point of aim, but the probe reads what it points at: the sky.
+  EXPECT_EQ(shot.probe_m, game::ProbeSettings{}.far_focus_m);
+  // Lowered, nothing of them is drawn.
+  game::SightsLayer layer;
+  game::draw_sights(0.0f, look, shot.frame, layer);
+  EXPECT_TRUE(layer.empty());
+}
+
+TEST(Sights, BlurWithTheFocusAsThroughTheLens) {
+  const int cx = 640, cy = 360;
+  // Focused on a far target: the rear sight (0.3 m) is far before the focus, and its outer
+  // edge spreads as a disc of its CoC (18 px here) would.
+  const SightsShot far(50.0f);
+  const float rear_coc = far.coc_px(0.3f);
+  ASSERT_GT(rear_coc, 12.0f);
+  ASSERT_LT(rear_coc, far.coc.max_coc_px);
+  const float far_edge = far.edge_width(cy + 60, cx - 140, cx - 60);
+  EXPECT_NEAR(far_edge, kDiscEdge10To90 * rear_coc, 0.1f * kDiscEdge10To90 * rear_coc);
+  // Focused on the rear sight: its edge is sharp, and the front post (0.6 m, behind the
+  // focus now) is soft: its middle no longer fully covers the sky.
+  const SightsShot rear(0.3f);
+  EXPECT_GT(rear.edge_width(cy + 60, cx - 140, cx - 60), 0.0f);
+  EXPECT_LT(rear.edge_width(cy + 60, cx - 140, cx - 60), 1.5f);
+  EXPECT_GT(rear.coc_px(0.6f), 6.0f);
+  EXPECT_LT(rear.opacity(cx, cy + 8), 0.9f);
+  // Focused on the front post: the post is sharp, its middle opaque, its edge within a pixel
+  // or so (the row is clear of the rear sight's blur, 4.5 px at this focus).
+  const SightsShot front(0.6f);
+  EXPECT_GT(front.opacity(cx, cy + 8), 0.95f);
+  const float post_edge = front.edge_width(cy + 8, cx - 10, cx);
+  EXPECT_GT(post_edge, 0.0f);
+  EXPECT_LT(post_edge, 1.5f);
 }
 
 // --- a headless scripted run ------------------------------------------------------------
@@ -524,6 +810,43 @@ TEST(Headless, AimDownSightsFocusFollowsTheScript) {
   for (std::string line; std::getline(csv, line);) ++lines;
   EXPECT_EQ(lines, 81);
   std::filesystem::remove_all(out);
+}
+
+TEST(Headless, GamepadScriptWalksTurnsAimsAndFocuses) {
+  const engine::Scene scene = engine::load_gltf(kScenes + "/atrium.glb");
+  const game::Script script =
+      game::load_script(std::string(BOKEH_GAME_ASSETS) + "/gamepad_atrium.txt");
+  game::GameSettings settings;
+  settings.width = 192;
+  settings.height = 108;
+  settings.threads = 2;
+  game::HeadlessOptions options;
+  options.progress = false;
+  const std::vector<game::FrameRecord> frames =
+      game::run_headless(scene, script, settings, options);
+  auto at = [&](double t) {
+    for (const auto& f : frames)
+      if (f.sim_time_s >= t - 1e-6) return f;
+    return frames.back();
+  };
+  // The left stick forward for 1 s: about 4 m east at walking speed (4 m/s).
+  const float walked = at(1.15).eye.x - at(0.05).eye.x;
+  EXPECT_GT(walked, 3.5f);
+  EXPECT_LT(walked, 4.5f);
+  EXPECT_NEAR(at(1.15).eye.z, at(0.05).eye.z, 0.01f);
+  // The right stick at its rim for 0.25 s: 45 degrees to the right (180 degrees a second).
+  EXPECT_NEAR(at(1.5).yaw_deg - at(1.15).yaw_deg, 45.0f, 2.0f);
+  // The left trigger half way: the sights half way up, the zoom and aperture half way.
+  const game::FrameRecord half = at(1.95);
+  EXPECT_TRUE(half.aiming);
+  EXPECT_FLOAT_EQ(half.aim_blend, 0.5f);
+  EXPECT_NEAR(half.focal_length_mm, 1.5f * at(1.4).focal_length_mm, 0.01f);
+  EXPECT_NEAR(half.f_number, std::sqrt(settings.aim.hip_f_number * settings.aim.aim_f_number),
+              1e-3f);
+  // The right bumper held and the stick up for 1 s: 8 notches nearer, 8 m to 2 m.
+  EXPECT_NEAR(at(2.55).focus_m, 8.0f, 0.1f);
+  EXPECT_NEAR(at(3.95).focus_m, 2.0f, 0.05f);
+  EXPECT_NEAR(at(3.95).yaw_deg, at(2.55).yaw_deg, 1e-3f);  // focusing, not looking
 }
 
 }  // namespace

@@ -124,4 +124,69 @@ TEST(GamePaths, GlPathFocusFollowsTheScriptLikeTheCpuPath) {
   std::filesystem::remove_all(dir);
 }
 
+// The iron sights on the GL path: drawn into the GL renderer's colour and depth before its
+// depth of field, as the CPU path draws them into its frame. Aimed at the atrium's west wall
+// 3.5 m away, the sights (0.3 and 0.6 m) are far before the focus: if the GL depth lacked
+// them they would be sharp there (at the wall's depth), if the colour lacked them, absent.
+// Both paths' final frames must show them alike: dark inside the rear sight, its outer edge
+// spread alike.
+TEST(GamePaths, GlPathBlursTheIronSightsLikeTheCpuPath) {
+  if (!DOFGAME_HAS_GL) GTEST_SKIP() << "built without the GL path";
+  const auto dir = std::filesystem::temp_directory_path() / "bokeh_test_game_sights";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream script(dir / "aim.txt");
+    script << "fps 10\nduration 0.6\nat 0 pose -12 1.7 0.6 yaw -90 pitch 0\n"
+              "at 0.05 pose -12 1.7 0.6 yaw -90 pitch 0\nat 0 press mouse_right\n";
+  }
+  auto run = [&](const std::string& path) {
+    const std::string env = GAME_SANITIZED ? "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 " : "";
+    const std::string out = (dir / path).string();
+    const std::string cmd = env + "'" + DOFGAME_EXE + "' --headless --path " + path +
+                            " --scene atrium --width 640 --height 360 --format exr --script '" +
+                            (dir / "aim.txt").string() + "' --out '" + out + "' > '" + out +
+                            ".log' 2>&1";
+    return std::system(cmd.c_str());
+  };
+  ASSERT_EQ(run("cpu"), 0);
+  if (run("gl") != 0) {
+    std::ifstream log(dir / "gl.log");
+    std::stringstream text;
+    text << log.rdbuf();
+    if (text.str().find("no GL 4.5 context") != std::string::npos)
+      GTEST_SKIP() << "no GL 4.5 here: " << text.str();
+    FAIL() << "dofgame --path gl failed: " << text.str();
+  }
+  auto green = [&](const std::string& path) {  // the last frame's green channel
+    auto in = OIIO::ImageInput::open((dir / path / "frame_00005.exr").string());
+    EXPECT_TRUE(in) << path;
+    std::vector<float> g;
+    if (!in) return g;
+    g.resize(640 * 360);
+    EXPECT_TRUE(in->read_image(0, 0, 1, 2, OIIO::TypeDesc::FLOAT, g.data()));
+    return g;
+  };
+  const std::vector<float> cpu = green("cpu"), gl = green("gl");
+  ASSERT_EQ(cpu.size(), 640u * 360u);
+  ASSERT_EQ(gl.size(), 640u * 360u);
+  auto at = [](const std::vector<float>& g, int x, int y) {
+    return g[static_cast<std::size_t>(y) * 640 + x];
+  };
+  // A row through the rear sight (720-line pixels halved: it spans x = 270..314, top at 188).
+  const int row = 180 + 30;
+  const float wall = at(cpu, 200, row);  // left of the sight, beyond its blur
+  ASSERT_GT(wall, 0.0f);
+  for (const auto* g : {&cpu, &gl}) {
+    EXPECT_LT(at(*g, 292, row), 0.25f * wall);      // the rear sight's middle: dark metal
+    EXPECT_GT(at(*g, 292, row - 40), 0.5f * wall);  // above the sights: the wall
+  }
+  // The outer edge's blur: the same profile on both paths, within 10 % of the wall's level.
+  for (int x = 240; x < 300; ++x)
+    EXPECT_NEAR(at(gl, x, row), at(cpu, x, row), 0.1f * wall) << "x " << x;
+  // Blurred, not sharp: a few pixels outside the sight, its blur already darkens the wall.
+  EXPECT_LT(at(gl, 266, row), 0.9f * at(gl, 230, row));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

@@ -120,10 +120,10 @@ void bokeh_grille_props(engine::Scene& scene, const engine::Camera& camera, floa
   add_beads(scene, camera, aspect, kBeads);
 }
 
-// atrium-ads: the game's iron sights (game/app/window.cpp's draw_sights, aimed) as geometry:
-// a front post 0.6 m out whose tip is the point of aim, on a wider base, and the rear sight's
-// two blocks either side of its notch 0.3 m out, dark metal, sized from the overlay's 720p
-// pixels at the shot's field of view.
+// atrium-ads: the game's iron sights (game/src/sights.cpp, aimed) as geometry: a front post
+// 0.6 m out whose tip is the point of aim, on a wider base, and the rear sight's two blocks
+// either side of its notch 0.3 m out, dark metal, sized from the sights' 720p pixels at the
+// shot's field of view.
 void atrium_ads_props(engine::Scene& scene, const engine::Camera& camera, float aspect) {
   const Frame3 f = frame_of(camera, aspect);
   const int metal = add_material(scene, {0.007f, 0.007f, 0.008f}, glm::vec3(0.0f), "shot_sights");

@@ -61,12 +61,18 @@ const char* kUsage =
     "  --f-number N         aperture from the hip (8); --aim-f-number N aiming (1.4)\n"
     "  --focus M            manual focus distance, metres (5)\n"
     "  --pull-time S        focus pull time when aiming, seconds (0.35)\n"
+    "  --pad-dead-zone X    gamepad sticks: the share of their travel that does nothing (0.15)\n"
     "\n"
     "Controls: WASD move, mouse look, Shift sprint, Space jump (fly: up), Ctrl fly down, F walk "
     "or\n"
     "fly, right mouse aim down sights, wheel focus (not aiming), M method, V debug view\n"
     "(final, CoC, depth, sharp), G CPU or GL path, F1 hide the UI, F12 screenshot, Esc free the\n"
-    "mouse for the UI (click the scene to look again).\n";
+    "mouse for the UI (click the scene to look again).\n"
+    "Gamepad (GLFW's gamepad mappings): left stick move, right stick look (past the dead zone,\n"
+    "squared: fine near the centre), left trigger aim down sights (pulled part way, part way:\n"
+    "the zoom and aperture follow it), right bumper held + right stick up/down focus by hand,\n"
+    "A jump (fly: up), B fly down, left stick pressed sprint, Y walk or fly, X method, d-pad\n"
+    "up view, d-pad right CPU or GL path, Start hide the UI, Back screenshot.\n";
 
 // The methods and their parameters from the postfx registry, for --help.
 std::string method_help() {
@@ -134,6 +140,7 @@ Flags parse_flags(int argc, char** argv) {
       "scene",  "script",      "width",        "height", "threads",   "out",
       "format", "frame-every", "screenshot",   "method", "quality",   "fov",
       "zoom",   "f-number",    "aim-f-number", "focus",  "pull-time", "path"};
+  kValued.push_back("pad-dead-zone");
   std::vector<std::string> kSwitches = {"headless", "vsync", "no-vsync", "help",
                                         "allow-outside-paths"};
   for (const postfx::MethodInfo* m : postfx::methods())
@@ -221,6 +228,7 @@ game::GameSettings settings_from(const Flags& f) {
   s.aim.aim_f_number = static_cast<float>(f.number("aim-f-number", 1.4, 0.5, 64));
   s.manual_focus_m = static_cast<float>(f.number("focus", 5, 0.3, 200));
   s.pull_time_s = static_cast<float>(f.number("pull-time", 0.35, 0.01, 10));
+  s.bindings.pad.dead_zone = static_cast<float>(f.number("pad-dead-zone", 0.15, 0, 0.9));
   const std::string path = f.text("path", "cpu");
   if (path == "cpu")
     s.path = game::FramePathKind::Cpu;

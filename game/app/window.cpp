@@ -18,6 +18,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sys/resource.h>
@@ -50,8 +51,81 @@ std::optional<game::Key> key_of_glfw(int key) {
   }
 }
 
+// GLFW's gamepad buttons (its GLFWgamepadstate.buttons order) as the game's keys; the Guide
+// button is the system's.
+constexpr std::pair<int, game::Key> kPadButtons[] = {
+    {GLFW_GAMEPAD_BUTTON_A, game::Key::PadA},
+    {GLFW_GAMEPAD_BUTTON_B, game::Key::PadB},
+    {GLFW_GAMEPAD_BUTTON_X, game::Key::PadX},
+    {GLFW_GAMEPAD_BUTTON_Y, game::Key::PadY},
+    {GLFW_GAMEPAD_BUTTON_LEFT_BUMPER, game::Key::PadLeftBumper},
+    {GLFW_GAMEPAD_BUTTON_RIGHT_BUMPER, game::Key::PadRightBumper},
+    {GLFW_GAMEPAD_BUTTON_BACK, game::Key::PadBack},
+    {GLFW_GAMEPAD_BUTTON_START, game::Key::PadStart},
+    {GLFW_GAMEPAD_BUTTON_LEFT_THUMB, game::Key::PadLeftStick},
+    {GLFW_GAMEPAD_BUTTON_RIGHT_THUMB, game::Key::PadRightStick},
+    {GLFW_GAMEPAD_BUTTON_DPAD_UP, game::Key::PadUp},
+    {GLFW_GAMEPAD_BUTTON_DPAD_RIGHT, game::Key::PadRight},
+    {GLFW_GAMEPAD_BUTTON_DPAD_DOWN, game::Key::PadDown},
+    {GLFW_GAMEPAD_BUTTON_DPAD_LEFT, game::Key::PadLeft},
+};
+
+// The first connected joystick GLFW knows as a gamepad (its SDL-style mapping), read each
+// frame into the same InputState as the keys. Only changes are passed on, so a script's
+// pad presses and axes are not overwritten by a pad lying idle.
+struct Gamepad {
+  GLFWgamepadstate last{};
+  bool connected = false;
+  std::string name;
+
+  void poll(game::InputState& input) {
+    GLFWgamepadstate now{};
+    int jid = GLFW_JOYSTICK_1;
+    for (; jid <= GLFW_JOYSTICK_LAST; ++jid)
+      if (glfwJoystickIsGamepad(jid) && glfwGetGamepadState(jid, &now)) break;
+    if (jid > GLFW_JOYSTICK_LAST) {
+      now = GLFWgamepadstate{};  // unplugged: everything released and centred
+      if (!connected) return;
+      connected = false;
+      name.clear();
+    } else if (!connected) {
+      connected = true;
+      const char* n = glfwGetGamepadName(jid);
+      name = n ? n : "gamepad";
+      // GLFW reports a released trigger as -1; a fresh pad starts from there.
+      last.axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER] = last.axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER] = -1;
+    }
+    for (const auto& [button, key] : kPadButtons) {
+      const auto b = static_cast<std::size_t>(button);
+      if (now.buttons[b] == last.buttons[b]) continue;
+      if (now.buttons[b] == GLFW_PRESS)
+        input.press(key);
+      else
+        input.release(key);
+    }
+    // Sticks as GLFW gives them (y down); triggers from GLFW's -1..1 to the game's 0..1.
+    const std::pair<int, game::Axis> axes[] = {
+        {GLFW_GAMEPAD_AXIS_LEFT_X, game::Axis::LeftX},
+        {GLFW_GAMEPAD_AXIS_LEFT_Y, game::Axis::LeftY},
+        {GLFW_GAMEPAD_AXIS_RIGHT_X, game::Axis::RightX},
+        {GLFW_GAMEPAD_AXIS_RIGHT_Y, game::Axis::RightY},
+        {GLFW_GAMEPAD_AXIS_LEFT_TRIGGER, game::Axis::LeftTrigger},
+        {GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER, game::Axis::RightTrigger}};
+    for (const auto& [glfw_axis, axis] : axes) {
+      const auto a = static_cast<std::size_t>(glfw_axis);
+      if (now.axes[a] == last.axes[a] && connected) continue;
+      const bool trigger = axis == game::Axis::LeftTrigger || axis == game::Axis::RightTrigger;
+      float v = now.axes[a];
+      if (trigger) v = connected ? 0.5f * (v + 1) : 0.0f;
+      input.set_axis(axis, v);
+    }
+    last = now;
+  }
+};
+
 struct App {
   game::InputState input;
+  Gamepad pad;
   bool cursor_captured = false;
   bool have_last_cursor = false;
   double last_x = 0, last_y = 0;
@@ -127,28 +201,18 @@ double peak_rss_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
-void draw_sights(ImDrawList* dl, ImVec2 size, float blend) {
+// From the hip, a small cross over the frame (a mark on the screen, not a thing in the
+// world), fading as the iron sights come up; the sights themselves are in the frame, drawn
+// before the depth of field (game/src/sights.cpp).
+void draw_crosshair(ImDrawList* dl, ImVec2 size, float blend) {
+  if (blend >= 0.5f) return;
   const ImVec2 c(size.x * 0.5f, size.y * 0.5f);
   const float u = size.y / 720.0f;  // sizes in 720p pixels
-  if (blend < 0.5f) {               // from the hip: a small cross
-    const ImU32 col = IM_COL32(255, 255, 255, static_cast<int>(200 * (1 - 2 * blend)));
-    for (int s = -1; s <= 1; s += 2) {
-      dl->AddLine({c.x + s * 4 * u, c.y}, {c.x + s * 12 * u, c.y}, col, 1.5f * u);
-      dl->AddLine({c.x, c.y + s * 4 * u}, {c.x, c.y + s * 12 * u}, col, 1.5f * u);
-    }
+  const ImU32 col = IM_COL32(255, 255, 255, static_cast<int>(200 * (1 - 2 * blend)));
+  for (int s = -1; s <= 1; s += 2) {
+    dl->AddLine({c.x + s * 4 * u, c.y}, {c.x + s * 12 * u, c.y}, col, 1.5f * u);
+    dl->AddLine({c.x, c.y + s * 4 * u}, {c.x, c.y + s * 12 * u}, col, 1.5f * u);
   }
-  if (blend <= 0) return;
-  // Iron sights rise into view as the gun comes up: a rear notch and a front post whose tip
-  // is the point of aim.
-  const float rise = (1 - blend) * size.y * 0.45f;
-  const ImU32 metal = IM_COL32(20, 20, 22, static_cast<int>(235 * std::min(1.0f, blend * 1.5f)));
-  const ImU32 dot = IM_COL32(255, 140, 40, static_cast<int>(255 * blend));
-  const float post_w = 6 * u, notch_w = 22 * u, rear_top = c.y + 16 * u + rise;
-  dl->AddRectFilled({c.x - post_w / 2, c.y + rise}, {c.x + post_w / 2, size.y}, metal);
-  dl->AddRectFilled({c.x - 16 * u, c.y + 90 * u + rise}, {c.x + 16 * u, size.y}, metal);
-  dl->AddRectFilled({c.x - 100 * u, rear_top}, {c.x - notch_w / 2, size.y}, metal, 4 * u);
-  dl->AddRectFilled({c.x + notch_w / 2, rear_top}, {c.x + 100 * u, size.y}, metal, 4 * u);
-  dl->AddCircleFilled({c.x, c.y + 2.5f * u + rise}, 2.5f * u, dot);
 }
 
 bool save_screenshot(const std::string& path, int width, int height) {
@@ -348,6 +412,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
 
   while (!glfwWindowShouldClose(app.window)) {
     glfwPollEvents();
+    app.pad.poll(app.input);
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -375,7 +440,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       s.width = fb_w;
       s.height = fb_h;
     }
-    cpu.render(game.camera(), s, game.coc());
+    cpu.render(game.camera(), s, game.coc(), game.ads().blend());
     game.set_crosshair_depth(cpu.probe(game.ads().probe()));
     const game::FrameTimes& t = cpu.times();
 
@@ -407,7 +472,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
     ImDrawList* bg = ImGui::GetBackgroundDrawList();
     bg->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture)), {0, 0},
                  display);
-    draw_sights(bg, display, game.ads().blend());
+    draw_crosshair(bg, display, game.ads().blend());
 
     if (ui_visible) {
       ImGui::SetNextWindowPos({10, 10}, ImGuiCond_FirstUseEver);
@@ -430,6 +495,8 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       if (ImGui::Checkbox("fly (F)", &flying)) game.player().set_flying(flying);
       ImGui::SameLine();
       ImGui::Text("%dx%d, %s", w, h, postfx::to_string(postfx::best_target()));
+      if (app.pad.connected)
+        ImGui::Text("gamepad: %s (dead zone %.2f)", app.pad.name.c_str(), s.bindings.pad.dead_zone);
 
       ImGui::Separator();
       ImGui::TextUnformatted("Method");
@@ -460,8 +527,8 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       ImGui::Text("focal length %.1f mm, f/%.2f, sensor %.0f mm", lens.lens.focal_length_mm,
                   lens.lens.f_number, s.sensor_width_mm);
       float manual = game.ads().manual_focus_m();
-      if (ImGui::SliderFloat("manual focus (wheel)", &manual, 0.3f, 200.0f, "%.2f m",
-                             ImGuiSliderFlags_Logarithmic))
+      if (ImGui::SliderFloat("manual focus (wheel, RB + right stick)", &manual, 0.3f, 200.0f,
+                             "%.2f m", ImGuiSliderFlags_Logarithmic))
         game.ads().set_manual_focus(manual);
       float hip_focal =
           game::focal_length_mm(s.aim.hip_fov_y_deg * 3.14159265f / 180, s.sensor_width_mm, aspect);

@@ -10,7 +10,7 @@ namespace game {
 float probe_focus_depth(const float* depth, int width, int height, long stride, int cx, int cy,
                         const ProbeSettings& s) {
   // At most (2 * 16 + 1)^2 samples, on the stack: the probe runs every frame.
-  constexpr int kMaxRadius = 16;
+  constexpr int kMaxRadius = kMaxProbeRadiusPx;
   std::array<float, (2 * kMaxRadius + 1) * (2 * kMaxRadius + 1)> samples;
   const int r = std::clamp(s.radius_px, 0, kMaxRadius);
   int n = 0;
@@ -78,10 +78,12 @@ void AimDownSights::set_manual_focus(float m) {
   manual_m_ = std::clamp(m, probe_.min_focus_m, probe_.far_focus_m);
 }
 
-void AimDownSights::step(bool aiming, float crosshair_depth_m, float focus_notches, float dt) {
+void AimDownSights::step(float aim, float crosshair_depth_m, float focus_notches, float dt) {
+  aim = std::isnan(aim) ? 0.0f : std::clamp(aim, 0.0f, 1.0f);
+  const bool aiming = aim > 0;
   aiming_ = aiming;
   const float rate = dt / std::max(tuning_.transition_s, 1e-3f);
-  blend_ = std::clamp(blend_ + (aiming ? rate : -rate), 0.0f, 1.0f);
+  blend_ = aim > blend_ ? std::min(blend_ + rate, aim) : std::max(blend_ - rate, aim);
   if (!aiming && focus_notches != 0)
     set_manual_focus(manual_m_ * std::exp2(-focus_notches * tuning_.notch_stops));
   target_m_ =

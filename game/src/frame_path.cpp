@@ -145,7 +145,7 @@ std::size_t FramePath::dof_working_bytes() const {
 }
 
 void FramePath::render(const engine::Camera& camera, const GameSettings& s,
-                       const postfx::CocSettings& coc) {
+                       const postfx::CocSettings& coc, float sights_blend) {
   if (!has(s.path))
     throw std::invalid_argument(std::string("the ") + to_string(s.path) +
                                 " frame path is not available here");
@@ -160,6 +160,14 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
     times_.setup_ms = st.setup_ms;
     times_.raster_ms = st.raster_ms;
     times_.light_ms = st.light_ms;
+  }
+  keep_probe_depth();
+  // The sights go into the frame before the depth of field, which blurs them as it would
+  // anything that near: sharp when the focus is near, soft on a far target.
+  draw_sights(sights_blend, s.sights, frame_, sights_);
+  if (!sights_.empty()) {
+    composite_sights(sights_, frame_);
+    stage.add_sights(sights_, frame_);
   }
   times_.render_ms = ms_since(t0);
 
@@ -237,10 +245,21 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
   times_.total_ms = ms_since(t0);
 }
 
+void FramePath::keep_probe_depth() {
+  const int w = frame_.width(), h = frame_.height(), r = kMaxProbeRadiusPx;
+  probe_x0_ = std::max(0, w / 2 - r);
+  probe_y0_ = std::max(0, h / 2 - r);
+  probe_w_ = std::min(w, w / 2 + r + 1) - probe_x0_;
+  probe_h_ = std::min(h, h / 2 + r + 1) - probe_y0_;
+  probe_depth_.resize(static_cast<std::size_t>(probe_w_) * probe_h_);
+  for (int y = 0; y < probe_h_; ++y)
+    std::copy_n(frame_.depth() + (probe_y0_ + y) * frame_.stride() + probe_x0_, probe_w_,
+                probe_depth_.begin() + static_cast<std::ptrdiff_t>(y) * probe_w_);
+}
+
 float FramePath::probe(const ProbeSettings& p) const {
-  return probe_focus_depth(frame_.depth(), frame_.width(), frame_.height(),
-                           static_cast<long>(frame_.stride()), frame_.width() / 2,
-                           frame_.height() / 2, p);
+  return probe_focus_depth(probe_depth_.data(), probe_w_, probe_h_, probe_w_,
+                           frame_.width() / 2 - probe_x0_, frame_.height() / 2 - probe_y0_, p);
 }
 
 void write_rgba8(const std::string& path, const std::uint8_t* rgba, int width, int height) {

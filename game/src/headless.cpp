@@ -84,7 +84,7 @@ std::vector<FrameRecord> run_headless(const engine::Scene& scene, const Script& 
   for (int i = 0; i < frames; ++i) {
     game.advance(1.0 / script.fps, input, &player);
     game.take_requests();  // UI requests mean nothing here; screenshots: every frame is one
-    path.render(game.camera(), game.settings(), game.coc());
+    path.render(game.camera(), game.settings(), game.coc(), game.ads().blend());
     game.set_crosshair_depth(path.probe(game.ads().probe()));
 
     FrameRecord r;

@@ -12,6 +12,7 @@ namespace game {
 // column edge, a baluster) wins over the background behind it, while one stray pixel does
 // not; sky counts as infinitely far, so a square mostly of sky gives far_focus_m. The result
 // is clamped to [min_focus_m, far_focus_m].
+inline constexpr int kMaxProbeRadiusPx = 16;  // larger radii read this much
 struct ProbeSettings {
   int radius_px = 6;
   float percentile = 0.25f;  // 0 = nearest sample, 0.5 = median
@@ -56,15 +57,18 @@ struct AimTuning {
   float notch_stops = 0.25f;       // one wheel notch: focus distance x 2^(-0.25) (nearer)
 };
 
-// Hip <-> aimed with a blend in 0..1 that moves at 1 / transition_s.
+// Hip <-> aimed with a blend in 0..1 that moves towards how far the player aims at
+// 1 / transition_s: all the way for the button, part of the way for a trigger pulled part of
+// the way (the zoom and aperture then stop between hip and aimed).
 class AimDownSights {
  public:
   explicit AimDownSights(AimTuning tuning = {}, float pull_time_s = 0.35f,
                          float manual_focus_m = 5.0f);
 
-  // One step: aiming is the held button; crosshair_depth_m what the probe read last frame;
-  // focus_notches the wheel (manual focus, only when not aiming).
-  void step(bool aiming, float crosshair_depth_m, float focus_notches, float dt);
+  // One step: aim 0..1 how far the player aims (the button: 0 or 1; any aim above 0 focuses
+  // on the crosshair); crosshair_depth_m what the probe read last frame; focus_notches the
+  // wheel (manual focus, only when not aiming).
+  void step(float aim, float crosshair_depth_m, float focus_notches, float dt);
 
   bool aiming() const { return aiming_; }
   float blend() const { return blend_; }  // 0 hip, 1 fully aimed

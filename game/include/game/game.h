@@ -23,6 +23,7 @@
 #include "game/input.h"
 #include "game/player.h"
 #include "game/script.h"
+#include "game/sights.h"
 #include "postfx/dof.h"
 
 namespace game {
@@ -65,6 +66,7 @@ struct GameSettings {
   DebugView view = DebugView::Final;
   FramePathKind path = FramePathKind::Cpu;
   Bindings bindings;
+  SightsLook sights;
 };
 
 // Applies a script's "set NAME VALUE" lines (ScriptError on an unknown name or bad value).
@@ -117,7 +119,7 @@ class Game {
 };
 
 struct FrameTimes {
-  double render_ms = 0, setup_ms = 0, raster_ms = 0, light_ms = 0;
+  double render_ms = 0, setup_ms = 0, raster_ms = 0, light_ms = 0;  // render: the sights too
   postfx::PassTimes dof;
   double display_ms = 0;  // tone map (or debug view) to 8-bit
   double total_ms = 0;    // the whole frame path, wall clock
@@ -138,6 +140,10 @@ class PostFxStage {
                       FrameTimes&, bool /*need_color*/) {
     return false;
   }
+  // Such a stage puts the iron sights into its own copy of the frame too: the layer's colour
+  // over its colour, and in the layer's rectangle the depth of frame (the sights already
+  // composited into it on the CPU).
+  virtual void add_sights(const SightsLayer& /*layer*/, const engine::Frame& /*frame*/) {}
   // Builds the chain for these settings when they differ from the last (method, quality,
   // parameters), else only changes the lens.
   virtual void configure(const DofChoice& choice, const postfx::CocSettings& coc) = 0;
@@ -185,8 +191,9 @@ class HelperThread {
   std::thread thread_;
 };
 
-// Software renderer, then the post-FX stage of settings.path, then tone map to 8-bit for
-// display. Buffers are kept between frames.
+// Software renderer (or the GL stage's), then the iron sights into the frame's colour and
+// depth, then the post-FX stage of settings.path, then tone map to 8-bit for display. Buffers
+// are kept between frames.
 class FramePath {
  public:
   FramePath(const engine::Scene& scene, int threads);
@@ -195,18 +202,24 @@ class FramePath {
   void set_gl_stage(std::unique_ptr<PostFxStage> stage) { gl_ = std::move(stage); }
   bool has(FramePathKind kind) const { return kind == FramePathKind::Cpu || gl_ != nullptr; }
 
+  // sights_blend: how far the sights are up (AimDownSights::blend; 0: not drawn).
   // Throws std::invalid_argument when settings.path names a stage this path does not have.
   void render(const engine::Camera& camera, const GameSettings& settings,
-              const postfx::CocSettings& coc);
-  const engine::Frame& frame() const { return frame_; }  // the sharp frame + depth
+              const postfx::CocSettings& coc, float sights_blend);
+  const engine::Frame& frame() const { return frame_; }  // the sharp frame + depth, sights in
+  const SightsLayer& sights() const { return sights_; }
   const postfx::RgbImage& blurred() const { return out_; }
   // Display pixels: RGBA8, sRGB, row 0 at the top.
   const std::vector<std::uint8_t>& rgba() const { return rgba_; }
   const FrameTimes& times() const { return times_; }
   std::size_t dof_working_bytes() const;
+  // The crosshair probe on the last frame's scene depth, without the sights: the front
+  // post's tip is the point of aim, and the probe must read what it points at.
   float probe(const ProbeSettings& probe) const;
 
  private:
+  void keep_probe_depth();
+
   engine::Renderer renderer_;
   engine::Frame frame_;
   SimdPostFx cpu_;
@@ -214,6 +227,9 @@ class FramePath {
   FramePathKind last_ = FramePathKind::Cpu;
   postfx::RgbImage out_;
   postfx::Plane coc_;  // the CoC view's copy
+  SightsLayer sights_;
+  std::vector<float> probe_depth_;  // the scene's depth around the centre, before the sights
+  int probe_x0_ = 0, probe_y0_ = 0, probe_w_ = 0, probe_h_ = 0;
   std::vector<std::uint8_t> rgba_;
   FrameTimes times_;
   int threads_;

@@ -8,9 +8,15 @@
 //                                      fov, manual_focus, transition
 //   at 0   pose X Y Z yaw DEG pitch DEG   eye position (m) and view; or ... look X Y Z
 //   at 0.5 press mouse_right           key or button down (names: w a s d space shift ctrl
-//   at 2   release mouse_right         f f1 f12 g m v escape mouse_left mouse_right)
+//   at 2   release mouse_right         f f1 f12 g m v escape mouse_left mouse_right; the
+//                                      gamepad's pad_a pad_b pad_x pad_y pad_lb pad_rb
+//                                      pad_back pad_start pad_ls pad_rs (sticks pressed in)
+//                                      pad_up pad_right pad_down pad_left (d-pad))
 //   at 1   mouse DX DY                 mouse motion, pixels (+x right, +y down)
 //   at 3   scroll N                    wheel notches (+ focuses nearer)
+//   at 1   axis left_y -1              a gamepad axis, held until set again: left_x left_y
+//                                      right_x right_y -1..1 (+x right, +y down: pushed
+//                                      forward is -1), left_trigger right_trigger 0..1
 //   at 3.5 screenshot                  save a screenshot (windowed runs; headless saves all)
 //
 // Poses are keyframes: between two the eye and view are interpolated linearly. From the first
@@ -42,11 +48,12 @@ struct ScriptPose {
 };
 
 struct ScriptEvent {
-  enum class Type { Press, Release, Mouse, Scroll, Screenshot };
+  enum class Type { Press, Release, Mouse, Scroll, Screenshot, Axis };
   double t = 0;
   Type type = Type::Press;
   Key key = Key::W;
-  glm::vec2 value{0.0f};  // mouse: pixels; scroll: x = notches
+  glm::vec2 value{0.0f};  // mouse: pixels; scroll: x = notches; axis: x = its value
+  Axis axis = Axis::LeftX;
 };
 
 struct Script {
