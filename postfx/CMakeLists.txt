@@ -33,7 +33,8 @@ target_include_directories(postfx
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bokeh>
   PRIVATE src ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(postfx PUBLIC base glm::glm PRIVATE hwy::hwy Threads::Threads)
-# Compile the SIMD passes for Highway's portable fallback, SSE4, AVX2 and AVX-512 only.
+# Compile the SIMD passes for Highway's portable fallback, SSE4, AVX2 and AVX-512 on x86, and for
+# NEON, SVE, SVE2 and Highway's 256- and 128-bit SVE versions on aarch64 (src/simd/targets.h).
 target_compile_definitions(postfx PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
 
 # One source per shader: shaders/common.glsl is compiled above as C++ (src/glsl.h) and here

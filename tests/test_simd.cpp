@@ -4,6 +4,7 @@
 // passes with 3+ components, whose large A/B coefficients cancel).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <random>
 #include <string>
 
@@ -111,7 +112,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
 
 TEST(Simd, ForcingATargetTheCpuLacksIsAClearError) {
   const auto avail = available_targets();
-  for (Target t : {Target::HwyScalar, Target::Sse4, Target::Avx2, Target::Avx512}) {
+  for (Target t : kConcreteTargets) {
     DofSettings s;
     s.target = t;
     if (std::find(avail.begin(), avail.end(), t) != avail.end()) {
@@ -121,4 +122,18 @@ TEST(Simd, ForcingATargetTheCpuLacksIsAClearError) {
     }
   }
   EXPECT_NE(best_target(), Target::Best);
+}
+
+// The test command's emulated runs (scripts/test.sh's Arm step, under qemu with a chosen CPU)
+// name the targets that CPU must give, so a build or a dispatch that lost one fails instead of
+// comparing fewer targets in silence. Skipped where BOKEH_EXPECT_TARGETS is unset.
+TEST(Simd, TheTargetsTheTestCommandExpectsAreAvailable) {
+  const char* expected = std::getenv("BOKEH_EXPECT_TARGETS");
+  if (expected == nullptr) GTEST_SKIP() << "BOKEH_EXPECT_TARGETS is not set";
+  std::string available;
+  for (Target t : available_targets()) {
+    if (!available.empty()) available += ' ';
+    available += to_string(t);
+  }
+  EXPECT_EQ(available, expected);
 }

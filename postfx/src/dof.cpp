@@ -158,6 +158,11 @@ const char* to_string(Target t) {
     case Target::Sse4: return "sse4";
     case Target::Avx2: return "avx2";
     case Target::Avx512: return "avx512";
+    case Target::Neon: return "neon";
+    case Target::Sve: return "sve";
+    case Target::Sve2: return "sve2";
+    case Target::Sve256: return "sve-256";
+    case Target::Sve2_128: return "sve2-128";
   }
   return "?";
 }
@@ -170,6 +175,11 @@ std::int64_t hwy_bit(Target t) {
     case Target::Sse4: return HWY_SSE4;
     case Target::Avx2: return HWY_AVX2;
     case Target::Avx512: return HWY_AVX3;
+    case Target::Neon: return HWY_NEON;
+    case Target::Sve: return HWY_SVE;
+    case Target::Sve2: return HWY_SVE2;
+    case Target::Sve256: return HWY_SVE_256;
+    case Target::Sve2_128: return HWY_SVE2_128;
     default: return 0;
   }
 }
@@ -186,15 +196,18 @@ using base::ms_since;
 
 std::vector<Target> available_targets() {
   std::vector<Target> out;
-  for (Target t : {Target::Scalar, Target::HwyScalar, Target::Sse4, Target::Avx2, Target::Avx512})
+  for (Target t : kConcreteTargets)
     if (target_available(t)) out.push_back(t);
   return out;
 }
 
 Target best_target() {
-  for (Target t : {Target::Avx512, Target::Avx2, Target::Sse4, Target::HwyScalar})
-    if (target_available(t)) return t;
-  return Target::Scalar;
+  // Highway's own order, which its dynamic dispatch follows: a lower target bit is a better
+  // target (AVX-512 before AVX2, SVE2 before SVE before NEON).
+  Target best = Target::Scalar;
+  for (Target t : available_targets())
+    if (t != Target::Scalar && (best == Target::Scalar || hwy_bit(t) < hwy_bit(best))) best = t;
+  return best;
 }
 
 struct DepthOfField::Shared {

@@ -17,8 +17,27 @@ enum class CocModelKind { ThinLens, FocalRange };
 
 // Which implementation runs the passes. Scalar is the reference path built from the shared
 // shader source; the others are Highway SIMD targets (HwyScalar is Highway's portable one-lane
-// fallback).
-enum class Target { Best, Scalar, HwyScalar, Sse4, Avx2, Avx512 };
+// fallback, compiled where it is the baseline, as on x86-64; Sse4, Avx2 and Avx512 are x86's;
+// Neon and the SVE ones aarch64's, where Sve256 and Sve2_128 are Highway's versions for those
+// fixed vector widths).
+enum class Target {
+  Best,
+  Scalar,
+  HwyScalar,
+  Sse4,
+  Avx2,
+  Avx512,
+  Neon,
+  Sve,
+  Sve2,
+  Sve256,
+  Sve2_128
+};
+// Every target Best can resolve to, on any machine: available_targets() is those this build
+// compiled and this CPU runs.
+inline constexpr Target kConcreteTargets[] = {
+    Target::Scalar, Target::HwyScalar, Target::Sse4, Target::Avx2,   Target::Avx512,
+    Target::Neon,   Target::Sve,       Target::Sve2, Target::Sve256, Target::Sve2_128};
 
 using base::ThinLens;  // the lens the ground truth and the evaluation use too
 
