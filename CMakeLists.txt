@@ -16,6 +16,9 @@ option(BOKEH_TSAN "Build with ThreadSanitizer" OFF)
 option(BOKEH_BUILD_TESTS "Build the tests" ON)
 option(BOKEH_BUILD_BENCH "Build the benchmarks" ON)
 option(BOKEH_GL "Build the optional GL path (GLSL passes on EGL or a GLFW window)" ON)
+# postfx and postfx_tests alone: needs only glm, Highway and GoogleTest, so it cross-builds for
+# another architecture from Debian's multiarch packages (cmake/toolchain-aarch64.cmake).
+option(BOKEH_POSTFX_ONLY "Build only postfx and its tests (no OpenImageIO, GL, renderer, game)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # Floating point exactly as written: GCC otherwise fuses a * b + c into FMAs where it likes
@@ -39,6 +42,17 @@ endif()
 find_package(glm CONFIG REQUIRED)
 find_package(hwy CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+
+if(BOKEH_POSTFX_ONLY)
+  add_subdirectory(base)
+  add_subdirectory(postfx)
+  if(BOKEH_BUILD_TESTS)
+    find_package(GTest CONFIG REQUIRED)
+    enable_testing()
+    add_subdirectory(tests)  # stops after postfx_tests
+  endif()
+  return()
+endif()
 
 # OpenImageIO is found by hand rather than through its CMake package: Debian 12's
 # OpenImageIOConfig.cmake fails unless the command-line tools (openimageio-tools, which pulls
