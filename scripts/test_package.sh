@@ -46,7 +46,8 @@ if cmp -s "$work/blurred.png" "$work/frame.png"; then fail "postfx_exr's output 
 # pkg-config: the flags it gives compile and link a program against the installed library.
 pc=$(find "$prefix" -name bokeh-postfx.pc)
 [[ -n $pc ]] || fail "no bokeh-postfx.pc under $prefix"
-export PKG_CONFIG_PATH=$(dirname "$pc")
+PKG_CONFIG_PATH=$(dirname "$pc")
+export PKG_CONFIG_PATH
 flags=$(pkg-config --cflags --libs bokeh-postfx)
 printf '%s\n' '#include "postfx/dof.h"' \
   'int main() { return postfx::validate(postfx::DofSettings{}).empty() ? 0 : 1; }' >"$work/pc.cpp"
