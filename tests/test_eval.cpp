@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/srgb.h"
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
 #include "eval/fields.h"
@@ -63,6 +64,58 @@ TEST(Metrics, SsimIsOneForEqualImagesAndFallsWithNoise) {
   EXPECT_LT(s, 0.99);
   EXPECT_LT(s4, s - 0.1);
   EXPECT_GT(s4, 0.0);
+}
+
+// The SSIM map, filtered as rows then columns, against the definition: each pixel's 11x11
+// window summed directly, the border clamped. Random images, a size that is not a multiple of
+// anything, and a region that is part of the image.
+TEST(Metrics, SeparableSsimMapMatchesTheDirectWindow) {
+  constexpr int kW = 37, kH = 23;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> value(-0.1f, 1.3f);  // some clamp at 0 and 1
+  postfx::RgbImage a(kW, kH), b(kW, kH);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      for (int c = 0; c < 3; ++c) {
+        a.c[c].at(x, y) = value(rng);
+        b.c[c].at(x, y) = value(rng);
+      }
+  const auto luma = [](const postfx::RgbImage& img, int x, int y) {
+    const auto enc = [](float v) { return base::linear_to_srgb(std::clamp(v, 0.0f, 1.0f)); };
+    return 0.2126 * enc(img.c[0].at(x, y)) + 0.7152 * enc(img.c[1].at(x, y)) +
+           0.0722 * enc(img.c[2].at(x, y));
+  };
+  double weights[11], total = 0;
+  for (int i = -5; i <= 5; ++i) total += weights[i + 5] = std::exp(-i * i / (2 * 1.5 * 1.5));
+  const std::vector<double> map = eval::SsimReference(b.view()).map(a.view());
+  ASSERT_EQ(map.size(), static_cast<std::size_t>(kW * kH));
+  eval::Mask left{kW, kH, std::vector<std::uint8_t>(kW * kH, 0)};
+  double left_sum = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      double ma = 0, mb = 0, saa = 0, sbb = 0, sab = 0;
+      for (int dy = -5; dy <= 5; ++dy)
+        for (int dx = -5; dx <= 5; ++dx) {
+          const int xx = std::clamp(x + dx, 0, kW - 1), yy = std::clamp(y + dy, 0, kH - 1);
+          const double wt = weights[dx + 5] * weights[dy + 5] / (total * total);
+          const double va = luma(a, xx, yy), vb = luma(b, xx, yy);
+          ma += wt * va;
+          mb += wt * vb;
+          saa += wt * va * va;
+          sbb += wt * vb * vb;
+          sab += wt * va * vb;
+        }
+      const double c1 = 1e-4, c2 = 9e-4;
+      const double expected = ((2 * ma * mb + c1) * (2 * (sab - ma * mb) + c2)) /
+                              ((ma * ma + mb * mb + c1) * (saa - ma * ma + sbb - mb * mb + c2));
+      EXPECT_NEAR(map[static_cast<std::size_t>(y) * kW + x], expected, 1e-12) << x << "," << y;
+      if (x < kW / 3) {
+        left.in[static_cast<std::size_t>(y) * kW + x] = 1;
+        left_sum += expected;
+      }
+    }
+  EXPECT_NEAR(eval::mean_over(map, left), left_sum / static_cast<double>(left.count()), 1e-12);
+  EXPECT_NEAR(eval::ssim(a.view(), b.view(), left), eval::mean_over(map, left), 1e-15);
 }
 
 // A sharp square in focus at 2 m before a bright striped wall at 8 m.

@@ -79,40 +79,88 @@ double psnr_srgb(const postfx::ConstRgbView& test, const postfx::ConstRgbView& r
   return psnr_from(sum_sq, n, 1.0);
 }
 
-double ssim(const postfx::ConstRgbView& test, const postfx::ConstRgbView& reference,
-            const Mask& region) {
-  const int w = reference.width(), h = reference.height();
-  const std::vector<double> a = luma(test), b = luma(reference);
-  constexpr int kRadius = 5;
-  double weights[2 * kRadius + 1];
+namespace {
+
+// The SSIM window's weights per axis: a Gaussian of sigma 1.5 over 11 taps, summing to 1.
+constexpr int kSsimRadius = 5;
+std::array<double, 2 * kSsimRadius + 1> ssim_weights() {
+  std::array<double, 2 * kSsimRadius + 1> weights{};
   double total = 0;
-  for (int i = -kRadius; i <= kRadius; ++i)
-    total += weights[i + kRadius] = std::exp(-i * i / (2 * 1.5 * 1.5));
+  for (int i = -kSsimRadius; i <= kSsimRadius; ++i)
+    total += weights[i + kSsimRadius] = std::exp(-i * i / (2 * 1.5 * 1.5));
   for (double& wt : weights) wt /= total;
+  return weights;
+}
+
+// The window's weighted mean at every pixel, the border clamped: rows, then columns.
+std::vector<double> windowed_mean(const std::vector<double>& in, int w, int h) {
+  static const std::array<double, 2 * kSsimRadius + 1> weights = ssim_weights();
+  std::vector<double> rows(in.size()), out(in.size());
+  for (int y = 0; y < h; ++y) {
+    const double* src = in.data() + static_cast<std::size_t>(y) * w;
+    double* dst = rows.data() + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      double sum = 0;
+      for (int d = -kSsimRadius; d <= kSsimRadius; ++d)
+        sum += weights[d + kSsimRadius] * src[std::clamp(x + d, 0, w - 1)];
+      dst[x] = sum;
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    double* dst = out.data() + static_cast<std::size_t>(y) * w;
+    for (int d = -kSsimRadius; d <= kSsimRadius; ++d) {
+      const double wt = weights[d + kSsimRadius];
+      const double* src = rows.data() + static_cast<std::size_t>(std::clamp(y + d, 0, h - 1)) * w;
+      for (int x = 0; x < w; ++x) dst[x] += wt * src[x];
+    }
+  }
+  return out;
+}
+
+std::vector<double> product(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i] * b[i];
+  return out;
+}
+
+}  // namespace
+
+SsimReference::SsimReference(const postfx::ConstRgbView& reference)
+    : width_(reference.width()), height_(reference.height()), luma_(luma(reference)) {
+  mean_ = windowed_mean(luma_, width_, height_);
+  square_mean_ = windowed_mean(product(luma_, luma_), width_, height_);
+}
+
+std::vector<double> SsimReference::map(const postfx::ConstRgbView& test) const {
+  const std::vector<double> a = luma(test);
+  const std::vector<double> ma = windowed_mean(a, width_, height_);
+  const std::vector<double> saa = windowed_mean(product(a, a), width_, height_);
+  std::vector<double> out = windowed_mean(product(a, luma_), width_, height_);  // E[ab]
   const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double m_a = ma[i], m_b = mean_[i];
+    const double va = saa[i] - m_a * m_a, vb = square_mean_[i] - m_b * m_b;
+    const double cov = out[i] - m_a * m_b;
+    out[i] =
+        ((2 * m_a * m_b + c1) * (2 * cov + c2)) / ((m_a * m_a + m_b * m_b + c1) * (va + vb + c2));
+  }
+  return out;
+}
+
+double mean_over(const std::vector<double>& map, const Mask& region) {
   double sum = 0;
   std::size_t n = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (!region.at(x, y)) continue;
-      double ma = 0, mb = 0, saa = 0, sbb = 0, sab = 0;
-      for (int dy = -kRadius; dy <= kRadius; ++dy)
-        for (int dx = -kRadius; dx <= kRadius; ++dx) {
-          const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
-          const double wt = weights[dx + kRadius] * weights[dy + kRadius];
-          const double va = a[static_cast<std::size_t>(yy) * w + xx];
-          const double vb = b[static_cast<std::size_t>(yy) * w + xx];
-          ma += wt * va;
-          mb += wt * vb;
-          saa += wt * va * va;
-          sbb += wt * vb * vb;
-          sab += wt * va * vb;
-        }
-      const double va = saa - ma * ma, vb = sbb - mb * mb, cov = sab - ma * mb;
-      sum += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
+  for (std::size_t i = 0; i < map.size(); ++i)
+    if (region.in[i]) {
+      sum += map[i];
       ++n;
     }
   return n > 0 ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+double ssim(const postfx::ConstRgbView& test, const postfx::ConstRgbView& reference,
+            const Mask& region) {
+  return mean_over(SsimReference(reference).map(test), region);
 }
 
 Mask halo_band(postfx::ConstImageView depth, postfx::ConstImageView coc, int radius, float gap) {

@@ -65,6 +65,7 @@ struct Regions {
   std::vector<Highlight> lights;
   std::vector<std::vector<double>> truth_profiles;
   MinimumCounts minimum;
+  std::optional<SsimReference> truth_ssim;  // the truth's side of every preset's SSIM
 };
 
 // The pixels where the truth changes by more than 2/255 (tone-mapped, any channel) from one
@@ -94,16 +95,17 @@ void score(Row& row, postfx::DepthOfField& dof, const postfx::RgbImage& out,
            const std::vector<postfx::ConstRgbView>& pan_truth) {
   row.psnr_linear = psnr_linear(out.view(), truth.color(), g.everything);
   row.psnr_srgb = psnr_srgb(out.view(), truth.color(), g.everything);
-  row.ssim = ssim(out.view(), truth.color(), g.everything);
+  const std::vector<double> ssim_map = g.truth_ssim->map(out.view());  // one for every region
+  row.ssim = mean_over(ssim_map, g.everything);
   if (row.counts.halo_pixels >= g.minimum.band_pixels) {
     row.halo_psnr = psnr_srgb(out.view(), truth.color(), g.halo);
     row.halo_psnr_linear = psnr_linear(out.view(), truth.color(), g.halo);
-    row.halo_ssim = ssim(out.view(), truth.color(), g.halo);
+    row.halo_ssim = mean_over(ssim_map, g.halo);
   }
   if (row.counts.near_pixels >= g.minimum.band_pixels) {
     row.near_psnr = psnr_srgb(out.view(), truth.color(), g.near);
     row.near_psnr_linear = psnr_linear(out.view(), truth.color(), g.near);
-    row.near_ssim = ssim(out.view(), truth.color(), g.near);
+    row.near_ssim = mean_over(ssim_map, g.near);
   }
   if (row.counts.highlights >= g.minimum.highlights) {
     std::array<double, 4> sum{};
@@ -270,6 +272,7 @@ void run(const Options& o, const Services& services) {
     Regions regions;
     regions.everything = everything(width, height);
     regions.minimum = minimum;
+    regions.truth_ssim.emplace(truth.color());
     std::optional<SceneGallery> gallery;
     if (o.gallery)
       gallery.emplace(services, o.out_dir, shot->name, crops, truth.color(), sharp.color());

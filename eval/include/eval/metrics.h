@@ -34,6 +34,23 @@ double psnr_srgb(const postfx::ConstRgbView& test, const postfx::ConstRgbView& r
 double ssim(const postfx::ConstRgbView& test, const postfx::ConstRgbView& reference,
             const Mask& region);
 
+// The same SSIM for many images against one reference: the reference's luma and its windowed
+// moments are computed once, and one map of every pixel's SSIM serves every region's mean.
+// The window is separable (its weights and the clamp at the border are per axis), so it is
+// filtered as rows then columns.
+class SsimReference {
+ public:
+  explicit SsimReference(const postfx::ConstRgbView& reference);
+  // Every pixel's SSIM of test against the reference (row-major, width * height).
+  std::vector<double> map(const postfx::ConstRgbView& test) const;
+
+ private:
+  int width_, height_;
+  std::vector<double> luma_, mean_, square_mean_;  // the reference's luma, E[b], E[b^2]
+};
+// The mean of an SSIM map over the region's pixels (NaN for an empty region).
+double mean_over(const std::vector<double>& map, const Mask& region);
+
 // The halo band: background pixels (depth at least `gap` times an in-focus neighbour's)
 // within `radius` pixels of an in-focus pixel (|CoC| <= 1 px). Where a sharp subject's
 // colour bleeds onto the blurred background behind it.
