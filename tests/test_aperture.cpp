@@ -33,13 +33,14 @@ struct Disc {
   double iou = 0;  // of the pixels above half the plateau against the thin lens's disc
   double iou_upright = 0, iou_turned = 0;  // against the aperture upright, and turned
   double energy = 0;                       // the output's total over the point's
+  double flatness = 0;  // the spread (std / mean) of the values well inside the disc
 };
 
 // A 2x2 point (on one quarter-res texel) at signed CoC `coc_px` on a black background of the
 // same depth, through the layered method; its disc against the analytic one.
 Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversion,
                 Target target = Target::Best) {
-  const ThinLens lens = shaped_lens(40.0f, aperture);
+  const ThinLens lens = shaped_lens(80.0f, aperture);
   const float scale = thin_lens_scale_px(lens, kW);
   const float depth = lens.focus_m / (1.0f - coc_px / scale);
   const int px = 96, py = 64;  // the point's top-left pixel; its centre is at (96, 64) + 0.5
@@ -55,7 +56,7 @@ Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversio
   s.method = "layered";
   s.params = {{"lens-inversion", lens_inversion ? 1 : 0}};
   s.coc.lens = lens;
-  s.coc.max_coc_px = 64;
+  s.coc.max_coc_px = 96;
   s.target = target;
   s.threads = 2;
   DepthOfField dof(s);
@@ -87,6 +88,20 @@ Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversio
   d.iou_turned = iou(true);
   d.iou = coc_px < 0 && lens_inversion ? d.iou_turned : d.iou_upright;
   d.energy = total / (4.0 * kPoint);
+  // Well inside: within 0.7 of the radius the aperture's narrowest extent allows.
+  const double inner =
+      0.7 * r * (aperture.blades ? std::cos(3.14159265 / aperture.blades) : 1.0) / aperture.ratio;
+  double sum = 0, sum2 = 0, n = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x)
+      if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) < inner) {
+        const double v = out.c[1].at(x, y);
+        sum += v;
+        sum2 += v * v;
+        n += 1;
+      }
+  const double mean = sum / n;
+  d.flatness = std::sqrt(std::max(sum2 / n - mean * mean, 0.0)) / mean;
   return d;
 }
 
@@ -164,4 +179,54 @@ TEST(Aperture, MethodsThatDrawRoundDiscsRefuseAShapedAperture) {
     s.method = m->name;
     EXPECT_EQ(validate(s), "") << m->name;
   }
+}
+
+// A disc far wider than the dense gather's (48 px: the gather's rings would sample the point at
+// a few hundred places and break its disc into rings): a bright point's disc is drawn whole by
+// the highlight splat, flat, at its energy and in its shape, before and behind the focus plane.
+TEST(Aperture, LargeDiscOfABrightPointIsFlatAndKeepsItsEnergy) {
+  for (const base::Aperture a :
+       {base::Aperture{0, 0, 1}, base::Aperture{6, 15, 1}, base::Aperture{5, 0, 1.5f}})
+    for (float coc : {48.0f, -48.0f}) {
+      const Disc d = point_disc(a, coc, true);
+      std::printf("%d blades, ratio %.1f, CoC %+.0f px: IoU %.3f, energy %.4f, flatness %.4f\n",
+                  a.blades, a.ratio, coc, d.iou, d.energy, d.flatness);
+      EXPECT_GE(d.iou, 0.9) << a.blades << " blades, CoC " << coc;
+      EXPECT_NEAR(d.energy, 1.0, 0.02) << a.blades << " blades, CoC " << coc;
+      EXPECT_LE(d.flatness, 0.05) << a.blades << " blades, CoC " << coc;
+    }
+}
+
+// A sharp bar in front of a far light just beside it: the light's disc (40 px) is cut by the
+// bar, not drawn over it, and shows on both sides of it.
+TEST(Aperture, SharpBarInFrontCutsAFarHighlightsDisc) {
+  const ThinLens lens = shaped_lens(80.0f, base::Aperture{6, 0, 1});
+  const float far_depth = lens.focus_m / (1.0f - 40.0f / thin_lens_scale_px(lens, kW));
+  const int bar0 = 92, bar1 = 99, light = 102, py = 64;  // the light's centre: x 103, y 65
+  RgbImage color(kW, kH);
+  Plane depth(kW, kH);
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const bool bar = x >= bar0 && x <= bar1;
+      const bool on = (x == light || x == light + 1) && (y == py || y == py + 1);
+      for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = bar ? 0.2f : on ? kPoint : 0.0f;
+      depth.at(x, y) = bar ? lens.focus_m : far_depth;
+    }
+  DofSettings s;
+  s.method = "layered";
+  s.coc.lens = lens;
+  s.coc.max_coc_px = 96;
+  s.threads = 2;
+  DepthOfField dof(s);
+  RgbImage out(kW, kH);
+  dof.apply(color.view(), depth.view(), out.view());
+  // The bar's pixels two in from its edges, within the disc, keep the bar's colour.
+  double worst = 0;
+  for (int y = py - 12; y <= py + 12; ++y)
+    for (int x = bar0 + 2; x <= bar1 - 2; ++x)
+      worst = std::max(worst, std::abs(out.c[1].at(x, y) - 0.2));
+  EXPECT_LT(worst, 0.01) << "the far disc is drawn over the sharp bar";
+  // Light on both sides of the bar, inside the disc (radius 20 about x 103).
+  EXPECT_GT(out.c[1].at(bar0 - 6, py), 0.05);
+  EXPECT_GT(out.c[1].at(light + 10, py), 0.05);
 }

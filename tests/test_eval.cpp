@@ -295,6 +295,36 @@ TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
     std::printf("%-10s IoU %.3f asymmetry %.3f ripple %.3f edge %.3f\n", name.c_str(), s.iou,
                 s.asymmetry, s.ripple, s.edge_error);
   }
+  // Against the truth's own disc: the truth matches itself, half its light is half the energy
+  // in the same shape, and a method's score tells its energy and shape apart.
+  const eval::HighlightMatch self = eval::match_highlight(truth.color(), truth.color(), light);
+  EXPECT_DOUBLE_EQ(self.energy_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(self.iou, 1.0);
+  postfx::RgbImage dimmed(kW, kH);
+  for (int c = 0; c < 3; ++c)
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) dimmed.c[c].at(x, y) = 0.5f * truth.color().c[c].at(x, y);
+  const eval::HighlightMatch half = eval::match_highlight(dimmed.view(), truth.color(), light);
+  EXPECT_NEAR(half.energy_ratio, 0.5, 1e-3);
+  EXPECT_GT(half.iou, 0.99);
+  const eval::HighlightMatch gauss_match =
+      eval::match_highlight(apply_dof(sharp, lens, "gaussian", {}).view(), truth.color(), light);
+  const eval::HighlightMatch circ3_match =
+      eval::match_highlight(circular3.view(), truth.color(), light);
+  std::printf("against the truth: circular3 energy %.3f IoU %.3f, gaussian energy %.3f IoU %.3f\n",
+              circ3_match.energy_ratio, circ3_match.iou, gauss_match.energy_ratio, gauss_match.iou);
+  EXPECT_LT(gauss_match.iou, circ3_match.iou - 0.1);
+  // The layered method draws the highlight as a whole disc at its energy (its splat): the
+  // light the sharp frame holds (the pinhole raster covers the 2 px light by whole pixels, so
+  // it holds somewhat less light than the truth's jittered samples do).
+  const eval::HighlightMatch layered_match =
+      eval::match_highlight(apply_dof(sharp, lens, "layered", {}).view(), truth.color(), light);
+  const double sharp_energy =
+      eval::match_highlight(sharp.color(), truth.color(), light).energy_ratio;
+  std::printf("against the truth: layered energy %.3f IoU %.3f; the sharp frame's energy %.3f\n",
+              layered_match.energy_ratio, layered_match.iou, sharp_energy);
+  EXPECT_NEAR(layered_match.energy_ratio, sharp_energy, 0.02 * sharp_energy);
+  EXPECT_GT(layered_match.iou, circ3_match.iou);
   // The ground truth is the disc.
   EXPECT_GT(ideal.iou, 0.85);
   EXPECT_LT(ideal.asymmetry, 0.05);

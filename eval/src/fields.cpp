@@ -116,6 +116,10 @@ std::vector<Field> fields(const std::vector<Row>& rows) {
       number("bokeh_asymmetry", "bokeh", "asymmetry", &Row::bokeh_asymmetry, "bokeh asymmetry", 3),
       number("bokeh_ripple", "bokeh", "ripple", &Row::bokeh_ripple, "bokeh ripple", 3),
       number("bokeh_edge_error", "bokeh", "edge_error", &Row::bokeh_edge, "bokeh edge error", 3),
+      number("highlight_energy_ratio", "bokeh", "energy_ratio", &Row::highlight_energy,
+             "highlight energy / truth", 3),
+      number("highlight_truth_iou", "bokeh", "truth_iou", &Row::highlight_iou,
+             "highlight IoU vs truth", 3),
       number("flicker_255", "", "flicker_255", &Row::flicker, "flicker (1/255)", 2),
       number("psnr_srgb_2k_db", "", "psnr_srgb_2k_db", &Row::psnr_srgb_2k),
   };

@@ -335,6 +335,42 @@ std::vector<double> radial_profile(const postfx::ConstRgbView& image, const High
   return sum;
 }
 
+HighlightMatch match_highlight(const postfx::ConstRgbView& image, const postfx::ConstRgbView& truth,
+                               const Highlight& h) {
+  const HighlightWindow a = window_of(image, h), b = window_of(truth, h);
+  const float r = 0.5f * h.diameter_px;
+  auto inside = [&](int x, int y, double radii) {
+    return std::hypot(x + 0.5f - h.x, y + 0.5f - h.y) <= radii * r;
+  };
+  double energy[2] = {0, 0}, plateau[2] = {0, 0}, plateau_n = 0;
+  for (int y = a.y0; y <= a.y1; ++y)
+    for (int x = a.x0; x <= a.x1; ++x) {
+      const double va = luminance(image, x, y) - a.background;
+      const double vb = luminance(truth, x, y) - b.background;
+      if (inside(x, y, 1.3)) {
+        energy[0] += va;
+        energy[1] += vb;
+      }
+      if (inside(x, y, 0.5)) {
+        plateau[0] += va;
+        plateau[1] += vb;
+        plateau_n += 1;
+      }
+    }
+  double both = 0, either = 0;
+  for (int y = a.y0; y <= a.y1; ++y)
+    for (int x = a.x0; x <= a.x1; ++x) {
+      const bool la = luminance(image, x, y) - a.background > 0.5 * plateau[0] / plateau_n;
+      const bool lb = luminance(truth, x, y) - b.background > 0.5 * plateau[1] / plateau_n;
+      both += la && lb;
+      either += la || lb;
+    }
+  HighlightMatch m;
+  m.energy_ratio = energy[1] > 0 ? energy[0] / energy[1] : 0.0;
+  m.iou = either > 0 ? both / either : 0.0;
+  return m;
+}
+
 BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
                        const std::vector<double>& reference_profile) {
   const HighlightWindow win = window_of(image, h);

@@ -108,19 +108,24 @@ void score(Row& row, postfx::DepthOfField& dof, const postfx::RgbImage& out,
     row.near_ssim = mean_over(ssim_map, g.near);
   }
   if (row.counts.highlights >= g.minimum.highlights) {
-    std::array<double, 4> sum{};
+    std::array<double, 6> sum{};
     for (std::size_t i = 0; i < g.lights.size(); ++i) {
       const BokehShape b = bokeh_shape(out.view(), g.lights[i], g.truth_profiles[i]);
       sum[0] += b.iou;
       sum[1] += b.asymmetry;
       sum[2] += b.ripple;
       sum[3] += b.edge_error;
+      const HighlightMatch m = match_highlight(out.view(), truth.color(), g.lights[i]);
+      sum[4] += m.energy_ratio;
+      sum[5] += m.iou;
     }
     const double n = static_cast<double>(g.lights.size());
     row.bokeh_iou = sum[0] / n;
     row.bokeh_asymmetry = sum[1] / n;
     row.bokeh_ripple = sum[2] / n;
     row.bokeh_edge = sum[3] / n;
+    row.highlight_energy = sum[4] / n;
+    row.highlight_iou = sum[5] / n;
   }
   if (pan_truth.size() >= 2 && row.counts.moving_pixels >= g.minimum.band_pixels) {
     const int width = out.width(), height = out.height();

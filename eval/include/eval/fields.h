@@ -33,6 +33,8 @@ struct Row {
   double psnr_linear = NAN, psnr_srgb = NAN, ssim = NAN, halo_psnr = NAN, near_psnr = NAN;
   double halo_psnr_linear = NAN, halo_ssim = NAN, near_psnr_linear = NAN, near_ssim = NAN;
   double bokeh_iou = NAN, bokeh_asymmetry = NAN, bokeh_ripple = NAN, bokeh_edge = NAN;
+  // The highlights against the truth's (match_highlight): energy ratio and shape IoU.
+  double highlight_energy = NAN, highlight_iou = NAN;
   double flicker = NAN;
   double psnr_srgb_2k = NAN;  // against the truth with twice the samples (--convergence)
   RegionCounts counts;

@@ -93,6 +93,16 @@ struct BokehShape {
 BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
                        const std::vector<double>& reference_profile = {});
 
+// A highlight's disc against the ground truth's, each above its own background (as
+// bokeh_shape measures it): the energy within 1.3 radii over the truth's (1: energy-true), and
+// the IoU of the pixels above half their plateaus (the truth's disc has the aperture's shape).
+struct HighlightMatch {
+  double energy_ratio = 0;
+  double iou = 0;
+};
+HighlightMatch match_highlight(const postfx::ConstRgbView& image, const postfx::ConstRgbView& truth,
+                               const Highlight& h);
+
 // Temporal flicker: the RMS over frames and pixels of the frame-to-frame change of the tone-mapped
 // sRGB output minus that of the ground truth, ((m[t+1] - m[t]) - (g[t+1] - g[t])), in units of
 // 1/255. Zero when a method moves exactly as the truth does; quarter-res shimmer raises it.

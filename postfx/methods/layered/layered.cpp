@@ -41,6 +41,53 @@ void gather_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbVi
       ref::layered_gather(t, lens, half, half_coc, share, reach, out, x, y);
 }
 
+void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
+                    ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
+                    int y1) {
+  glsl::LayeredHighlightShader s{lens, half, half_coc, t.lens_inversion};
+  for (int y = y0; y < y1; ++y) {
+    std::vector<LayeredHighlight>& row = h.rows[static_cast<std::size_t>(y)];
+    row.clear();
+    for (int x = 0; x < half_coc.width; ++x) {
+      const glm::vec3 e = s.layeredHighlightExcess(glm::ivec2(x, y));
+      if (e == glm::vec3(0.0f)) continue;
+      const float coc = half_coc.at(x, y);
+      row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y), s.layeredHighlightTotal(coc)});
+    }
+  }
+}
+
+void splat_rows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
+                ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
+                int y1) {
+  glsl::LayeredHighlightShader s{lens, {}, half_coc, t.lens_inversion};
+  const int tiles_x = (half_coc.width + kLayeredTileHalf - 1) / kLayeredTileHalf;
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < half_coc.width; ++x) {
+      const int tile = (y / kLayeredTileHalf) * tiles_x + x / kLayeredTileHalf;
+      const int first = h.tile_first[static_cast<std::size_t>(tile)];
+      const int last = h.tile_first[static_cast<std::size_t>(tile) + 1];
+      if (first == last || 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf) < 0.25f)
+        continue;
+      const float centre = half_coc.at(x, y);
+      glm::vec3 near_add(0.0f), far_add(0.0f);
+      for (int k = first; k < last; ++k) {
+        const LayeredHighlight& l =
+            h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
+        const float w = s.layeredSplatWeight(glm::ivec2(x, y), centre, glm::ivec2(l.x, l.y), l.coc,
+                                             l.share, l.total);
+        if (l.coc <= -glsl::kLayeredNearMinCoc)
+          near_add += w * glm::vec3(l.r, l.g, l.b);
+        else
+          far_add += w * glm::vec3(l.r, l.g, l.b);
+      }
+      for (int ch = 0; ch < 3; ++ch) {
+        out.near_rgb.c[ch].at(x, y) += near_add[ch];
+        out.far_rgb.c[ch].at(x, y) += far_add[ch];
+      }
+    }
+}
+
 void composite_rows(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
                     ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out,
                     int y0, int y1) {
@@ -64,6 +111,9 @@ void disc_points(int rings, std::vector<float>& xs, std::vector<float>& ys) {
     }
   }
 }
+
+// Far more highlights than a frame of lamps has: past this, the rest stay in the gather.
+constexpr std::size_t kMaxHighlights = 1 << 14;
 
 MethodInfo info() {
   MethodInfo m;
@@ -100,6 +150,7 @@ class LayeredChain final : public MethodChain {
     const int hw = half.color.width(), hh = half.color.height();
     const int tw = (hw + kLayeredTileHalf - 1) / kLayeredTileHalf;
     const int th = (hh + kLayeredTileHalf - 1) / kLayeredTileHalf;
+    highlights_.rows.resize(static_cast<std::size_t>(hh));
     if (near_.width() != hw || near_.height() != hh) {
       tile_min_ = Plane(tw, th);
       tile_max_ = Plane(tw, th);
@@ -119,6 +170,12 @@ class LayeredChain final : public MethodChain {
                                 share_.view(), y0, y1);
          },
          hh},
+        {"highlights",
+         [this, half](int y0, int y1) {
+           kernels_->highlights(tables_, *half.coc_params, half.color, half.coc, share_.view(),
+                                highlights_, y0, y1);
+         },
+         hh},
         {"tiles",
          [this, half](int y0, int y1) {
            kernels_->tiles(half.full_coc, tile_min_.view(), tile_max_.view(), y0, y1);
@@ -131,10 +188,21 @@ class LayeredChain final : public MethodChain {
                             y1);
          },
          th},
+        {"bin",
+         [this, half, tw, th](int, int) {
+           bin_layered_highlights(highlights_, half.color, tw, th);
+         },
+         1},
         {"gather",
          [this, half, layers](int y0, int y1) {
            kernels_->gather(tables_, *half.coc_params, half.color, half.coc, share_.view(),
                             reach_.view(), layers, y0, y1);
+         },
+         hh},
+        {"splat",
+         [this, half, layers](int y0, int y1) {
+           kernels_->splat(tables_, *half.coc_params, half.coc, reach_.view(), highlights_, layers,
+                           y0, y1);
          },
          hh},
         {"composite",
@@ -158,6 +226,7 @@ class LayeredChain final : public MethodChain {
   Plane tile_min_, tile_max_, reach_;
   RgbImage near_, far_;
   Plane near_alpha_, share_;
+  LayeredHighlights highlights_;
   std::vector<MethodPass> passes_;
 };
 
@@ -172,21 +241,62 @@ LayeredTables make_layered_tables(const MethodParams& params) {
   return t;
 }
 
+void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles_x, int tiles_y) {
+  h.all.clear();
+  for (const std::vector<LayeredHighlight>& row : h.rows)
+    for (const LayeredHighlight& l : row) {
+      if (h.all.size() == kMaxHighlights) break;
+      h.all.push_back(l);
+    }
+  // The excess leaves the texel: the gather draws what stays, the splat the rest.
+  for (const LayeredHighlight& l : h.all) {
+    half.c[0].at(l.x, l.y) -= l.r;
+    half.c[1].at(l.x, l.y) -= l.g;
+    half.c[2].at(l.x, l.y) -= l.b;
+  }
+  // Each highlight into every tile its disc's square reaches (the splat's cover is 0 beyond
+  // ceil(radius + 0.5) texels), counted first, then placed, in highlight order.
+  const std::size_t tiles = static_cast<std::size_t>(tiles_x) * tiles_y;
+  h.tile_first.assign(tiles + 1, 0);
+  auto for_tiles = [&](const LayeredHighlight& l, auto&& f) {
+    const int extent = static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 0.5f));
+    const int tx0 = std::max(l.x - extent, 0) / kLayeredTileHalf;
+    const int tx1 = std::min((l.x + extent) / kLayeredTileHalf, tiles_x - 1);
+    const int ty0 = std::max(l.y - extent, 0) / kLayeredTileHalf;
+    const int ty1 = std::min((l.y + extent) / kLayeredTileHalf, tiles_y - 1);
+    for (int ty = ty0; ty <= ty1; ++ty)
+      for (int tx = tx0; tx <= tx1; ++tx) f(static_cast<std::size_t>(ty) * tiles_x + tx);
+  };
+  for (const LayeredHighlight& l : h.all)
+    for_tiles(l, [&](std::size_t t) { ++h.tile_first[t + 1]; });
+  for (std::size_t t = 0; t < tiles; ++t) h.tile_first[t + 1] += h.tile_first[t];
+  h.items.assign(static_cast<std::size_t>(h.tile_first[tiles]), 0);
+  std::vector<int> next(h.tile_first.begin(), h.tile_first.end() - 1);
+  for (std::size_t i = 0; i < h.all.size(); ++i)
+    for_tiles(h.all[i], [&](std::size_t t) {
+      h.items[static_cast<std::size_t>(next[t]++)] = static_cast<int>(i);
+    });
+}
+
 int layered_tile_radius(float max_coc_px) {
   // A tile dx tiles away is dx - 1 tiles apart: a blur of radius r reaches r / tile + 1 tiles.
   return std::min(static_cast<int>(0.5f * max_coc_px / (2 * kLayeredTileHalf)) + 1, 16);
 }
 
 const LayeredKernels& layered_reference_kernels() {
-  static const LayeredKernels table{downsample_rows, tiles_rows, dilate_rows, gather_rows,
-                                    composite_rows};
+  static const LayeredKernels table{downsample_rows, tiles_rows, dilate_rows,   gather_rows,
+                                    highlight_rows,  splat_rows, composite_rows};
   return table;
 }
 
 const MethodModule& layered_module() {
-  static const MethodModule m{info(),   {"downsample", "tiles", "dilate", "gather", "composite"},
-                              true,     true,
-                              validate, make_chain_of<LayeredChain>};
+  static const MethodModule m{
+      info(),
+      {"downsample", "highlights", "tiles", "dilate", "bin", "gather", "splat", "composite"},
+      true,
+      true,
+      validate,
+      make_chain_of<LayeredChain>};
   return m;
 }
 

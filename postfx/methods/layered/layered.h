@@ -25,6 +25,26 @@ LayeredTables make_layered_tables(const MethodParams& params);
 // Tiles searched either side when dilating, enough for the largest CoC the clamp allows.
 int layered_tile_radius(float max_coc_px);
 
+// A highlight (layered_highlights.glsl): its texel, the excess light it gives up, its CoC, the
+// share of its block it stands for and its disc's total cover.
+struct LayeredHighlight {
+  int x, y;
+  float r, g, b;
+  float coc, share, total;
+};
+// The frame's highlights: per quarter-res row as the highlights pass finds them, then all of
+// them in row order, and each tile's list of those whose disc reaches it (tile_first[t] ..
+// tile_first[t + 1] in items).
+struct LayeredHighlights {
+  std::vector<std::vector<LayeredHighlight>> rows;
+  std::vector<LayeredHighlight> all;
+  std::vector<int> tile_first, items;
+};
+// Gathers the rows' highlights into `all`, takes their excess out of the quarter-res colour and
+// bins them by tile (tiles_x x tiles_y tiles of kLayeredTileHalf texels). Serial and cheap:
+// highlights are few.
+void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles_x, int tiles_y);
+
 // The quarter-res layers: near rgb (premultiplied) and coverage, far rgb.
 struct LayeredHalf {
   RgbView near_rgb;
@@ -49,6 +69,16 @@ struct LayeredKernels {
   void (*gather)(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
                  ConstImageView half_coc, ConstImageView share, ConstImageView reach,
                  const LayeredHalf& out, int y0, int y1);
+  // Per quarter-res row: the row's highlights into h.rows[y].
+  void (*highlights)(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
+                     ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
+                     int y1);
+  // Per quarter-res row: each pixel's highlights added to the near or the far layer.
+  // Pixels of in-focus tiles (reach under a quarter pixel) take none, as the gather gives them
+  // their own colour.
+  void (*splat)(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
+                ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
+                int y1);
   void (*composite)(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
                     ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out,
                     int y0, int y1);
@@ -103,6 +133,17 @@ struct LayeredGatherShader : CocParams {  // the aperture's members, for apertur
                 tables.ring_y[static_cast<std::size_t>(i)]);
   }
 #include "layered_gather.glsl"
+#include "shaders/aperture.glsl"
+};
+
+// The highlights' functions: the excess (from the quarter-res texels) and the splat's weights.
+struct LayeredHighlightShader : CocParams {
+  ConstRgbView in;
+  ConstImageView coc;
+  int u_lensInversion;
+  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
+  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+#include "layered_highlights.glsl"
 #include "shaders/aperture.glsl"
 };
 

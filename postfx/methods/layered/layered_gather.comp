@@ -7,6 +7,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0) uniform sampler2D u_half;
 layout(binding = 1) uniform sampler2D u_share;
 layout(binding = 2) uniform sampler2D u_reach;
+layout(binding = 3) uniform sampler2D u_excess;  // the highlights' light, which the splat draws
 layout(binding = 0, rgba32f) uniform writeonly image2D u_near;
 layout(binding = 1, rgba32f) uniform writeonly image2D u_far;
 layout(std430, binding = 0) readonly buffer RingPoints {
@@ -27,7 +28,7 @@ ivec2 halfSize() {
   return textureSize(u_half, 0);
 }
 vec4 halfTexel(ivec2 p) {
-  return texelFetch(u_half, p, 0);
+  return texelFetch(u_half, p, 0) - vec4(texelFetch(u_excess, p, 0).rgb, 0.0f);
 }
 float halfShare(ivec2 p) {
   return texelFetch(u_share, p, 0).r;

@@ -7,6 +7,8 @@
 #include "layered_dilate.comp.h"
 #include "layered_downsample.comp.h"
 #include "layered_gather.comp.h"
+#include "layered_highlights.comp.h"
+#include "layered_splat.comp.h"
 #include "layered_tiles.comp.h"
 #include "methods/layered/layered.h"
 
@@ -21,6 +23,9 @@ class LayeredGl final : public GlMethodChain {
         tiles_(glpath::compute_program("layered_tiles.comp", kPostfxGlsl_layered_tiles_comp)),
         dilate_(glpath::compute_program("layered_dilate.comp", kPostfxGlsl_layered_dilate_comp)),
         gather_(glpath::compute_program("layered_gather.comp", kPostfxGlsl_layered_gather_comp)),
+        highlights_(glpath::compute_program("layered_highlights.comp",
+                                            kPostfxGlsl_layered_highlights_comp)),
+        splat_(glpath::compute_program("layered_splat.comp", kPostfxGlsl_layered_splat_comp)),
         composite_(
             glpath::compute_program("layered_composite.comp", kPostfxGlsl_layered_composite_comp)) {
     const postfx::LayeredTables t = postfx::make_layered_tables(params);
@@ -30,6 +35,8 @@ class LayeredGl final : public GlMethodChain {
     glpath::set_uniform(gather_.get(), "u_rings", t.rings);
     glpath::set_uniform(gather_.get(), "u_ringCount", static_cast<int>(points.size()));
     glpath::set_uniform(gather_.get(), "u_lensInversion", t.lens_inversion);
+    glpath::set_uniform(highlights_.get(), "u_lensInversion", t.lens_inversion);
+    glpath::set_uniform(splat_.get(), "u_lensInversion", t.lens_inversion);
     passes_ = {
         {"downsample",
          [this](const GlHalfRes& h) {
@@ -38,6 +45,14 @@ class LayeredGl final : public GlMethodChain {
            glBindTextureUnit(1, h.coc);
            bind_output(h.half, GL_RGBA32F);
            glBindImageTexture(1, share_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+           dispatch(h.width, h.height);
+         }},
+        {"highlights",
+         [this](const GlHalfRes& h) {
+           glUseProgram(highlights_.get());
+           glBindBufferBase(GL_UNIFORM_BUFFER, 0, h.coc_params);
+           glBindTextureUnit(0, h.half);
+           bind_output(excess_.get(), GL_RGBA32F);
            dispatch(h.width, h.height);
          }},
         {"tiles",
@@ -56,6 +71,8 @@ class LayeredGl final : public GlMethodChain {
            bind_output(reach_.get(), GL_R32F);
            dispatch(tile_w_, tile_h_);
          }},
+        // The CPU's lists: here the gather subtracts the excess image and the splat scans it.
+        {"bin", [](const GlHalfRes&) {}},
         {"gather",
          [this](const GlHalfRes& h) {
            glUseProgram(gather_.get());
@@ -64,8 +81,21 @@ class LayeredGl final : public GlMethodChain {
            glBindTextureUnit(0, h.half);
            glBindTextureUnit(1, share_.get());
            glBindTextureUnit(2, reach_.get());
+           glBindTextureUnit(3, excess_.get());
            bind_output(near_.get(), GL_RGBA32F);
            glBindImageTexture(1, h.blurred, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+           dispatch(h.width, h.height);
+         }},
+        {"splat",
+         [this](const GlHalfRes& h) {
+           glUseProgram(splat_.get());
+           glBindBufferBase(GL_UNIFORM_BUFFER, 0, h.coc_params);
+           glBindTextureUnit(0, h.half);
+           glBindTextureUnit(1, share_.get());
+           glBindTextureUnit(2, reach_.get());
+           glBindTextureUnit(3, excess_.get());
+           glBindImageTexture(0, near_.get(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+           glBindImageTexture(1, h.blurred, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
            dispatch(h.width, h.height);
          }},
         {"composite",
@@ -84,6 +114,7 @@ class LayeredGl final : public GlMethodChain {
   }
   void resize(int w, int h) override {
     share_ = glpath::texture_2d(GL_R32F, w, h);
+    excess_ = glpath::texture_2d(GL_RGBA32F, w, h);
     near_ = glpath::texture_2d(GL_RGBA32F, w, h);
     tile_w_ = (w + postfx::kLayeredTileHalf - 1) / postfx::kLayeredTileHalf;
     tile_h_ = (h + postfx::kLayeredTileHalf - 1) / postfx::kLayeredTileHalf;
@@ -93,9 +124,9 @@ class LayeredGl final : public GlMethodChain {
   const std::vector<GlPass>& passes() const override { return passes_; }
 
  private:
-  glpath::Program downsample_, tiles_, dilate_, gather_, composite_;
+  glpath::Program downsample_, tiles_, dilate_, gather_, highlights_, splat_, composite_;
   glpath::Buffer rings_;
-  glpath::Texture share_, near_, tiles_tex_, reach_;
+  glpath::Texture share_, excess_, near_, tiles_tex_, reach_;
   int tile_w_ = 0, tile_h_ = 0;
   std::vector<GlPass> passes_;
 };

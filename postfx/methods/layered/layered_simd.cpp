@@ -3,7 +3,8 @@
 // vector of pixels at a time. A vector never crosses a tile (8 quarter-res or 16 full-res
 // pixels), so its lanes share the tile's reach and with it every sample offset: each sample is
 // a contiguous load, no gather. Vectors whose samples would leave the image, and the cheap
-// passes (downsample, tiles, dilate), use the reference rows. Arithmetic is hn::Add, hn::Mul
+// passes (downsample, tiles, dilate, and the sparse highlights and their splat), use the
+// reference rows. Arithmetic is hn::Add, hn::Mul
 // and so on, not operators, which SVE's sizeless vectors lack (see simd/common-inl.h).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "methods/layered/layered_simd.cpp"
@@ -210,7 +211,11 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
 
 const LayeredKernels kLayeredTable{layered_reference_kernels().downsample,
                                    layered_reference_kernels().tiles,
-                                   layered_reference_kernels().dilate, GatherRows, CompositeRows};
+                                   layered_reference_kernels().dilate,
+                                   GatherRows,
+                                   layered_reference_kernels().highlights,
+                                   layered_reference_kernels().splat,
+                                   CompositeRows};
 
 }  // namespace HWY_NAMESPACE
 }  // namespace postfx

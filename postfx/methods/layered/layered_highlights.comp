@@ -1,0 +1,31 @@
+// GL path, the layered method's highlights: layered_highlights.glsl per quarter-res texel, its
+// excess light (rgb) and its disc's total cover (a; 0: no highlight) into one image, which the
+// gather subtracts and the splat spreads (the CPU keeps lists instead; the sums are the same).
+#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0) uniform sampler2D u_half;
+layout(binding = 0, rgba32f) uniform writeonly image2D u_excess;
+uniform int u_lensInversion;
+layout(std140, binding = 0) uniform CocParams {
+#include "coc_params.glsl"
+};
+#include "common.glsl"
+#include "aperture.glsl"
+#include "layered_common.glsl"
+
+ivec2 halfSize() {
+  return textureSize(u_half, 0);
+}
+vec4 halfTexel(ivec2 p) {
+  return texelFetch(u_half, p, 0);
+}
+#include "layered_highlights.glsl"
+
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(p, imageSize(u_excess)))) return;
+  vec3 e = layeredHighlightExcess(p);
+  float total = e != vec3(0.0f) ? layeredHighlightTotal(halfTexel(p).w) : 0.0f;
+  imageStore(u_excess, p, vec4(e, total));
+}

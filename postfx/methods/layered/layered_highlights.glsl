@@ -1,0 +1,69 @@
+// ---- highlights: bright quarter-res texels drawn as whole discs of the aperture's shape.
+// The gather samples a large disc at a few hundred points, so a lone bright texel reaches only
+// the pixels whose samples land on it: its disc breaks into a pattern of rings and loses its
+// energy. A texel far brighter than its neighbours therefore gives up its excess light, which
+// is splatted over its whole disc instead (scatter as gather over the highlights near each
+// pixel), each pixel weighed by its disc's cover over the disc's total cover, so the disc
+// keeps the texel's energy exactly, with a flat plateau and an edge one texel wide. It is
+// occluded as the gather occludes: a highlight behind a pixel reaches it no farther than the
+// pixel's own CoC, so a far light is cut by a near bar or a sharp subject.
+
+// A texel is a highlight when its luminance is above kLayeredHighlightMin and this many times
+// the mean of its 8 neighbours; it keeps that level and gives up the rest, so a light that
+// crosses the threshold gives up nothing yet (no popping).
+const float kLayeredHighlightRatio = 4.0f;
+const float kLayeredHighlightMin = 1.0f;
+
+float layeredLuminance(vec3 c) {
+  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+
+// One texel's excess light (rgb; zero when it is no highlight). Only blurred texels (the near
+// layer's CoC or more), whose discs the quarter-res gather draws, have any.
+// Expects halfSize(), halfTexel(ivec2) (rgb, w CoC).
+vec3 layeredHighlightExcess(ivec2 p) {
+  vec4 c = halfTexel(p);
+  if (abs(c.w) < kLayeredNearMinCoc) return vec3(0.0f);
+  float l = layeredLuminance(vec3(c));
+  if (!(l > kLayeredHighlightMin)) return vec3(0.0f);
+  ivec2 size = halfSize();
+  float sum = 0.0f;
+  float n = 0.0f;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      ivec2 q = p + ivec2(dx, dy);
+      if ((dx == 0 && dy == 0) || q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
+      sum += layeredLuminance(vec3(halfTexel(q)));
+      n += 1.0f;
+    }
+  float level = kLayeredHighlightRatio * sum / max(n, 1.0f);
+  if (l <= level) return vec3(0.0f);
+  return vec3(c) * (1.0f - level / l);
+}
+
+// How much of pixel p a highlight's disc covers: 1 inside, a ramp one texel wide at its edge.
+// d = the highlight's texel - p; radius its reach radius (quarter-res px); turned as the
+// gather's apertureDistance takes it.
+float layeredSplatCover(vec2 d, float radius, bool turned) {
+  return clamp(radius - apertureDistance(d, turned) + 0.5f, 0.0f, 1.0f);
+}
+
+// The highlight's disc's total cover, unoccluded: the sum its pixels' weights are divided by.
+float layeredHighlightTotal(float coc) {
+  float radius = abs(coc) * 0.25f;
+  bool turned = u_lensInversion != 0 && coc < 0.0f;
+  int extent = int(ceil(radius + 0.5f));
+  float total = 0.0f;
+  for (int dy = -extent; dy <= extent; ++dy)
+    for (int dx = -extent; dx <= extent; ++dx)
+      total += layeredSplatCover(vec2(float(dx), float(dy)), radius, turned);
+  return total;
+}
+
+// A highlight's weight at pixel p (CoC centreCoc): its disc's cover, occluded as the gather's
+// samples are (layeredReachRadius), over its total; times the share of its block it stands for.
+float layeredSplatWeight(ivec2 p, float centreCoc, ivec2 at, float coc, float share, float total) {
+  float radius = layeredReachRadius(coc, centreCoc, 0.25f);
+  bool turned = u_lensInversion != 0 && coc < 0.0f;
+  return share * layeredSplatCover(vec2(at - p), radius, turned) / total;
+}

@@ -1,0 +1,54 @@
+// GL path, the layered method's splat: each quarter-res pixel adds the highlights that reach it
+// (layered_highlights.glsl's weights) to the near or the far layer. The CPU walks its tile's
+// list of highlights; here the pixel scans the excess image as far as its tile's reach, in the
+// same (row) order, so the same highlights add in the same order.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(binding = 0) uniform sampler2D u_half;
+layout(binding = 1) uniform sampler2D u_share;
+layout(binding = 2) uniform sampler2D u_reach;
+layout(binding = 3) uniform sampler2D u_excess;
+layout(binding = 0, rgba32f) uniform image2D u_near;
+layout(binding = 1, rgba32f) uniform image2D u_far;
+uniform int u_lensInversion;
+layout(std140, binding = 0) uniform CocParams {
+#include "coc_params.glsl"
+};
+#include "common.glsl"
+#include "aperture.glsl"
+#include "layered_common.glsl"
+
+ivec2 halfSize() {
+  return textureSize(u_half, 0);
+}
+vec4 halfTexel(ivec2 p) {
+  return texelFetch(u_half, p, 0);
+}
+#include "layered_highlights.glsl"
+
+void main() {
+  ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 size = halfSize();
+  if (any(greaterThanEqual(p, size))) return;
+  float reach = 0.5f * texelFetch(u_reach, p / (kLayeredTile / 2), 0).r;  // quarter-res px
+  if (reach < 0.25f) return;
+  int extent = int(ceil(reach + 0.5f));
+  float centre = halfTexel(p).w;
+  vec3 nearAdd = vec3(0.0f);
+  vec3 farAdd = vec3(0.0f);
+  for (int y = max(p.y - extent, 0); y <= min(p.y + extent, size.y - 1); ++y)
+    for (int x = max(p.x - extent, 0); x <= min(p.x + extent, size.x - 1); ++x) {
+      vec4 e = texelFetch(u_excess, ivec2(x, y), 0);
+      if (e.w == 0.0f) continue;
+      float coc = halfTexel(ivec2(x, y)).w;
+      float w = layeredSplatWeight(p, centre, ivec2(x, y), coc,
+                                   texelFetch(u_share, ivec2(x, y), 0).r, e.w);
+      if (coc <= -kLayeredNearMinCoc)
+        nearAdd += w * vec3(e);
+      else
+        farAdd += w * vec3(e);
+    }
+  if (nearAdd != vec3(0.0f)) imageStore(u_near, p, imageLoad(u_near, p) + vec4(nearAdd, 0.0f));
+  if (farAdd != vec3(0.0f)) imageStore(u_far, p, imageLoad(u_far, p) + vec4(farAdd, 0.0f));
+}
