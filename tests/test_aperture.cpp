@@ -230,3 +230,47 @@ TEST(Aperture, SharpBarInFrontCutsAFarHighlightsDisc) {
   EXPECT_GT(out.c[1].at(bar0 - 6, py), 0.05);
   EXPECT_GT(out.c[1].at(light + 10, py), 0.05);
 }
+
+// A small light moving across the frame a full-res pixel a frame, over texel boundaries (half
+// the time it straddles two quarter-res texels): its disc keeps its energy and its shape, and
+// follows the light within a pixel, so it does not flicker.
+TEST(Aperture, AMovingSmallLightKeepsItsDiscFromFrameToFrame) {
+  const ThinLens lens = shaped_lens(80.0f, base::Aperture{6, 0, 1});
+  const float depth = lens.focus_m / (1.0f - 40.0f / thin_lens_scale_px(lens, kW));
+  DofSettings s;
+  s.method = "layered";
+  s.coc.lens = lens;
+  s.coc.max_coc_px = 96;
+  s.threads = 2;
+  DepthOfField dof(s);
+  double first_energy = 0;
+  for (int step = 0; step < 6; ++step) {
+    const int lx = 90 + step, ly = 64;  // the light's 2x2 pixels' top left
+    RgbImage color(kW, kH);
+    const Plane depth_plane = [&] {
+      Plane p(kW, kH);
+      for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) p.at(x, y) = depth;
+      return p;
+    }();
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const bool on = (x == lx || x == lx + 1) && (y == ly || y == ly + 1);
+        for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = on ? kPoint : 0.0f;
+      }
+    RgbImage out(kW, kH);
+    dof.apply(color.view(), depth_plane.view(), out.view());
+    double energy = 0, cx = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        energy += out.c[1].at(x, y);
+        cx += out.c[1].at(x, y) * (x + 0.5);
+      }
+    cx /= energy;
+    if (step == 0) first_energy = energy;
+    std::printf("light at x %d: energy %.4f of the first frame's, centroid %.2f (light %.2f)\n", lx,
+                energy / first_energy, cx, lx + 1.0);
+    EXPECT_NEAR(energy / first_energy, 1.0, 0.01) << "step " << step;
+    EXPECT_NEAR(cx, lx + 1.0, 1.0) << "step " << step;
+  }
+}
