@@ -9,11 +9,12 @@
 // pixel's own CoC, so a far light is cut by a near bar or a sharp subject.
 
 // A texel is a highlight when its luminance is above kLayeredHighlightMin and this many times
-// the mean of the 16 texels two away (the ring around its 3x3 neighbours, so a light that
-// straddles two texels, as a moving one does half the time, is a highlight in both); it keeps
-// that level and gives up the rest, so a light that crosses the threshold gives up nothing
-// yet (no popping).
+// the mean of the texels kLayeredHighlightRing away (the square ring around them: a light up
+// to 5 texels wide, or one straddling texels as a moving one does, is a highlight in each of
+// its texels); it keeps that level and gives up the rest, so a light that crosses the
+// threshold gives up nothing yet (no popping).
 const float kLayeredHighlightRatio = 4.0f;
+const int kLayeredHighlightRing = 3;
 const float kLayeredHighlightMin = 1.0f;
 
 float layeredLuminance(vec3 c) {
@@ -31,10 +32,11 @@ vec3 layeredHighlightExcess(ivec2 p) {
   ivec2 size = halfSize();
   float sum = 0.0f;
   float n = 0.0f;
-  for (int dy = -2; dy <= 2; ++dy)
-    for (int dx = -2; dx <= 2; ++dx) {
+  for (int dy = -kLayeredHighlightRing; dy <= kLayeredHighlightRing; ++dy)
+    for (int dx = -kLayeredHighlightRing; dx <= kLayeredHighlightRing; ++dx) {
       ivec2 q = p + ivec2(dx, dy);
-      if ((abs(dx) < 2 && abs(dy) < 2) || q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y)
+      if ((abs(dx) < kLayeredHighlightRing && abs(dy) < kLayeredHighlightRing) || q.x < 0 ||
+          q.y < 0 || q.x >= size.x || q.y >= size.y)
         continue;
       sum += layeredLuminance(vec3(halfTexel(q)));
       n += 1.0f;
