@@ -5,6 +5,10 @@
 #   bash scripts/deps.sh           install what is missing (root), or explain (not root)
 #   bash scripts/deps.sh --check   only report; never installs
 #   bash scripts/deps.sh --list    print the package names, one a line
+#   bash scripts/deps.sh --arm [--check|--list]   the same for the Arm run's packages instead
+#                                  (scripts/test_arm.sh): the aarch64 cross compiler, qemu-user
+#                                  and arm64 multiarch libraries; installing them as root first
+#                                  adds the arm64 architecture to dpkg
 #
 # Exit status: 0 when everything is present (or was just installed), 1 when something is
 # missing and was not installed, 2 on a bad argument.
@@ -26,6 +30,19 @@ packages=(
   xvfb xauth                          # xvfb-run: the windowed sample's smoke test in CI
   clang-14 libclang-rt-14-dev         # scripts/fuzz.sh: libFuzzer with ASan + UBSan
 )
+
+# scripts/test_arm.sh: postfx and its tests cross-built for aarch64 and run under qemu-user.
+arm_packages=(
+  g++-aarch64-linux-gnu qemu-user      # cross compiler (its own aarch64 libc and libstdc++), emulator
+  libglm-dev                           # headers only, shared by every architecture
+  libhwy-dev:arm64 libgtest-dev:arm64  # arm64 builds, which bring the arm64 loader (libc6:arm64)
+)
+arm=0
+if [ "${1:-}" = --arm ]; then
+  arm=1
+  packages=("${arm_packages[@]}")
+  shift
+fi
 
 mode=install
 case "${1:-}" in
@@ -59,15 +76,20 @@ done
 
 echo "deps.sh: missing Debian packages: ${missing[*]}" >&2
 install_cmd="apt-get install -y --no-install-recommends ${missing[*]}"
+add_arch=""
+if [ "$arm" = 1 ] && ! dpkg --print-foreign-architectures | grep -qx arm64; then
+  add_arch="sudo dpkg --add-architecture arm64 && "
+fi
 if [ "$mode" = check ]; then
-  echo "deps.sh: install them with: sudo apt-get update && sudo $install_cmd" >&2
+  echo "deps.sh: install them with: ${add_arch}sudo apt-get update && sudo $install_cmd" >&2
   exit 1
 fi
 if [ "$(id -u)" -ne 0 ]; then
   echo "deps.sh: not root, so not installing; run:" >&2
-  echo "  sudo apt-get update && sudo $install_cmd" >&2
+  echo "  ${add_arch}sudo apt-get update && sudo $install_cmd" >&2
   exit 1
 fi
 export DEBIAN_FRONTEND=noninteractive
+[ -z "$add_arch" ] || dpkg --add-architecture arm64
 apt-get update
 apt-get install -y --no-install-recommends "${missing[@]}"

@@ -2,7 +2,9 @@
 # The README's test command: installs what is missing (as root), then builds and runs the
 # whole test suite three ways: Release with warnings as errors, Debug with ASan+UBSan, and
 # ThreadSanitizer for the threaded code (post-FX passes, renderer); a short fuzzing run
-# (scripts/fuzz.sh). Also checks formatting, and builds examples/ against the installed package.
+# (scripts/fuzz.sh); postfx cross-built for aarch64, its tests run under qemu-user
+# (scripts/test_arm.sh). Also checks formatting, and builds examples/ against the installed
+# package.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -49,4 +51,8 @@ if command -v clang++-14 >/dev/null; then
   step "fuzz (libFuzzer + ASan + UBSan, 12 s a target)"
   bash scripts/fuzz.sh 12
 fi
+# Arm: postfx and its tests cross-built for aarch64 and run under qemu-user, every Arm SIMD
+# target (NEON, SVE, SVE2, SVE-256, SVE2-128) against the scalar reference (scripts/test_arm.sh).
+step "arm (aarch64 cross-build, postfx tests under qemu-user)"
+bash scripts/test_arm.sh build/arm
 step "all test builds passed"
