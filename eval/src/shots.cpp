@@ -211,6 +211,11 @@ std::vector<Shot> make_shots() {
     shot.what = "the scene's view through six aperture blades turned 15 degrees: hexagonal discs";
     shot.lens.aperture = {6, 15.0f, 1.0f};
     s.push_back(shot);
+    // Five blades: a polygon that a half turn does not map onto itself.
+    shot.name = "bokeh-pentagon";
+    shot.what = "the scene's view through five aperture blades: pentagonal discs";
+    shot.lens.aperture = {5, 0.0f, 1.0f};
+    s.push_back(shot);
   }
   posed("bokeh-grille", "bokeh",
         "through a window grille 1 m away: the far lights' discs cut by blurred bars; beads of "
