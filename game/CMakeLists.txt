@@ -13,6 +13,7 @@ add_library(game_core STATIC
   src/frame_path.cpp
   src/sights.cpp
   src/headless.cpp
+  src/window_input.cpp
 )
 target_include_directories(game_core PUBLIC include)
 target_link_libraries(game_core PUBLIC engine postfx glm::glm PRIVATE OpenImageIO::OpenImageIO)

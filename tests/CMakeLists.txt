@@ -36,7 +36,7 @@ add_dependencies(shots_tests scenes)
 gtest_discover_tests(shots_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The game sample: everything but the window, on simulated time.
-add_executable(game_tests test_game.cpp)
+add_executable(game_tests test_game.cpp test_game_abuse.cpp)
 target_link_libraries(game_tests PRIVATE game_core GTest::gtest_main)
 target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
                                              "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
@@ -53,6 +53,19 @@ if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
                              "DOFGAME_HAS_GL=$<BOOL:${BOKEH_HAVE_GL}>")
   add_dependencies(game_window_tests dofgame scenes)
   gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # The window under abuse (resize storm, focus, unmapping) on its own Xvfb, as an X client.
+  find_package(X11)
+  if(X11_FOUND)
+    add_executable(game_window_abuse_tests test_game_window_abuse.cpp)
+    target_link_libraries(game_window_abuse_tests PRIVATE X11::X11 OpenImageIO::OpenImageIO
+                                                          GTest::gtest_main)
+    target_compile_definitions(game_window_abuse_tests PRIVATE
+                               "DOFGAME_EXE=\"$<TARGET_FILE:dofgame>\""
+                               "GAME_SANITIZED=$<BOOL:${BOKEH_SANITIZE}>")
+    add_dependencies(game_window_abuse_tests dofgame scenes)
+    gtest_discover_tests(game_window_abuse_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 300)
+  endif()
 endif()
 
 # GL path tests. The light pass's shared-source reference needs no GL, but it calls engine's
@@ -72,6 +85,15 @@ if(BOKEH_HAVE_GL)
   # Mesa's own leaks are suppressed by library name in the ASan build (scripts/lsan_mesa.supp).
   set(_gl_lsan "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/scripts/lsan_mesa.supp")
   gtest_discover_tests(gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT "${_gl_lsan}")
+  # The game's frame path on dofgame's GL stage; also under TSan (scripts/test.sh).
+  add_executable(game_gl_tests test_game_gl.cpp ${CMAKE_SOURCE_DIR}/game/app/gl_stage.cpp)
+  target_include_directories(game_gl_tests PRIVATE ${CMAKE_SOURCE_DIR}/game/app)
+  target_link_libraries(game_gl_tests PRIVATE game_core postfx_gl engine_gl glpath
+                                              GTest::gtest_main)
+  target_compile_definitions(game_gl_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
+  add_dependencies(game_gl_tests scenes)
+  gtest_discover_tests(game_gl_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "${_gl_lsan}")
   # dof gl-info, apply --path gl and render --path gl, run as the built command.
   add_executable(gl_cli_tests test_gl_cli.cpp cli_test_helpers.cpp)
   target_link_libraries(gl_cli_tests PRIVATE glpath GTest::gtest_main OpenImageIO::OpenImageIO)

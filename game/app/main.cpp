@@ -45,6 +45,10 @@ const char* kUsage =
     "  --out DIR            headless output folder (default out/game)\n"
     "  --format png|exr     headless frames: tone-mapped PNG or linear EXR with depth Z (png)\n"
     "  --frame-every N      headless: write one frame in N, 0 = none, timings only (1)\n"
+    "  --soak SECONDS       (headless) play the script again and again for this long (wall\n"
+    "                       clock) and check resident memory stays flat: exit 1 when it grows\n"
+    "                       more than --soak-max-growth MIB (8) from a tenth into the run\n"
+    "                       (the first lap over) to the end\n"
     "  --screenshot FILE    where screenshots go (F12 or a script's 'screenshot'); default\n"
     "                       out/screenshot_<n>.png\n"
     "  --vsync | --no-vsync wait for the display's refresh or render as fast as possible\n"
@@ -136,10 +140,11 @@ struct Flags {
 };
 
 Flags parse_flags(int argc, char** argv) {
-  std::vector<std::string> kValued = {
-      "scene",  "script",      "width",        "height", "threads",   "out",
-      "format", "frame-every", "screenshot",   "method", "quality",   "fov",
-      "zoom",   "f-number",    "aim-f-number", "focus",  "pull-time", "path"};
+  std::vector<std::string> kValued = {"scene",      "script",   "width",        "height",
+                                      "threads",    "out",      "format",       "frame-every",
+                                      "screenshot", "method",   "quality",      "fov",
+                                      "zoom",       "f-number", "aim-f-number", "focus",
+                                      "pull-time",  "path",     "soak",         "soak-max-growth"};
   kValued.push_back("pad-dead-zone");
   std::vector<std::string> kSwitches = {"headless", "vsync", "no-vsync", "help",
                                         "allow-outside-paths"};
@@ -185,8 +190,8 @@ double peak_rss_mib() {
 
 game::GameSettings settings_from(const Flags& f) {
   game::GameSettings s;
-  s.width = static_cast<int>(f.number("width", 1280, 16, 8192));
-  s.height = static_cast<int>(f.number("height", 720, 16, 8192));
+  s.width = static_cast<int>(f.number("width", 1280, 1, 8192));
+  s.height = static_cast<int>(f.number("height", 720, 1, 8192));
   s.threads = static_cast<int>(f.number("threads", 0, 0, 256));
   const postfx::MethodInfo* method = postfx::find_method(f.text("method", s.dof.method));
   if (!method)
@@ -262,21 +267,41 @@ int run_headless(const Flags& f, const engine::Scene& scene, const game::GameSet
       return stage;
     };
   }
+  o.soak_s = f.number("soak", 0, 0, 1e6);
+  const double max_growth_mib = f.number("soak-max-growth", 8, 0, 1e6);
+  if (f.has("soak-max-growth") && o.soak_s == 0) usage_error("--soak-max-growth needs --soak");
   std::printf("dofgame: headless: %s, script %s, %dx%d, %s path, writing to %s/\n",
               scene_name.c_str(), script_path.c_str(), settings.width, settings.height,
               game::to_string(settings.path), o.out_dir.c_str());
+  if (o.soak_s > 0)
+    std::printf("dofgame: soak: the script again and again for %g s, resident memory checked\n",
+                o.soak_s);
   std::fflush(stdout);  // before the progress bar on stderr
-  const auto records = game::run_headless(scene, script, settings, o);
-  std::vector<double> ms;
-  for (const auto& r : records) ms.push_back(r.times.total_ms);
-  std::sort(ms.begin(), ms.end());
-  double sum = 0;
-  for (double m : ms) sum += m;
-  const double median = ms[ms.size() / 2];
+  const game::HeadlessSummary sum = game::play_headless(scene, script, settings, o);
+  const double median = sum.frame_ms.quantile_ms(0.5);
   std::printf(
-      "dofgame: %zu frames, frame path mean %.2f ms, median %.2f ms (%.1f fps), peak memory "
+      "dofgame: %ld frames, frame path mean %.2f ms, median %.2f ms (%.1f fps), peak memory "
       "%.0f MiB; %s/timing.csv\n",
-      records.size(), sum / ms.size(), median, 1000.0 / median, peak_rss_mib(), o.out_dir.c_str());
+      sum.frames, sum.frame_ms.mean_ms(), median, 1000.0 / median, peak_rss_mib(),
+      o.out_dir.c_str());
+  if (o.soak_s <= 0) return 0;
+  const double mib = 1024.0 * 1024.0;
+  const double start = static_cast<double>(sum.rss_start_bytes) / mib;
+  const double end = static_cast<double>(sum.rss_end_bytes) / mib;
+  std::printf(
+      "dofgame: soak: %d laps, %ld frames in %.1f s; resident memory %.1f MiB at %.1f s, %.1f MiB "
+      "at the end (%+.2f MiB; bound %g MiB), at most %.1f MiB\n",
+      sum.laps, sum.frames, sum.wall_s, start, sum.rss_start_at_s, end, end - start, max_growth_mib,
+      static_cast<double>(sum.rss_max_bytes) / mib);
+  if (sum.rss_end_bytes == 0) {
+    std::fprintf(stderr, "dofgame: soak: cannot read /proc/self/statm\n");
+    return 1;
+  }
+  if (end - start > max_growth_mib) {
+    std::fprintf(stderr, "dofgame: soak failed: resident memory grew %.2f MiB (bound %g MiB)\n",
+                 end - start, max_growth_mib);
+    return 1;
+  }
   return 0;
 }
 
@@ -308,7 +333,9 @@ int main(int argc, char** argv) {
     const engine::Scene scene = engine::load_gltf(path, load_options);
     for (const std::string& w : scene.warnings)
       std::fprintf(stderr, "dofgame: warning: %s\n", w.c_str());
-    if (flags.has("headless")) return run_headless(flags, scene, settings, scene_name);
+    // A soak is a headless run.
+    if (flags.has("headless") || flags.has("soak"))
+      return run_headless(flags, scene, settings, scene_name);
 
     gamewin::WindowOptions wo;
     wo.vsync = flags.has("vsync");

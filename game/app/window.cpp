@@ -1,5 +1,6 @@
 #include "window.h"
 
+#include "game/window_input.h"
 #include "gl_stage.h"
 
 #include <epoxy/gl.h>
@@ -126,14 +127,11 @@ struct Gamepad {
 struct App {
   game::InputState input;
   Gamepad pad;
-  bool cursor_captured = false;
-  bool have_last_cursor = false;
-  double last_x = 0, last_y = 0;
+  game::MouseLook look;  // pointer capture, focus
   GLFWwindow* window = nullptr;
 
   void capture(bool on) {
-    cursor_captured = on;
-    have_last_cursor = false;
+    look.capture(on);
     glfwSetInputMode(window, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
     if (on && glfwRawMouseMotionSupported())
       glfwSetInputMode(window, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
@@ -152,7 +150,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
   if (action == GLFW_RELEASE) app.input.release(*k);
   // Typing into the panel is not playing.
   const bool panel_typing =
-      ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard && !app.cursor_captured;
+      ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard && !app.look.captured();
   if (action == GLFW_PRESS && !panel_typing) app.input.press(*k);
 }
 
@@ -162,7 +160,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int) {
                       : button == GLFW_MOUSE_BUTTON_LEFT ? game::Key::MouseLeft
                                                          : game::Key::Count;
   if (k != game::Key::Count && action == GLFW_RELEASE) app.input.release(k);
-  if (!app.cursor_captured) {
+  if (!app.look.captured()) {
     // With the mouse free, a click on the scene (not the panel) takes it back for looking.
     if (action == GLFW_PRESS && !ImGui::GetIO().WantCaptureMouse) app.capture(true);
     return;
@@ -172,16 +170,19 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int) {
 
 void on_cursor(GLFWwindow* w, double x, double y) {
   App& app = *app_of(w);
-  if (app.cursor_captured && app.have_last_cursor)
-    app.input.add_mouse({static_cast<float>(x - app.last_x), static_cast<float>(y - app.last_y)});
-  app.last_x = x;
-  app.last_y = y;
-  app.have_last_cursor = true;
+  app.look.cursor(x, y, app.input);
+}
+
+// Alt-Tab and the like: the mouse is freed and held keys let go (game::MouseLook::focus).
+void on_focus(GLFWwindow* w, int focused) {
+  App& app = *app_of(w);
+  app.look.focus(focused != 0, app.input);
+  if (!focused) glfwSetInputMode(w, GLFW_CURSOR, GLFW_CURSOR_NORMAL);
 }
 
 void on_scroll(GLFWwindow* w, double, double dy) {
   App& app = *app_of(w);
-  if (!app.cursor_captured && ImGui::GetIO().WantCaptureMouse) return;
+  if (!app.look.captured() && ImGui::GetIO().WantCaptureMouse) return;
   app.input.add_scroll(static_cast<float>(dy));
 }
 
@@ -366,6 +367,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   glfwSetMouseButtonCallback(app.window, on_mouse_button);
   glfwSetCursorPosCallback(app.window, on_cursor);
   glfwSetScrollCallback(app.window, on_scroll);
+  glfwSetWindowFocusCallback(app.window, on_focus);  // before ImGui's, which chains to it
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -413,6 +415,16 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   while (!glfwWindowShouldClose(app.window)) {
     glfwPollEvents();
     app.pad.poll(app.input);
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(app.window, &fb_w, &fb_h);
+    const game::RenderSize size = game::render_size_for(fb_w, fb_h);
+    if (!size.render || glfwGetWindowAttrib(app.window, GLFW_ICONIFIED)) {
+      // Minimised (its framebuffer may be 0x0): nothing to draw into. Sleep until something
+      // happens; the game's clock stops, so restoring it brings no catch-up burst.
+      glfwWaitEventsTimeout(0.1);
+      last = Clock::now();
+      continue;
+    }
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - last).count();
     last = now;
@@ -434,12 +446,8 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
         message = "GL path unavailable: " + gl_why;
     }
 
-    int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(app.window, &fb_w, &fb_h);
-    if (fb_w >= 16 && fb_h >= 16) {  // render at the window's native size
-      s.width = fb_w;
-      s.height = fb_h;
-    }
+    s.width = size.width;  // the window's native size, down to 1x1
+    s.height = size.height;
     cpu.render(game.camera(), s, game.coc(), game.ads().blend());
     game.set_crosshair_depth(cpu.probe(game.ads().probe()));
     const game::FrameTimes& t = cpu.times();
@@ -548,7 +556,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       ImGui::Text("DoF working memory %.1f MB, peak RSS %.0f MiB",
                   static_cast<double>(cpu.dof_working_bytes()) / 1e6, peak_rss_mib());
       if (!message.empty()) ImGui::TextWrapped("%s", message.c_str());
-      if (!app.cursor_captured) ImGui::TextDisabled("mouse free: click the scene to look");
+      if (!app.look.captured()) ImGui::TextDisabled("mouse free: click the scene to look");
       ImGui::End();
     }
     ImGui::Render();

@@ -45,8 +45,11 @@ glm::vec3 Player::up() const {
 
 void Player::step(const Actions& a, float dt, const CollisionWorld& world, float look_scale) {
   if (a.toggle_fly) flying_ = !flying_;
-  yaw_deg_ = std::remainder(yaw_deg_ + a.look_deg.x * look_scale, 360.0f);
-  pitch_deg_ = std::clamp(pitch_deg_ + a.look_deg.y * look_scale, -89.0f, 89.0f);
+  // A huge look only wraps; one that is not finite (mouse deltas summed past the float range)
+  // turns nothing, or the view and then the position would become NaN for good.
+  const float yaw = a.look_deg.x * look_scale, pitch = a.look_deg.y * look_scale;
+  if (std::isfinite(yaw)) yaw_deg_ = std::remainder(yaw_deg_ + yaw, 360.0f);
+  if (std::isfinite(pitch)) pitch_deg_ = std::clamp(pitch_deg_ + pitch, -89.0f, 89.0f);
 
   const glm::vec3 flat_forward = direction_of(yaw_deg_, 0.0f);
   const glm::vec3 flat_right(-flat_forward.z, 0.0f, flat_forward.x);
