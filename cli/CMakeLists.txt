@@ -4,6 +4,7 @@ add_executable(dof
   args.cpp
   aperture_flags.cpp
   image_io.cpp
+  layers.cpp
   apply.cpp
   kernel.cpp
   convert.cpp

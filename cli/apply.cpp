@@ -1,15 +1,19 @@
 // dof apply: the whole depth-of-field chain on a colour image and its depth map.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <thread>
 
 #include "aperture_flags.h"
 #include "args.h"
 #include "commands.h"
+#include "engine/scene.h"
 #include "gl_commands.h"
 #include "image_io.h"
 #include "postfx/dof.h"
+#include "scene_view.h"
 
 namespace dofcli {
 namespace {
@@ -61,13 +65,20 @@ std::vector<Flag> apply_flags() {
   const std::string io = "Input and output", lens = "Lens (thin-lens model unless --focal-range)",
                     blur = "Blur", run = "Execution";
   std::vector<Flag> flags = {
-      {"color", "FILE", "",
-       "colour image, any format OpenImageIO reads; R, G, B by name, else the first three "
-       "channels; one channel is grey (required)",
+      {"color", "FILE[:LAYER]", "",
+       "colour image, any format OpenImageIO reads: R, G, B by name, or in a multilayer EXR "
+       "(Blender's <view layer>.<pass>.<channel>) the depth's view layer's Combined pass, "
+       "else the only layer with R, G, B; LAYER names it (ViewLayer.Combined). A file "
+       "without such names: its first three channels; one channel is grey (required)",
        io},
       {"depth", "FILE[:CHANNEL]", "",
-       "depth in metres along the view axis, float (EXR), +inf = sky; channel Z if present, "
-       "else the first; may be the --color file (required)",
+       "depth in metres along the view axis, float (EXR), +inf or >= 1e10 (Blender's "
+       "background) = sky: channel Z, else the one depth pass (ViewLayer.Depth.Z, depth.Z), "
+       "else a file's only channel; may be the --color file (required)",
+       io},
+      {"layer", "NAME", "",
+       "the view layer to take colour and depth from when a multilayer EXR has several "
+       "(NAME.Combined, NAME.Depth.Z)",
        io},
       {"out", "FILE", "",
        ".exr: linear HDR float (half with --half); .png/.jpg/.jpeg/.tif/.tiff: tone-mapped "
@@ -87,7 +98,17 @@ std::vector<Flag> apply_flags() {
        io},
       {"exposure", "EV", "0",
        "8-bit output only: tone map = colour x 2^EV, clamp to [0, 1], sRGB encode", io},
-      {"focal-length", "MM", n(d.coc.lens.focal_length_mm), "lens focal length, millimetres", lens},
+      {"camera", "FILE", "",
+       "the glTF scene (.gltf/.glb) whose camera rendered the image (its default scene's "
+       "first camera; its aspectRatio must be the image's): the field of view sets the "
+       "focal length for --sensor-width, or the sensor width for --focal-length or the "
+       "EXR's Lens metadata; then only --f-number and --focus are left",
+       lens},
+      {"focal-length", "MM", n(d.coc.lens.focal_length_mm),
+       "lens focal length, millimetres; default: the Lens metadata Blender stamps into its "
+       "renders (Output > Metadata > Lens), else " +
+           n(d.coc.lens.focal_length_mm),
+       lens},
       {"f-number", "N", n(d.coc.lens.f_number), "aperture f-number (> 0)", lens},
       {"focus", "M", n(d.coc.lens.focus_m),
        "focus distance, metres (thin lens: beyond the focal length)", lens},
@@ -200,13 +221,74 @@ std::string coc_summary(const postfx::CocSettings& c) {
          format_number(c.lens.sensor_width_mm) + " mm";
 }
 
+// The camera of --camera: its field of view and aspect, and its name for the summary.
+struct SceneCamera {
+  float yfov = 0, aspect = 0;  // aspect 0: the glTF camera leaves it to the image
+  std::string name, path;
+};
+
+SceneCamera load_camera(const std::string& path) {
+  engine::Scene scene;
+  try {
+    scene = engine::load_gltf(path);
+  } catch (const engine::SceneError& e) {
+    throw RuntimeError(std::string("--camera: ") + e.what());
+  }
+  if (!scene.camera) {
+    std::string why;
+    for (const std::string& w : scene.warnings)
+      if (w.find("camera") != std::string::npos) why += "; " + w;
+    throw RuntimeError("--camera: scene '" + path + "' has no perspective camera" + why);
+  }
+  return {scene.camera->yfov, scene.camera->aspect,
+          scene.camera->name.empty() ? "(unnamed)" : scene.camera->name, path};
+}
+
+// Fills in the lens's focal length and sensor width: the flags, else the camera's field of
+// view for whichever of them is left (the other from its flag, the EXR's Lens metadata or the
+// 36 mm default), else the Lens metadata and the defaults. Returns where each came from, or
+// "" when both came from the flags or their defaults.
+std::string resolve_lens(const Args& args, const std::optional<SceneCamera>& camera,
+                         float lens_metadata_mm, int width, int height, postfx::ThinLens& lens) {
+  const bool focal_flag = args.has("focal-length"), sensor_flag = args.has("sensor-width");
+  const bool from_metadata = !focal_flag && lens_metadata_mm > 0;
+  lens.focal_length_mm = from_metadata ? lens_metadata_mm : args.number("focal-length");
+  lens.sensor_width_mm = args.number("sensor-width");
+  std::string focal_from = focal_flag      ? "--focal-length"
+                           : from_metadata ? "the EXR's Lens metadata"
+                                           : "the default",
+              sensor_from = sensor_flag ? "--sensor-width" : "the default";
+  if (camera) {
+    const float image_aspect = static_cast<float>(width) / static_cast<float>(height);
+    if (camera->aspect > 0 && std::abs(camera->aspect / image_aspect - 1.0f) > 0.01f)
+      throw RuntimeError("--camera: camera '" + camera->name + "' of '" + camera->path +
+                         "' has aspect ratio " + format_number(camera->aspect) + ", the image (" +
+                         std::to_string(width) + "x" + std::to_string(height) + ") " +
+                         format_number(image_aspect) + ": it is not the camera that rendered it");
+    const std::string fov = "the field of view of camera '" + camera->name + "' (" +
+                            format_number(camera->yfov * 180.0 / 3.14159265358979) +
+                            " deg vertical)";
+    if (focal_flag || (from_metadata && !sensor_flag)) {
+      lens.sensor_width_mm =
+          sensor_width_for_fov_mm(lens.focal_length_mm, image_aspect, camera->yfov);
+      sensor_from = fov;
+    } else {
+      lens.focal_length_mm =
+          focal_length_for_fov_mm(lens.sensor_width_mm, image_aspect, camera->yfov);
+      focal_from = fov;
+    }
+  }
+  if (!camera && !from_metadata) return "";  // the flags and their defaults, as shown above
+  return "focal length from " + focal_from + ", sensor width from " + sensor_from;
+}
+
 }  // namespace
 
 int run_apply(std::span<const std::string> argv) {
   Args args(apply_flags());
   args.parse(argv);
   if (args.help_requested()) {
-    std::fputs(args.help("dof apply --color FILE --depth FILE[:CHANNEL] --out FILE [flags]",
+    std::fputs(args.help("dof apply --color FILE[:LAYER] --depth FILE[:CHANNEL] --out FILE [flags]",
                          "Depth of field on a linear colour image and its depth map: CoC, "
                          "quarter-res downsample, blur,\ncomposite. Prints each pass's time, the "
                          "target and the thread count.\nExit status: 0 done, 1 runtime failure "
@@ -219,8 +301,11 @@ int run_apply(std::span<const std::string> argv) {
                stdout);
     return 0;
   }
-  const std::string color_path = args.required("color");
+  const ColorSource color_src = parse_color_source(args.required("color"));
+  const std::string& color_path = color_src.path;
   const DepthSource depth_src = parse_depth_source(args.required("depth"));
+  const std::string view_layer = args.text("layer");
+  if (args.has("layer") && view_layer.empty()) throw UsageError("--layer wants a layer name");
   const std::string out_path = args.required("out");
   if (args.has("srgb") && args.has("linear")) throw UsageError("--srgb and --linear conflict");
   const Encoding encoding = args.has("srgb")     ? Encoding::Srgb
@@ -237,6 +322,12 @@ int run_apply(std::span<const std::string> argv) {
     s.coc.model = postfx::CocModelKind::FocalRange;
     s.coc.focal_range_m = args.number("focal-range");
   }
+  if (args.has("camera") && args.has("focal-range"))
+    throw UsageError("--camera sets the thin lens; --focal-range has none");
+  if (args.has("camera") && args.has("focal-length") && args.has("sensor-width"))
+    throw UsageError(
+        "--camera's field of view fixes the focal length for a sensor width: give "
+        "--focal-length or --sensor-width, not both");
   const bool auto_max_coc = args.text("max-coc") == "auto";
   if (!auto_max_coc) s.coc.max_coc_px = args.number("max-coc");
   const postfx::MethodInfo& method = parse_method(args.text("method"));
@@ -245,7 +336,15 @@ int run_apply(std::span<const std::string> argv) {
   s.threads = args.integer("threads");
   s.target = parse_target(args.text("target"));
   const float exposure = args.number("exposure");
-  if (std::string err = postfx::validate(s); !err.empty()) throw UsageError(err);
+  {
+    // Without --focal-length the focal length may come from --camera or the EXR's Lens
+    // metadata, so the focus is checked against it once it is known (validate below).
+    postfx::DofSettings early = s;
+    postfx::ThinLens& l = early.coc.lens;
+    if (!args.has("focal-length") && std::isfinite(l.focus_m) && l.focus_m > 0)
+      l.focal_length_mm = std::min(l.focal_length_mm, 500.0f * l.focus_m);
+    if (std::string err = postfx::validate(early); !err.empty()) throw UsageError(err);
+  }
   const OutputKind kind = output_kind(out_path, args.has("half"));
   if (args.has("exposure") && kind != OutputKind::Ldr8)
     throw UsageError("--exposure applies to 8-bit output only; EXR output stays linear");
@@ -267,22 +366,33 @@ int run_apply(std::span<const std::string> argv) {
     }
   }
 
-  ColorInfo info;
+  std::optional<SceneCamera> camera;
+  if (args.has("camera")) camera = load_camera(args.text("camera"));
+
+  // In a multilayer EXR the colour is the Combined pass of the depth's layer.
   const bool accept_bad = args.has("accept-non-finite");
-  const postfx::RgbImage color = read_color(color_path, encoding, &info, accept_bad);
-  std::string depth_channel;
-  long long bad_depth = 0;
-  const postfx::Plane depth = read_depth(depth_src, &depth_channel, accept_bad, &bad_depth);
-  if (info.non_finite > 0 || bad_depth > 0)
+  ColorInfo info;
+  const postfx::RgbImage color = read_color(color_src, encoding, &info, accept_bad, view_layer,
+                                            depth_layer(depth_src, view_layer));
+  DepthInfo depth_info;
+  const postfx::Plane depth = read_depth(depth_src, &depth_info, accept_bad, view_layer);
+  if (info.non_finite > 0 || depth_info.bad > 0)
     std::fprintf(stderr,
                  "dof apply: warning: %lld non-finite colour values and %lld NaN or negative "
                  "depths accepted (--accept-non-finite); sanitised by the depth of field\n",
-                 info.non_finite, bad_depth);
+                 info.non_finite, depth_info.bad);
   if (depth.width() != color.width() || depth.height() != color.height())
     throw RuntimeError("colour is " + std::to_string(color.width()) + "x" +
                        std::to_string(color.height()) + " but depth is " +
                        std::to_string(depth.width()) + "x" + std::to_string(depth.height()) +
                        "; they must be the same size");
+  std::string lens_from;
+  if (s.coc.model == postfx::CocModelKind::ThinLens) {
+    float lens_metadata_mm = blender_lens_mm(color_path);
+    if (lens_metadata_mm == 0) lens_metadata_mm = blender_lens_mm(depth_src.path);
+    lens_from =
+        resolve_lens(args, camera, lens_metadata_mm, color.width(), color.height(), s.coc.lens);
+  }
 
   // The physical clamp: what this lens needs for this frame's depths, so no blur is cut.
   const bool thin_lens = s.coc.model == postfx::CocModelKind::ThinLens;
@@ -320,9 +430,14 @@ int run_apply(std::span<const std::string> argv) {
   std::printf("dof apply: %dx%d, %s, %s, max CoC %s px\n", color.width(), color.height(),
               postfx::describe(method, s.params).c_str(), coc_summary(s.coc).c_str(),
               format_number(s.coc.max_coc_px).c_str());
-  std::printf("  colour %s (%s%s%s), depth channel %s\n", color_path.c_str(), info.format.c_str(),
+  if (!lens_from.empty()) std::printf("  %s\n", lens_from.c_str());
+  std::printf("  colour %s %s (%s%s%s), depth channel %s", color_path.c_str(),
+              info.channels.c_str(), info.format.c_str(),
               info.decoded_srgb ? ", decoded from sRGB" : ", linear", info.grey ? ", grey" : "",
-              depth_channel.c_str());
+              depth_info.channel.c_str());
+  if (depth_info.sky > 0)
+    std::printf(" (%lld depths >= 1e10 m taken as sky: Blender's background)", depth_info.sky);
+  std::printf("\n");
   std::printf("  %s\n", runs_on.c_str());
   for (const postfx::PassTime& p : t.passes)
     std::printf("  %-11s %9.3f ms\n", p.name.c_str(), p.ms);

@@ -14,14 +14,17 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <system_error>
 #include <vector>
 
 #include "args.h"
 #include "base/srgb.h"
+#include "layers.h"
 
 namespace fs = std::filesystem;
 
@@ -52,6 +55,21 @@ std::string value_name(float v) {
   return format_number(v);
 }
 
+// The checks on one part's header, before any pixel buffer: a 200-byte PNG may claim
+// 60000x60000.
+void check_header(const OIIO::ImageSpec& spec, const std::string& path, const std::string& what) {
+  if (spec.deep)
+    throw RuntimeError(what + " file " + quoted(path) + " is a deep image; not supported");
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
+    throw RuntimeError(what + " file " + quoted(path) + " is not a 2-D image with pixels");
+  const long long pixels = static_cast<long long>(spec.width) * spec.height;
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide || pixels > kMaxImagePixels)
+    throw RuntimeError(what + " file " + quoted(path) + " is " + std::to_string(spec.width) + "x" +
+                       std::to_string(spec.height) + " pixels, over the limit (sides up to " +
+                       std::to_string(kMaxImageSide) + ", " + std::to_string(kMaxImagePixels) +
+                       " pixels)");
+}
+
 // Opens an image for reading, with one clear message for a missing, unreadable or deep file.
 std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, const std::string& what) {
   std::error_code ec;
@@ -64,32 +82,61 @@ std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path, const std:
     if (why.empty()) why = "not an image OpenImageIO can read";
     throw RuntimeError("cannot read " + what + " file " + quoted(path) + ": " + why);
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.deep)
-    throw RuntimeError(what + " file " + quoted(path) + " is a deep image; not supported");
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
-    throw RuntimeError(what + " file " + quoted(path) + " is not a 2-D image with pixels");
-  // From the header alone, before any pixel buffer: a 200-byte PNG may claim 60000x60000.
-  const long long pixels = static_cast<long long>(spec.width) * spec.height;
-  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide || pixels > kMaxImagePixels)
-    throw RuntimeError(what + " file " + quoted(path) + " is " + std::to_string(spec.width) + "x" +
-                       std::to_string(spec.height) + " pixels, over the limit (sides up to " +
-                       std::to_string(kMaxImageSide) + ", " + std::to_string(kMaxImagePixels) +
-                       " pixels)");
-  if (spec.nchannels > kMaxImageChannels || pixels * spec.nchannels > kMaxImageValues)
-    throw RuntimeError(what + " file " + quoted(path) + " has " + std::to_string(spec.nchannels) +
-                       " channels of " + std::to_string(pixels) + " pixels, over the limit (" +
-                       std::to_string(kMaxImageChannels) + " channels, " +
-                       std::to_string(kMaxImageValues) + " values in all)");
+  check_header(in->spec(), path, what);
   return in;
 }
 
-// All channels of subimage 0, interleaved, as float.
-std::vector<float> read_all(OIIO::ImageInput& in, const std::string& path, const std::string& what,
-                            int chbegin, int chend) {
-  const OIIO::ImageSpec& spec = in.spec();
-  std::vector<float> buf(static_cast<std::size_t>(spec.width) * spec.height * (chend - chbegin));
-  if (!in.read_image(0, 0, chbegin, chend, OIIO::TypeDesc::FLOAT, buf.data())) {
+// Every channel of every part (OpenImageIO's subimages: a multi-part EXR's parts), in order.
+// A channel of a multi-part file is named with its part's name in front unless it already
+// starts with it (Blender's parts hold "ViewLayer.Combined.R" in part "ViewLayer.Combined").
+struct ChannelTable {
+  struct Where {
+    int part, index;
+  };
+  std::vector<std::string> names;
+  std::vector<Where> at;
+  std::vector<OIIO::ImageSpec> parts;
+};
+
+ChannelTable list_channels(OIIO::ImageInput& in, const std::string& path, const std::string& what) {
+  ChannelTable t;
+  for (int p = 0; in.seek_subimage(p, 0); ++p) {
+    check_header(in.spec(), path, what);
+    t.parts.push_back(in.spec());
+    if (static_cast<long long>(t.names.size()) + in.spec().nchannels > kMaxImageChannels)
+      throw RuntimeError(what + " file " + quoted(path) + " has more than " +
+                         std::to_string(kMaxImageChannels) + " channels, over the limit");
+  }
+  (void)in.geterror();  // seeking past the last part may leave a message
+  const bool multi_part = t.parts.size() > 1;
+  for (int p = 0; p < static_cast<int>(t.parts.size()); ++p) {
+    const OIIO::ImageSpec& spec = t.parts[p];
+    const std::string part = spec.get_string_attribute("oiio:subimagename");
+    for (int i = 0; i < spec.nchannels; ++i) {
+      // Appended: GCC 12's -Wrestrict misfires on "literal" + std::string here.
+      std::string name = i < static_cast<int>(spec.channelnames.size())
+                             ? spec.channelnames[i]
+                             : std::string(1, '#').append(std::to_string(i));
+      if (multi_part && !part.empty() && name.rfind(part + ".", 0) != 0) name = part + "." + name;
+      t.names.push_back(name);
+      t.at.push_back({p, i});
+    }
+  }
+  return t;
+}
+
+// Channels [chbegin, chend) of one part, interleaved, as float.
+std::vector<float> read_channels(OIIO::ImageInput& in, const ChannelTable& t, int part, int chbegin,
+                                 int chend, const std::string& path, const std::string& what) {
+  const OIIO::ImageSpec& spec = t.parts[part];
+  const long long values = static_cast<long long>(spec.width) * spec.height * (chend - chbegin);
+  if (values > kMaxImageValues)
+    throw RuntimeError(
+        what + " file " + quoted(path) + ": reading " + std::to_string(chend - chbegin) +
+        " channels of " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+        " pixels is over the limit of " + std::to_string(kMaxImageValues) + " values");
+  std::vector<float> buf(static_cast<std::size_t>(values));
+  if (!in.read_image(part, 0, chbegin, chend, OIIO::TypeDesc::FLOAT, buf.data())) {
     std::string why = in.geterror();
     if (why.empty()) why = OIIO::geterror();
     throw RuntimeError("cannot read the pixels of " + what + " file " + quoted(path) + ": " + why);
@@ -97,20 +144,17 @@ std::vector<float> read_all(OIIO::ImageInput& in, const std::string& path, const
   return buf;
 }
 
-int channel_index(const OIIO::ImageSpec& spec, const std::string& name) {
-  for (int i = 0; i < spec.nchannels; ++i)
-    if (i < static_cast<int>(spec.channelnames.size()) && spec.channelnames[i] == name) return i;
-  return -1;
-}
-
-std::string channel_list(const OIIO::ImageSpec& spec) {
+// "ViewLayer.Combined.{R,G,B}" for three channels sharing a prefix, else "R, G, B".
+std::string describe_channels(const std::vector<std::string>& names) {
+  const std::size_t dot = names.front().rfind('.');
+  std::string prefix = dot == std::string::npos ? "" : names.front().substr(0, dot + 1);
+  for (const std::string& n : names)
+    if (prefix.empty() || n.rfind(prefix, 0) != 0 || n.find('.', prefix.size()) != n.npos)
+      prefix.clear();
   std::string s;
-  for (int i = 0; i < spec.nchannels; ++i) {
-    if (i) s += ", ";
-    s += i < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[i]
-                                                        : "#" + std::to_string(i);
-  }
-  return s;
+  for (const std::string& n : names)
+    s += (s.empty() ? "" : prefix.empty() ? ", " : ",") + n.substr(prefix.size());
+  return prefix.empty() ? s : prefix + "{" + s + "}";
 }
 
 std::string lower_extension(const std::string& path) {
@@ -222,31 +266,54 @@ void write_atomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO
 
 }  // namespace
 
-postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInfo* info,
-                            bool accept_non_finite) {
+postfx::RgbImage read_color(const ColorSource& src, Encoding encoding, ColorInfo* info,
+                            bool accept_non_finite, const std::string& view_layer,
+                            const std::string& depth_layer) {
+  const std::string& path = src.path;
   auto in = open_input(path, "colour");
-  const OIIO::ImageSpec spec = in->spec();
-  const int w = spec.width, h = spec.height, n = spec.nchannels;
-  std::array<int, 3> src{0, 1, 2};
-  const bool grey = n < 3;
-  if (grey) {
-    src = {0, 0, 0};
-  } else if (int r = channel_index(spec, "R"), g = channel_index(spec, "G"),
-             b = channel_index(spec, "B");
-             r >= 0 && g >= 0 && b >= 0) {
-    src = {r, g, b};
+  const ChannelTable t = list_channels(*in, path, "colour");
+  const ColorChannels pick = pick_color_channels(t.names, src.layer, view_layer, depth_layer, path);
+  // The three channels, read together when they are in one part (as a layer's always are).
+  struct ChannelPlane {
+    const float* data;
+    int stride;
+  };
+  std::vector<std::vector<float>> bufs;
+  std::array<ChannelPlane, 3> planes{};
+  const ChannelTable::Where first = t.at[pick.rgb[0]];
+  const bool one_part = std::all_of(pick.rgb.begin(), pick.rgb.end(),
+                                    [&](int c) { return t.at[c].part == first.part; });
+  if (one_part) {
+    int lo = t.at[pick.rgb[0]].index, hi = lo;
+    for (int c : pick.rgb) lo = std::min(lo, t.at[c].index), hi = std::max(hi, t.at[c].index);
+    bufs.push_back(read_channels(*in, t, first.part, lo, hi + 1, path, "colour"));
+    for (int ch = 0; ch < 3; ++ch)
+      planes[ch] = {bufs[0].data() + (t.at[pick.rgb[ch]].index - lo), hi + 1 - lo};
+  } else {
+    for (int ch = 0; ch < 3; ++ch) {
+      const ChannelTable::Where at = t.at[pick.rgb[ch]];
+      bufs.push_back(read_channels(*in, t, at.part, at.index, at.index + 1, path, "colour"));
+      planes[ch] = {bufs.back().data(), 1};
+    }
   }
-  const std::vector<float> buf = read_all(*in, path, "colour", 0, n);
-  const bool decode = encoding == Encoding::Srgb ||
-                      (encoding == Encoding::Auto && !spec.format.is_floating_point());
+  const OIIO::ImageSpec& spec = t.parts[first.part];
+  const int w = spec.width, h = spec.height;
+  for (int c : pick.rgb)
+    if (t.parts[t.at[c].part].width != w || t.parts[t.at[c].part].height != h)
+      throw RuntimeError("colour file " + quoted(path) + ": channels " + t.names[pick.rgb[0]] +
+                         " and " + t.names[c] + " are in parts of different sizes");
+  const OIIO::TypeDesc format = spec.channelformat(first.index);
+  const bool decode =
+      encoding == Encoding::Srgb || (encoding == Encoding::Auto && !format.is_floating_point());
   postfx::RgbImage img(w, h);
   long long non_finite = 0;
   for (int ch = 0; ch < 3; ++ch)
     for (int y = 0; y < h; ++y) {
       float* row = img.c[ch].row(y);
-      const float* in_row = buf.data() + static_cast<std::size_t>(y) * w * n;
+      const ChannelPlane p = planes[ch];
+      const float* in_row = p.data + static_cast<std::size_t>(y) * w * p.stride;
       for (int x = 0; x < w; ++x) {
-        const float v = in_row[static_cast<std::size_t>(x) * n + src[ch]];
+        const float v = in_row[static_cast<std::size_t>(x) * p.stride];
         if (!std::isfinite(v) && accept_non_finite) {
           ++non_finite;
           row[x] = v;
@@ -260,61 +327,103 @@ postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInf
       }
     }
   if (info) {
-    info->channels_in_file = n;
+    info->channels_in_file = static_cast<int>(t.names.size());
     info->non_finite = non_finite;
-    info->grey = grey;
+    info->grey = pick.grey;
     info->decoded_srgb = decode;
-    info->format = spec.format.c_str();
+    info->format = format.c_str();
+    info->channels =
+        pick.grey
+            ? t.names[pick.rgb[0]]
+            : describe_channels({t.names[pick.rgb[0]], t.names[pick.rgb[1]], t.names[pick.rgb[2]]});
   }
   return img;
 }
 
-DepthSource parse_depth_source(const std::string& arg) {
+namespace {
+
+// FILE or FILE:NAME; a path that exists as given is never split.
+std::pair<std::string, std::string> split_source(const std::string& arg, const std::string& flag,
+                                                 const std::string& name) {
   std::error_code ec;
   const std::size_t colon = arg.rfind(':');
   if (colon == std::string::npos || fs::exists(arg, ec)) return {arg, ""};
-  DepthSource s{arg.substr(0, colon), arg.substr(colon + 1)};
-  if (s.path.empty() || s.channel.empty())
-    throw UsageError("--depth " + quoted(arg) + ": expected FILE or FILE:CHANNEL");
+  std::pair<std::string, std::string> s{arg.substr(0, colon), arg.substr(colon + 1)};
+  if (s.first.empty() || s.second.empty())
+    throw UsageError("--" + flag + " " + quoted(arg) + ": expected FILE or FILE:" + name);
   return s;
 }
 
-postfx::Plane read_depth(const DepthSource& src, std::string* channel_used, bool accept_non_finite,
-                         long long* bad) {
+}  // namespace
+
+ColorSource parse_color_source(const std::string& arg) {
+  auto [path, layer] = split_source(arg, "color", "LAYER");
+  return {path, layer};
+}
+
+DepthSource parse_depth_source(const std::string& arg) {
+  auto [path, channel] = split_source(arg, "depth", "CHANNEL");
+  return {path, channel};
+}
+
+postfx::Plane read_depth(const DepthSource& src, DepthInfo* info, bool accept_non_finite,
+                         const std::string& view_layer) {
   auto in = open_input(src.path, "depth");
-  const OIIO::ImageSpec spec = in->spec();
-  int ch = 0;
-  if (!src.channel.empty()) {
-    ch = channel_index(spec, src.channel);
-    if (ch < 0)
-      throw RuntimeError("depth file " + quoted(src.path) + " has no channel " +
-                         quoted(src.channel) + " (it has: " + channel_list(spec) + ")");
-  } else if (int z = channel_index(spec, "Z"); z >= 0) {
-    ch = z;
-  }
-  const std::string name =
-      ch < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[ch] : "#0";
-  if (!spec.channelformat(ch).is_floating_point())
+  const ChannelTable t = list_channels(*in, src.path, "depth");
+  const DepthChannel pick = pick_depth_channel(t.names, src.channel, view_layer, src.path);
+  const ChannelTable::Where at = t.at[pick.index];
+  const OIIO::ImageSpec& spec = t.parts[at.part];
+  const std::string& name = t.names[pick.index];
+  if (!spec.channelformat(at.index).is_floating_point())
     throw RuntimeError("depth channel " + quoted(name) + " of " + quoted(src.path) + " is " +
-                       spec.channelformat(ch).c_str() +
+                       spec.channelformat(at.index).c_str() +
                        "; depth must be a float (EXR) channel in metres");
-  const std::vector<float> buf = read_all(*in, src.path, "depth", ch, ch + 1);
+  const std::vector<float> buf =
+      read_channels(*in, t, at.part, at.index, at.index + 1, src.path, "depth");
   const int w = spec.width, h = spec.height;
   postfx::Plane depth(w, h);
-  if (bad) *bad = 0;
+  long long bad = 0, sky = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const float v = buf[static_cast<std::size_t>(y) * w + x];
+      float v = buf[static_cast<std::size_t>(y) * w + x];
       if ((std::isnan(v) || v < 0) && accept_non_finite) {
-        if (bad) ++*bad;
-      } else if (std::isnan(v) || v < 0)
+        ++bad;
+      } else if (std::isnan(v) || v < 0) {
         throw RuntimeError("depth " + quoted(name) + " of " + quoted(src.path) + " is " +
                            value_name(v) + " at " + pixel_name(x, y) +
                            "; depth must be >= 0 m or +inf (sky)");
+      } else if (v >= kSkyDepthM && std::isfinite(v)) {
+        v = std::numeric_limits<float>::infinity();
+        ++sky;
+      }
       depth.at(x, y) = v;
     }
-  if (channel_used) *channel_used = name;
+  if (info) *info = {name, pick.layer, bad, sky};
   return depth;
+}
+
+std::string depth_layer(const DepthSource& src, const std::string& view_layer) {
+  auto in = open_input(src.path, "depth");
+  const ChannelTable t = list_channels(*in, src.path, "depth");
+  return pick_depth_channel(t.names, src.channel, view_layer, src.path).layer;
+}
+
+float blender_lens_mm(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) {
+    (void)OIIO::geterror();  // clear it
+    return 0;
+  }
+  // Only in a file Blender wrote: "Lens" is no standard attribute, another tool may mean
+  // something else by it. Multilayer EXRs carry BlenderMultiChannel, newer ones Software.
+  const OIIO::ImageSpec& spec = in->spec();
+  const bool blender = !spec.get_string_attribute("BlenderMultiChannel").empty() ||
+                       spec.get_string_attribute("Software").rfind("Blender", 0) == 0;
+  const std::string lens = spec.get_string_attribute("Lens");  // "%.2f" mm
+  if (!blender || lens.empty()) return 0;
+  char* end = nullptr;
+  const double mm = std::strtod(lens.c_str(), &end);
+  return end == lens.c_str() + lens.size() && mm > 0 && mm < 1e6 ? static_cast<float>(mm) : 0;
 }
 
 OutputKind output_kind(const std::string& path, bool half) {

@@ -18,38 +18,70 @@ enum class Encoding {
 };
 
 struct ColorInfo {
-  int channels_in_file = 0;
+  int channels_in_file = 0;  // in all parts of a multi-part EXR
   long long non_finite = 0;  // values kept as they are (accept_non_finite); postfx sanitises
   bool grey = false;         // one channel (or two: grey + alpha) became R = G = B
   bool decoded_srgb = false;
-  std::string format;  // the file's pixel type, e.g. "uint8", "half"
+  std::string format;    // the pixel type of the channels read, e.g. "uint8", "half"
+  std::string channels;  // the channels read: "R, G, B", "ViewLayer.Combined.{R,G,B}"
 };
 
 // Limits on colour and depth files, checked from the header before pixels are allocated
-// (RuntimeError naming the size): 8K frames fit with room, a hostile header does not.
+// (RuntimeError naming the size): 8K frames fit with room, a hostile header does not. A
+// multilayer EXR may hold many passes; only the channels used are read.
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 1LL << 26;  // 64 Mpx
-inline constexpr int kMaxImageChannels = 64;
-inline constexpr long long kMaxImageValues = 1LL << 28;  // pixels x channels: 1 GiB as float
+inline constexpr int kMaxImageChannels = 1024;           // in all parts together
+inline constexpr long long kMaxImageValues = 1LL << 28;  // pixels x channels read: 1 GiB as float
 
-// First three channels (R, G, B by name when present) as linear float. A NaN or infinite value
-// is a RuntimeError naming the first, unless accept_non_finite: then it is kept (and counted
-// in info) for DepthOfField, whose shared passes sanitise it.
-postfx::RgbImage read_color(const std::string& path, Encoding encoding, ColorInfo* info = nullptr,
-                            bool accept_non_finite = false);
+// Depths this far or farther are sky and become +inf: Blender Cycles writes 1e10 m where its
+// Z pass sees the background. (The CoC of 1e10 m and of +inf are the same float.)
+inline constexpr float kSkyDepthM = 1e10f;
 
-// "FILE" or "FILE:CHANNEL". A path that exists as given is never split at a colon.
-struct DepthSource {
-  std::string path, channel;  // channel empty: "Z" if the file has one, else the first
+// "FILE" or "FILE:NAME" (--color FILE[:LAYER], --depth FILE[:CHANNEL]). A path that exists
+// as given is never split at a colon.
+struct ColorSource {
+  std::string path, layer;  // layer empty: chosen from the names (cli/layers.h)
 };
+struct DepthSource {
+  std::string path, channel;  // channel empty: chosen from the names (cli/layers.h)
+};
+ColorSource parse_color_source(const std::string& arg);
 DepthSource parse_depth_source(const std::string& arg);
 
-// Depth in metres along the view axis; +inf (sky) is allowed, NaN / -inf / negative values
-// throw a RuntimeError naming the first bad pixel. Integer pixel formats are refused.
-// *channel_used receives the channel name read. accept_non_finite keeps NaN and negative
-// depth (postfx takes them as sky) and counts them in *bad.
-postfx::Plane read_depth(const DepthSource& src, std::string* channel_used = nullptr,
-                         bool accept_non_finite = false, long long* bad = nullptr);
+// Linear float colour: the channels pick_color_channels (cli/layers.h) chooses among all the
+// file's channels (every part of a multi-part EXR), with view_layer (--layer) and the depth's
+// layer. A NaN or infinite value is a RuntimeError naming the first, unless accept_non_finite:
+// then it is kept (and counted in info) for DepthOfField, whose shared passes sanitise it.
+postfx::RgbImage read_color(const ColorSource& src, Encoding encoding, ColorInfo* info = nullptr,
+                            bool accept_non_finite = false, const std::string& view_layer = "",
+                            const std::string& depth_layer = "");
+inline postfx::RgbImage read_color(const std::string& path, Encoding encoding,
+                                   ColorInfo* info = nullptr, bool accept_non_finite = false) {
+  return read_color(ColorSource{path, ""}, encoding, info, accept_non_finite);
+}
+
+struct DepthInfo {
+  std::string channel;  // the channel read
+  std::string layer;    // its layer ("ViewLayer" for ViewLayer.Depth.Z), for the colour's choice
+  long long bad = 0;    // NaN or negative depths kept (accept_non_finite)
+  long long sky = 0;    // depths >= kSkyDepthM made +inf
+};
+
+// Depth in metres along the view axis from the channel pick_depth_channel (cli/layers.h)
+// chooses; +inf (sky) is allowed and depths >= kSkyDepthM become +inf; NaN / -inf / negative
+// values throw a RuntimeError naming the first bad pixel. Integer pixel formats are refused.
+// accept_non_finite keeps NaN and negative depth (postfx takes them as sky), counted in info.
+postfx::Plane read_depth(const DepthSource& src, DepthInfo* info = nullptr,
+                         bool accept_non_finite = false, const std::string& view_layer = "");
+
+// The layer read_depth takes the depth from (DepthInfo::layer), from the header alone, so the
+// colour can be read first.
+std::string depth_layer(const DepthSource& src, const std::string& view_layer = "");
+
+// The focal length Blender stamps into a render's header (the "Lens" metadata field, in mm,
+// written when Output Properties > Metadata > Lens is on), in a file Blender wrote; 0 if none.
+float blender_lens_mm(const std::string& path);
 
 enum class OutputKind {
   ExrFloat,  // linear, 32-bit float R, G, B

@@ -158,7 +158,15 @@ SceneView load_scene_view(const Args& args, const std::string& scene_path, const
 float lens_focal_length_mm(const Args& args, const SceneView& view) {
   if (args.has("focal-length")) return args.number("focal-length");
   const float aspect = static_cast<float>(view.width) / static_cast<float>(view.height);
-  return args.number("sensor-width") / aspect / 2.0f / std::tan(0.5f * view.camera.yfov);
+  return focal_length_for_fov_mm(args.number("sensor-width"), aspect, view.camera.yfov);
+}
+
+float focal_length_for_fov_mm(float sensor_width_mm, float aspect, float yfov) {
+  return sensor_width_mm / aspect / 2.0f / std::tan(0.5f * yfov);
+}
+
+float sensor_width_for_fov_mm(float focal_length_mm, float aspect, float yfov) {
+  return focal_length_mm * aspect * 2.0f * std::tan(0.5f * yfov);
 }
 
 }  // namespace dofcli

@@ -39,4 +39,11 @@ SceneView load_scene_view(const Args& args, const std::string& path, const char*
 // else the lens whose field of view on --sensor-width matches the camera's.
 float lens_focal_length_mm(const Args& args, const SceneView& view);
 
+// A pinhole camera's vertical field of view yfov (radians) on an image of this aspect (width /
+// height), as a lens with the sensor spanning the image width: tan(horizontal fov / 2) =
+// aspect tan(yfov / 2) = sensor / (2 f). Blender's glTF export writes yfov this way from its
+// lens and sensor width (landscape, sensor fit Auto or Horizontal).
+float focal_length_for_fov_mm(float sensor_width_mm, float aspect, float yfov);
+float sensor_width_for_fov_mm(float focal_length_mm, float aspect, float yfov);
+
 }  // namespace dofcli

@@ -40,7 +40,8 @@ fuzz_target(fuzz_gltf fuzz_gltf.cpp ${ROOT}/engine/src/gltf/file.cpp
 target_include_directories(fuzz_gltf PRIVATE ${ROOT}/engine/include ${ROOT}/engine/src)
 target_link_libraries(fuzz_gltf PRIVATE base glm::glm TinyGLTF::TinyGLTF ${BOKEH_STB_LIBRARY})
 
-fuzz_target(fuzz_image fuzz_image.cpp ${ROOT}/cli/image_io.cpp ${ROOT}/cli/args.cpp)
+fuzz_target(fuzz_image fuzz_image.cpp ${ROOT}/cli/image_io.cpp ${ROOT}/cli/layers.cpp
+            ${ROOT}/cli/args.cpp)
 target_include_directories(fuzz_image PRIVATE ${ROOT}/cli ${ROOT}/postfx/include
                                               ${OIIO_INCLUDE_DIR})
 target_link_libraries(fuzz_image PRIVATE base ${OIIO_LIBRARY} ${OIIO_UTIL_LIBRARY})

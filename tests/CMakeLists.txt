@@ -10,7 +10,8 @@ if(BOKEH_POSTFX_ONLY)  # the cross-build: nothing else of ours is built
 endif()
 
 # The dof command: runs the built executable on small generated inputs (ctest -R cli).
-add_executable(test_cli test_cli.cpp test_cli_render.cpp test_cli_faults.cpp cli_test_helpers.cpp)
+add_executable(test_cli test_cli.cpp test_cli_render.cpp test_cli_faults.cpp test_cli_exr.cpp
+                        cli_test_helpers.cpp)
 target_link_libraries(test_cli PRIVATE postfx GTest::gtest_main OpenImageIO::OpenImageIO)
 target_compile_definitions(test_cli PRIVATE "DOF_EXE=\"$<TARGET_FILE:dof>\""
                                            "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
