@@ -79,7 +79,7 @@ if(NOT BUILD_SHARED_LIBS)
 endif()
 # The GL path against the CPU paths on headless EGL (llvmpipe in CI).
 if(BOKEH_HAVE_GL)
-  add_executable(gl_tests test_gl_postfx.cpp test_gl_renderer.cpp)
+  add_executable(gl_tests test_gl_postfx.cpp test_gl_renderer.cpp test_gl_nonfinite.cpp)
   target_link_libraries(gl_tests PRIVATE postfx_gl engine_gl glpath engine postfx GTest::gtest_main)
   target_compile_definitions(gl_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\"")
   add_dependencies(gl_tests scenes)
