@@ -8,6 +8,14 @@ target_compile_definitions(postfx_bench PRIVATE
   "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)"
   BOKEH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
+# sanitize_bench: the cost of sanitising non-finite colour against the downsample and the chain
+# (README, "Reliability"). It uses postfx's own SanitizeColor (src/simd/common-inl.h).
+add_executable(sanitize_bench sanitize_bench.cpp)
+target_include_directories(sanitize_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                  ${CMAKE_SOURCE_DIR}/postfx/src)
+target_link_libraries(sanitize_bench PRIVATE postfx hwy::hwy benchmark::benchmark)
+target_compile_definitions(sanitize_bench PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
+
 # engine_bench: the software renderer's frame stages on the project scenes.
 add_executable(engine_bench engine_bench.cpp)
 target_link_libraries(engine_bench PRIVATE engine benchmark::benchmark)
