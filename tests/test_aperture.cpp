@@ -146,7 +146,7 @@ TEST(Aperture, OddBladesInvertBetweenNearAndFarOnlyWithLensInversion) {
 }
 
 TEST(Aperture, TargetsAgreeOnShapedDiscs) {
-  const base::Aperture a{6, 10, 1.25f};
+  const base::Aperture a{6, 10, 1.25f};  // (the cat-eye's targets: in the GL test's frames)
   const Disc reference = point_disc(a, 16.0f, true, Target::Scalar);
   for (Target t : available_targets()) {
     const Disc d = point_disc(a, 16.0f, true, t);
@@ -272,5 +272,70 @@ TEST(Aperture, AMovingSmallLightKeepsItsDiscFromFrameToFrame) {
                 energy / first_energy, cx, lx + 1.0);
     EXPECT_NEAR(energy / first_energy, 1.0, 0.01) << "step " << step;
     EXPECT_NEAR(cx, lx + 1.0, 1.0) << "step " << step;
+  }
+}
+
+// Cat-eye (optional, off by default): a far light near the frame's corner is cut by the
+// barrel's circle offset towards the frame's centre, into the analytic lens shape (dof truth
+// models no barrel, so the reference is the analytic intersection of the two circles); at
+// the centre nothing is cut; the energy stays.
+TEST(Aperture, CatEyeCutsDiscsTowardsTheCornersIntoTheLensShape) {
+  const ThinLens lens = shaped_lens(80.0f, base::Aperture{});
+  const float depth = lens.focus_m / (1.0f - 40.0f / thin_lens_scale_px(lens, kW));
+  struct Case {
+    int lx, ly;  // the 2x2 light's top-left pixel
+  };
+  for (const Case k : {Case{96, 64}, Case{30, 24}}) {
+    RgbImage color(kW, kH);
+    Plane depth_plane(kW, kH);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const bool on = (x == k.lx || x == k.lx + 1) && (y == k.ly || y == k.ly + 1);
+        for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = on ? kPoint : 0.0f;
+        depth_plane.at(x, y) = depth;
+      }
+    DofSettings s;
+    s.method = "layered";
+    s.params = {{"cat-eye", 60}};
+    s.coc.lens = lens;
+    s.coc.max_coc_px = 96;
+    s.threads = 2;
+    DepthOfField dof(s);
+    RgbImage out(kW, kH);
+    dof.apply(color.view(), depth_plane.view(), out.view());
+    // The clip: 0.6 at the corner, in proportion to the light's texel's distance from the
+    // quarter-res frame's centre, in aperture coordinates (y up); the cut circle sits at -o.
+    const double hw = kW / 2.0, hh = kH / 2.0;
+    const double qx = k.lx / 2 + 0.5 - hw / 2, qy = k.ly / 2 + 0.5 - hh / 2;
+    const double corner = 0.5 * std::hypot(hw, hh);
+    const double ox = 0.6 * qx / corner, oy = -0.6 * qy / corner;
+    const double r = 20.0, cx = k.lx + 1.0, cy = k.ly + 1.0;
+    double peak = 0, total = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        total += out.c[1].at(x, y);
+        peak = std::max<double>(peak, out.c[1].at(x, y));
+      }
+    double both = 0, either = 0, both_round = 0, either_round = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const bool lit = out.c[1].at(x, y) > 0.5 * peak;
+        // Far disc, upright: aperture point (dx, -dy) / r.
+        const double ux = (x + 0.5 - cx) / r, uy = -(y + 0.5 - cy) / r;
+        const bool round = ux * ux + uy * uy <= 1.0;
+        const bool cut = round && (ux + ox) * (ux + ox) + (uy + oy) * (uy + oy) <= 1.0;
+        both += lit && cut;
+        either += lit || cut;
+        both_round += lit && round;
+        either_round += lit || round;
+      }
+    const double iou = both / either, iou_round = both_round / either_round;
+    std::printf(
+        "light at (%d, %d), clip |o| %.2f: IoU with the cut disc %.3f, with the round one "
+        "%.3f, energy %.4f\n",
+        k.lx, k.ly, std::hypot(ox, oy), iou, iou_round, total / (4.0 * kPoint));
+    EXPECT_GE(iou, 0.9);
+    EXPECT_NEAR(total / (4.0 * kPoint), 1.0, 0.02);
+    if (std::hypot(ox, oy) > 0.3) EXPECT_LT(iou_round, iou - 0.1);
   }
 }

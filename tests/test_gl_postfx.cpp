@@ -114,13 +114,15 @@ std::vector<Preset> every_method() {
   for (const postfx::MethodInfo* m : postfx::methods())
     for (const postfx::Preset& p : m->presets)
       add(p.name, [&](DofSettings& s) { s = postfx::with_preset(s, *m, p); });
-  // Each method that shapes its discs, through 5 blades turned and squeezed, near discs turned.
+  // Each method that shapes its discs, through 5 blades turned and squeezed, near discs turned,
+  // and cut towards the corners (cat-eye) where it offers that.
   for (const postfx::MethodInfo* m : postfx::methods())
     if (m->shapes_aperture)
       add(m->name + "_5_blades", [&](DofSettings& s) {
         s.method = m->name;
         s.coc.lens.aperture = {5, 20.0f, 1.25f};
         if (postfx::find_param(*m, "lens-inversion")) s.params["lens-inversion"] = 1;
+        if (postfx::find_param(*m, "cat-eye")) s.params["cat-eye"] = 50;
       });
   add("circular2_focal_range", [](DofSettings& s) {
     s.method = "circular";

@@ -27,9 +27,33 @@ float apertureArea() {
   return area / u_apertureRatio;
 }
 
+// Cat-eye (optical vignetting): the lens barrel, a second stop in front of the aperture, cuts
+// the slanted light that reaches the frame's corners, so a disc there is the aperture cut by a
+// circle of the aperture's radius centred at -o (aperture coordinates), o growing with the
+// disc's distance from the frame's centre (|o| < 1). The radius at which that circle, scaled
+// with the disc, passes through u: the larger root s of |u + s o| = s.
+float clipRadiusAt(vec2 u, vec2 o) {
+  float uo = u.x * o.x + u.y * o.y;
+  float k = 1.0f - (o.x * o.x + o.y * o.y);
+  return (uo + sqrt(uo * uo + k * (u.x * u.x + u.y * u.y))) / k;
+}
+
+// The area of the aperture of radius 1 cut by the cat-eye's circle at -o: exact for a round
+// aperture (two unit circles |o| apart overlap by 2 acos(|o| / 2) - |o| / 2 sqrt(4 - |o|^2)),
+// the polygon's area scaled by the same fraction for a bladed one.
+float apertureClippedArea(vec2 o) {
+  float l = sqrt(o.x * o.x + o.y * o.y);
+  float overlap = 2.0f * acos(0.5f * l) - 0.5f * l * sqrt(4.0f - l * l);
+  return apertureArea() * overlap / 3.14159265f;
+}
+
 // How far (in units of the disc's radius) a disc centred at c reaches pixel p, where d = c - p
 // (image px): the aperture point its offset p - c shows, the aperture upright, or turned 180
-// degrees when `turned` (a point before the focus plane).
-float apertureDistance(vec2 d, bool turned) {
-  return turned ? apertureRadiusAt(vec2(d.x, -d.y)) : apertureRadiusAt(vec2(-d.x, d.y));
+// degrees when `turned` (a point before the focus plane); cut by the cat-eye's circle at -clip
+// (no cut when clip is 0).
+float apertureDistance(vec2 d, bool turned, vec2 clip) {
+  vec2 u = turned ? vec2(d.x, -d.y) : vec2(-d.x, d.y);
+  float r = apertureRadiusAt(u);
+  if (clip.x != 0.0f || clip.y != 0.0f) r = max(r, clipRadiusAt(u, clip));
+  return r;
 }

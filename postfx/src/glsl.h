@@ -8,6 +8,7 @@
 
 namespace postfx::glsl {
 using glm::abs;
+using glm::acos;
 using glm::atan;
 using glm::clamp;
 using glm::cos;

@@ -44,7 +44,7 @@ void gather_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbVi
 void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
                     ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
                     int y1) {
-  glsl::LayeredHighlightShader s{lens, half, half_coc, t.lens_inversion};
+  glsl::LayeredHighlightShader s{lens, half, half_coc, t.lens_inversion, t.cat_eye};
   for (int y = y0; y < y1; ++y) {
     std::vector<LayeredHighlight>& row = h.rows[static_cast<std::size_t>(y)];
     row.clear();
@@ -52,7 +52,8 @@ void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRg
       const glm::vec3 e = s.layeredHighlightExcess(glm::ivec2(x, y));
       if (e == glm::vec3(0.0f)) continue;
       const float coc = half_coc.at(x, y);
-      row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y), s.layeredHighlightTotal(coc)});
+      row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y),
+                     s.layeredHighlightTotal(glm::ivec2(x, y), coc)});
     }
   }
 }
@@ -60,7 +61,7 @@ void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRg
 void splat_rows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
                 ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
                 int y1) {
-  glsl::LayeredHighlightShader s{lens, {}, half_coc, t.lens_inversion};
+  glsl::LayeredHighlightShader s{lens, {}, half_coc, t.lens_inversion, t.cat_eye};
   const int tiles_x = (half_coc.width + kLayeredTileHalf - 1) / kLayeredTileHalf;
   for (int y = y0; y < y1; ++y)
     for (int x = 0; x < half_coc.width; ++x) {
@@ -128,6 +129,10 @@ MethodInfo info() {
        "discs before the focus plane turned 180 degrees against those behind it, as a thin "
        "lens images them (shows with an odd blade count); off: every disc upright, as a far one"},
   };
+  m.params.push_back({"cat-eye", ParamKind::Integer, 0, 90, 0,
+                      "optical vignetting, percent: discs towards the corners cut by the barrel's "
+                      "circle, offset by this much of the aperture at the corners (0: off; dof "
+                      "truth models no barrel)"});
   m.shapes_aperture = true;
   const char* tiers[] = {"low", "medium", "high"};
   int i = 0;
@@ -238,6 +243,7 @@ LayeredTables make_layered_tables(const MethodParams& params) {
   t.rings = static_cast<int>(param_value(m, params, "rings"));
   disc_points(t.rings, t.ring_x, t.ring_y);
   t.lens_inversion = static_cast<int>(param_value(m, params, "lens-inversion"));
+  t.cat_eye = static_cast<float>(param_value(m, params, "cat-eye") / 100.0);
   return t;
 }
 

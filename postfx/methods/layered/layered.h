@@ -20,6 +20,7 @@ struct LayeredTables {
   int rings = 0;
   std::vector<float> ring_x, ring_y;  // the quarter-res gather's larger discs
   int lens_inversion = 0;  // 1: discs before the focus plane turned, as a thin lens images them
+  float cat_eye = 0.0f;    // the barrel's clip at the frame's corners (layered_cateye.glsl)
 };
 LayeredTables make_layered_tables(const MethodParams& params);
 // Tiles searched either side when dilating, enough for the largest CoC the clamp allows.
@@ -122,6 +123,7 @@ struct LayeredGatherShader : CocParams {  // the aperture's members, for apertur
   ConstImageView share;
   ConstImageView reach;
   int u_rings, u_ringCount, u_lensInversion;
+  float u_catEye;
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
   float halfShare(ivec2 p) const { return share.at(p.x, p.y); }
@@ -132,6 +134,8 @@ struct LayeredGatherShader : CocParams {  // the aperture's members, for apertur
     return vec2(tables.ring_x[static_cast<std::size_t>(i)],
                 tables.ring_y[static_cast<std::size_t>(i)]);
   }
+// (member functions: the order of these three does not matter)
+#include "layered_cateye.glsl"
 #include "layered_gather.glsl"
 #include "shaders/aperture.glsl"
 };
@@ -141,8 +145,10 @@ struct LayeredHighlightShader : CocParams {
   ConstRgbView in;
   ConstImageView coc;
   int u_lensInversion;
+  float u_catEye;
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+#include "layered_cateye.glsl"
 #include "layered_highlights.glsl"
 #include "shaders/aperture.glsl"
 };
@@ -194,7 +200,8 @@ inline glsl::LayeredGatherShader layered_gather_shader(const LayeredTables& t,
           reach,
           t.rings,
           static_cast<int>(t.ring_x.size()),
-          t.lens_inversion};
+          t.lens_inversion,
+          t.cat_eye};
 }
 
 inline void layered_gather(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,

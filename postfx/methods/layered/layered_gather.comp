@@ -16,6 +16,7 @@ layout(std430, binding = 0) readonly buffer RingPoints {
 uniform int u_rings;
 uniform int u_ringCount;
 uniform int u_lensInversion;
+uniform float u_catEye;
 layout(std140, binding = 0) uniform CocParams {
 #include "coc_params.glsl"
 };
@@ -39,6 +40,7 @@ float pixelReach(ivec2 p) {
 vec2 ringPoint(int i) {
   return ringPoints[i];
 }
+#include "layered_cateye.glsl"
 #include "layered_gather.glsl"
 
 void main() {

@@ -6,7 +6,7 @@
 // ringPoint(int) (the unit disc's points, the centre first), u_lensInversion (1: discs
 // before the focus plane turned 180 degrees, as a thin lens images them; 0: every disc upright,
 // as a far one),
-// and aperture.glsl with its uniforms.
+// u_catEye (layered_cateye.glsl), and aperture.glsl with its uniforms.
 
 LayeredLayers layeredGatherPixel(ivec2 p) {
   vec4 centre = halfTexel(p);
@@ -34,9 +34,12 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
                      : p + ivec2(floor(ringPoint(i) * reach + 0.5f));
     if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) continue;
     vec4 s = halfTexel(q);
-    float d = apertureDistance(vec2(q - p), u_lensInversion != 0 && s.w < 0.0f);
+    vec2 clip = layeredCatEye(q);
+    float d = apertureDistance(vec2(q - p), u_lensInversion != 0 && s.w < 0.0f, clip);
     float w = halfShare(q) * layeredSampleWeight(layeredReachRadius(s.w, centre.w, 0.25f), d, area,
-                                                 spacing, unitArea);
+                                                 spacing,
+                                                 u_catEye == 0.0f ? unitArea
+                                                                  : apertureClippedArea(clip));
     if (s.w <= -kLayeredNearMinCoc) {
       nearSum += w * vec4(vec3(s), 1.0f);
     } else {

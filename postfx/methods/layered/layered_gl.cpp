@@ -37,6 +37,8 @@ class LayeredGl final : public GlMethodChain {
     glpath::set_uniform(gather_.get(), "u_lensInversion", t.lens_inversion);
     glpath::set_uniform(highlights_.get(), "u_lensInversion", t.lens_inversion);
     glpath::set_uniform(splat_.get(), "u_lensInversion", t.lens_inversion);
+    for (GLuint program : {gather_.get(), highlights_.get(), splat_.get()})
+      glpath::set_uniform(program, "u_catEye", t.cat_eye);
     passes_ = {
         {"downsample",
          [this](const GlHalfRes& h) {

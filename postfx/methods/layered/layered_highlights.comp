@@ -7,6 +7,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0) uniform sampler2D u_half;
 layout(binding = 0, rgba32f) uniform writeonly image2D u_excess;
 uniform int u_lensInversion;
+uniform float u_catEye;
 layout(std140, binding = 0) uniform CocParams {
 #include "coc_params.glsl"
 };
@@ -20,12 +21,13 @@ ivec2 halfSize() {
 vec4 halfTexel(ivec2 p) {
   return texelFetch(u_half, p, 0);
 }
+#include "layered_cateye.glsl"
 #include "layered_highlights.glsl"
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(p, imageSize(u_excess)))) return;
   vec3 e = layeredHighlightExcess(p);
-  float total = e != vec3(0.0f) ? layeredHighlightTotal(halfTexel(p).w) : 0.0f;
+  float total = e != vec3(0.0f) ? layeredHighlightTotal(p, halfTexel(p).w) : 0.0f;
   imageStore(u_excess, p, vec4(e, total));
 }

@@ -49,19 +49,21 @@ vec3 layeredHighlightExcess(ivec2 p) {
 // How much of pixel p a highlight's disc covers: 1 inside, a ramp one texel wide at its edge.
 // d = the highlight's texel - p; radius its reach radius (quarter-res px); turned as the
 // gather's apertureDistance takes it.
-float layeredSplatCover(vec2 d, float radius, bool turned) {
-  return clamp(radius - apertureDistance(d, turned) + 0.5f, 0.0f, 1.0f);
+float layeredSplatCover(vec2 d, float radius, bool turned, vec2 clip) {
+  return clamp(radius - apertureDistance(d, turned, clip) + 0.5f, 0.0f, 1.0f);
 }
 
-// The highlight's disc's total cover, unoccluded: the sum its pixels' weights are divided by.
-float layeredHighlightTotal(float coc) {
+// The total cover of the disc of the highlight at texel `at`, unoccluded: the sum its pixels'
+// weights are divided by.
+float layeredHighlightTotal(ivec2 at, float coc) {
   float radius = abs(coc) * 0.25f;
   bool turned = u_lensInversion != 0 && coc < 0.0f;
+  vec2 clip = layeredCatEye(at);
   int extent = int(ceil(radius + 0.5f));
   float total = 0.0f;
   for (int dy = -extent; dy <= extent; ++dy)
     for (int dx = -extent; dx <= extent; ++dx)
-      total += layeredSplatCover(vec2(float(dx), float(dy)), radius, turned);
+      total += layeredSplatCover(vec2(float(dx), float(dy)), radius, turned, clip);
   return total;
 }
 
@@ -70,5 +72,5 @@ float layeredHighlightTotal(float coc) {
 float layeredSplatWeight(ivec2 p, float centreCoc, ivec2 at, float coc, float share, float total) {
   float radius = layeredReachRadius(coc, centreCoc, 0.25f);
   bool turned = u_lensInversion != 0 && coc < 0.0f;
-  return share * layeredSplatCover(vec2(at - p), radius, turned) / total;
+  return share * layeredSplatCover(vec2(at - p), radius, turned, layeredCatEye(at)) / total;
 }

@@ -53,6 +53,12 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
       ref::layered_gather_shader(t, lens, half, half_coc, share, reach);
   const float unit_area = shape.apertureArea();
   const bool inverts = t.lens_inversion != 0;
+  if (t.cat_eye != 0.0f) {  // every sample's shape depends on its place: the reference rows
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < half_coc.width; ++x)
+        ref::layered_gather(t, lens, half, half_coc, share, reach, out, x, y);
+    return;
+  }
   const hn::CappedTag<float, kLayeredTileHalf> d;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -90,13 +96,15 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
           oy = static_cast<int>(std::floor(t.ring_y[static_cast<std::size_t>(i)] * r_half + 0.5f));
         }
         const glm::vec2 offset(static_cast<float>(ox), static_cast<float>(oy));
-        const V far_dist = hn::Set(d, shape.apertureDistance(offset, false));
+        const V far_dist = hn::Set(d, shape.apertureDistance(offset, false, glm::vec2(0.0f)));
         const int qx = x + ox, qy = y + oy;
         const V sc = hn::LoadU(d, half_coc.row(qy) + qx);
         const V dist =
-            inverts ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)),
-                                     hn::Set(d, shape.apertureDistance(offset, true)), far_dist)
-                    : far_dist;
+            inverts
+                ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)),
+                                 hn::Set(d, shape.apertureDistance(offset, true, glm::vec2(0.0f))),
+                                 far_dist)
+                : far_dist;
         const V wt = hn::Mul(
             hn::LoadU(d, share.row(qy) + qx),
             SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area, spacing, unit_area));

@@ -12,6 +12,7 @@ layout(binding = 3) uniform sampler2D u_excess;
 layout(binding = 0, rgba32f) uniform image2D u_near;
 layout(binding = 1, rgba32f) uniform image2D u_far;
 uniform int u_lensInversion;
+uniform float u_catEye;
 layout(std140, binding = 0) uniform CocParams {
 #include "coc_params.glsl"
 };
@@ -25,6 +26,7 @@ ivec2 halfSize() {
 vec4 halfTexel(ivec2 p) {
   return texelFetch(u_half, p, 0);
 }
+#include "layered_cateye.glsl"
 #include "layered_highlights.glsl"
 
 void main() {
