@@ -218,7 +218,8 @@ std::string coc_summary(const postfx::CocSettings& c) {
            format_number(c.lens.focus_m) + " m";
   return format_number(c.lens.focal_length_mm) + " mm f/" + format_number(c.lens.f_number) +
          ", focus " + format_number(c.lens.focus_m) + " m, sensor " +
-         format_number(c.lens.sensor_width_mm) + " mm";
+         format_number(c.lens.sensor_width_mm) + " mm, aperture " +
+         describe_aperture(c.lens.aperture);
 }
 
 // The camera of --camera: its field of view and aspect, and its name for the summary.

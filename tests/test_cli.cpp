@@ -400,6 +400,35 @@ TEST_F(CliApply, EqualsFormAndScalarTarget) {
   EXPECT_TRUE(fs::exists(out));
 }
 
+// The aperture's shape: layered draws it and prints it; a method that draws round discs only
+// refuses it, naming the one that can; a blade count out of range is a usage error.
+TEST_F(CliApply, ApertureShapeForTheMethodsThatDrawIt) {
+  // A wide blur (f/1 on a 1 mm sensor), so the discs are far wider than the slight blur's.
+  const std::vector<std::string> wide = {"--method", "layered", "--f-number", "1",
+                                         "--sensor-width", "1"};
+  std::vector<std::string> shaped = wide;
+  shaped.insert(shaped.end(), {"--aperture-blades", "6", "--aperture-rotation", "15"});
+  RunResult r = clitest::run_dof(apply(out, shaped));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("aperture 6 blades at 15 deg"), std::string::npos) << r.out;
+  const clitest::Image hexagon = clitest::read_image(out);
+  r = clitest::run_dof(apply(out, wide));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(clitest::read_image(out).pixels, hexagon.pixels);  // the shape reached the blur
+  fs::remove(out);
+  r = clitest::run_dof(apply(out, {"--method", "circular", "--aperture-blades", "6"}));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("circular draws round discs only"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("layered"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  r = clitest::run_dof(apply(out, {"--aperture-blades", "2"}));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--aperture-blades"), std::string::npos) << r.err;
+  r = clitest::run_dof(apply(out, {"--aperture-ratio", "0.5"}));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--aperture-ratio"), std::string::npos) << r.err;
+}
+
 TEST_F(CliApply, HalfExr) {
   const RunResult r = clitest::run_dof(apply(out, {"--half"}));
   ASSERT_EQ(r.status, 0) << r.err;
