@@ -404,8 +404,8 @@ TEST_F(CliApply, EqualsFormAndScalarTarget) {
 // refuses it, naming the one that can; a blade count out of range is a usage error.
 TEST_F(CliApply, ApertureShapeForTheMethodsThatDrawIt) {
   // A wide blur (f/1 on a 1 mm sensor), so the discs are far wider than the slight blur's.
-  const std::vector<std::string> wide = {"--method", "layered", "--f-number", "1",
-                                         "--sensor-width", "1"};
+  const std::vector<std::string> wide = {"--method", "layered",        "--f-number",
+                                         "1",        "--sensor-width", "1"};
   std::vector<std::string> shaped = wide;
   shaped.insert(shaped.end(), {"--aperture-blades", "6", "--aperture-rotation", "15"});
   RunResult r = clitest::run_dof(apply(out, shaped));
