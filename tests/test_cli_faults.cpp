@@ -249,3 +249,59 @@ TEST(CliFaults, InterruptedAndConcurrentTruthRunsLeaveNoPartialFile) {
   EXPECT_FALSE(contains(again.err, "damaged")) << again.err;
   EXPECT_EQ(pixels(d / "c.exr"), reference);
 }
+
+namespace {
+
+// As spawn_dof, with stderr (warnings) to `log`.
+pid_t spawn_dof_logging(const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> argv = {DOF_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> c;
+    for (std::string& a : argv) c.push_back(a.data());
+    c.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    const int err = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(null, 1);
+    ::dup2(err, 2);
+    ::execv(c[0], c.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+}  // namespace
+
+// Eight runs of one request started 15 ms apart: the first render the truth and store it, each
+// through a temporary of its own renamed over the entry; the later ones find the entry and
+// read it, some while another run is still replacing it. No reader may see a torn entry (its
+// checksum would call it damaged), and every output is the right image.
+TEST(CliFaults, RunsFillingAndReadingOneCacheEntryAtOnceNeverSeeATornFile) {
+  TempDir d;
+  ASSERT_EQ(run_dof(truth_args(d, d / "reference.exr")).status, 0);
+  const std::vector<float> reference = pixels(d / "reference.exr");
+  fs::remove_all(d.path() / "cache");
+  constexpr int kRuns = 8;
+  std::vector<pid_t> pids;
+  for (int i = 0; i < kRuns; ++i) {
+    const std::string n = std::to_string(i);
+    pids.push_back(spawn_dof_logging(truth_args(d, d / ("out" + n + ".exr")), d / ("log" + n)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  }
+  for (int i = 0; i < kRuns; ++i) {
+    const std::string n = std::to_string(i);
+    EXPECT_EQ(wait_status(pids[static_cast<std::size_t>(i)]), 0) << "run " << i;
+    const std::string log = clitest::read_text(d / ("log" + n));
+    EXPECT_FALSE(contains(log, "damaged")) << "run " << i << ": " << log;
+    EXPECT_FALSE(contains(log, "not cached")) << "run " << i << ": " << log;
+    EXPECT_EQ(pixels(d / ("out" + n + ".exr")), reference) << "run " << i;
+  }
+  EXPECT_EQ(partial_files(d.path()), 0);
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(d.path() / "cache")) entries += e.is_regular_file();
+  EXPECT_EQ(entries, 1);
+  const auto again = run_dof(truth_args(d, d / "again.exr"));
+  EXPECT_FALSE(contains(again.err, "damaged")) << again.err;
+  EXPECT_EQ(pixels(d / "again.exr"), reference);
+}
