@@ -564,6 +564,30 @@ TEST(Script, EventsReachTheInputInTheirStep) {
 // --- the lens changes every frame ------------------------------------------------------
 
 // The game's quality is the registry's tier presets; a method switch keeps the tier.
+// The lens's aperture shape reaches the methods that draw it; the others get the round
+// aperture, so the player may switch methods (M) under a shaped lens. A script sets it.
+TEST(DofChoice, ApertureShapeReachesOnlyTheMethodsThatDrawIt) {
+  game::GameSettings gs;
+  game::apply_script_settings(
+      game::parse_script("set aperture_blades 6\nset aperture_rotation 15\nset aperture_ratio "
+                         "1.5\nduration 1\n",
+                         "s"),
+      gs);
+  EXPECT_EQ(gs.aperture.blades, 6);
+  EXPECT_FLOAT_EQ(gs.aperture.rotation_deg, 15.0f);
+  EXPECT_FLOAT_EQ(gs.aperture.ratio, 1.5f);
+  postfx::CocSettings coc;
+  coc.lens.aperture = gs.aperture;
+  for (const postfx::MethodInfo* m : postfx::methods()) {
+    const postfx::DofSettings s = game::dof_settings(game::make_choice(m->name), coc);
+    EXPECT_EQ(postfx::validate(s), "") << m->name;
+    EXPECT_EQ(s.coc.lens.aperture.blades, m->shapes_aperture ? 6 : 0) << m->name;
+  }
+  EXPECT_THROW(game::apply_script_settings(
+                   game::parse_script("set aperture_blades 2\nduration 1\n", "s"), gs),
+               game::ScriptError);
+}
+
 TEST(DofChoice, QualityPicksTheMethodsTierPreset) {
   game::DofChoice c = game::make_choice("gaussian", "low");
   EXPECT_EQ(c.params.at("taps"), 7);

@@ -95,7 +95,7 @@ class GlPostFx : public game::PostFxStage {
       dof_ = std::make_unique<postfx_gl::GlDepthOfField>(game::dof_settings(choice, coc));
       choice_ = choice;
     } else {
-      dof_->set_coc(coc);
+      dof_->set_coc(game::dof_settings(choice, coc).coc);
     }
   }
   void apply(const postfx::ConstRgbView&, postfx::ConstImageView, const postfx::RgbView& out,

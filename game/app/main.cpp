@@ -66,6 +66,9 @@ const char* kUsage =
     "  --focus M            manual focus distance, metres (5)\n"
     "  --pull-time S        focus pull time when aiming, seconds (0.35)\n"
     "  --pad-dead-zone X    gamepad sticks: the share of their travel that does nothing (0.15)\n"
+    "  --aperture-blades N  aperture shape: 0 a circle, 3..16 blades (Blender's layout); with\n"
+    "  --aperture-rotation DEG and --aperture-ratio R (anamorphic squeeze, 1..4); only the\n"
+    "                       methods that shape their discs (layered) draw it\n"
     "\n"
     "Controls: WASD move, mouse look, Shift sprint, Space jump (fly: up), Ctrl fly down, F walk "
     "or\n"
@@ -146,6 +149,8 @@ Flags parse_flags(int argc, char** argv) {
                                       "zoom",       "f-number", "aim-f-number", "focus",
                                       "pull-time",  "path",     "soak",         "soak-max-growth"};
   kValued.push_back("pad-dead-zone");
+  for (const char* aperture : {"aperture-blades", "aperture-rotation", "aperture-ratio"})
+    kValued.push_back(aperture);
   std::vector<std::string> kSwitches = {"headless", "vsync", "no-vsync", "help",
                                         "allow-outside-paths"};
   for (const postfx::MethodInfo* m : postfx::methods())
@@ -234,6 +239,17 @@ game::GameSettings settings_from(const Flags& f) {
   s.manual_focus_m = static_cast<float>(f.number("focus", 5, 0.3, 200));
   s.pull_time_s = static_cast<float>(f.number("pull-time", 0.35, 0.01, 10));
   s.bindings.pad.dead_zone = static_cast<float>(f.number("pad-dead-zone", 0.15, 0, 0.9));
+  const double blades = f.number("aperture-blades", 0, 0, 16);
+  if (blades != std::floor(blades) || blades == 1 || blades == 2)
+    usage_error("--aperture-blades must be 0 (a circle) or 3..16");
+  s.aperture.blades = static_cast<int>(blades);
+  s.aperture.rotation_deg = static_cast<float>(f.number("aperture-rotation", 0, -360, 360));
+  s.aperture.ratio = static_cast<float>(f.number("aperture-ratio", 1, 1, 4));
+  if (!s.aperture.is_round() && !method->shapes_aperture) {
+    postfx::DofSettings shaped = game::dof_settings(s.dof, {});
+    shaped.coc.lens.aperture = s.aperture;
+    usage_error(postfx::validate(shaped));
+  }
   const std::string path = f.text("path", "cpu");
   if (path == "cpu")
     s.path = game::FramePathKind::Cpu;

@@ -256,6 +256,29 @@ bool combo(const char* label, E& value, std::initializer_list<std::pair<E, const
   return changed;
 }
 
+// The aperture's shape, for the methods that draw it; the others say that they cannot.
+void aperture_widgets(game::GameSettings& s) {
+  const postfx::MethodInfo* m = postfx::find_method(s.dof.method);
+  if (!m) return;
+  if (!m->shapes_aperture) {
+    ImGui::TextDisabled("%s draws round discs only (aperture blades: layered)", m->name.c_str());
+    return;
+  }
+  int blades = s.aperture.blades;
+  if (ImGui::SliderInt("aperture blades", &blades, 0, 16, blades == 0 ? "round" : "%d")) {
+    if (blades == 1) blades = s.aperture.blades == 0 ? 3 : 0;  // 1 and 2 are no polygon
+    if (blades == 2) blades = s.aperture.blades >= 3 ? 0 : 3;
+    s.aperture.blades = blades;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("0 a circle, 3..16 a regular polygon (a flat side right at rotation 0)");
+  ImGui::BeginDisabled(s.aperture.blades == 0);
+  ImGui::SliderFloat("aperture rotation", &s.aperture.rotation_deg, 0.0f, 360.0f, "%.0f deg");
+  ImGui::EndDisabled();
+  ImGui::SliderFloat("aperture ratio", &s.aperture.ratio, 1.0f, 4.0f, "%.2f");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("anamorphic: the aperture squeezed horizontally");
+}
+
 // The same choice on another method: its tier preset at the current quality.
 game::DofChoice method_choice(const game::DofChoice& from, const std::string& method) {
   game::DofChoice c = game::make_choice(method, from.quality);
@@ -509,6 +532,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
       ImGui::Separator();
       ImGui::TextUnformatted("Method");
       method_widgets(s.dof);
+      aperture_widgets(s);
       combo("view (V)", s.view,
             {{game::DebugView::Final, "final"},
              {game::DebugView::Coc, "CoC"},

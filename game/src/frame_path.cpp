@@ -65,9 +65,11 @@ postfx::DofSettings dof_settings(const DofChoice& c, const postfx::CocSettings& 
   postfx::DofSettings s;
   s.coc = coc;
   s.method = c.method;
-  if (const postfx::MethodInfo* m = postfx::find_method(c.method))
+  if (const postfx::MethodInfo* m = postfx::find_method(c.method)) {
     for (const auto& [name, value] : c.params)
       if (postfx::find_param(*m, name)) s.params[name] = value;
+    if (!m->shapes_aperture) s.coc.lens.aperture = {};
+  }
   s.target = c.target;
   s.threads = c.threads;
   return s;
@@ -80,7 +82,7 @@ void SimdPostFx::configure(const DofChoice& choice_in, const postfx::CocSettings
     dof_ = std::make_unique<postfx::DepthOfField>(dof_settings(choice, coc));
     choice_ = choice;
   } else {
-    dof_->set_coc(coc);
+    dof_->set_coc(dof_settings(choice, coc).coc);
   }
 }
 

@@ -44,10 +44,20 @@ void apply_script_settings(const Script& script, GameSettings& s) {
       if (!(value > 1 && value < 170))
         throw ScriptError(script.name + ": set fov must be 1..170 degrees");
       s.aim.hip_fov_y_deg = value;
+    } else if (name == "aperture_blades") {
+      if (value != 0 && !(value >= 3 && value <= 16 && value == std::floor(value)))
+        throw ScriptError(script.name + ": set aperture_blades must be 0 or 3..16");
+      s.aperture.blades = static_cast<int>(value);
+    } else if (name == "aperture_rotation") {
+      s.aperture.rotation_deg = value;
+    } else if (name == "aperture_ratio") {
+      if (!(value >= 1 && value <= 4))
+        throw ScriptError(script.name + ": set aperture_ratio must be 1..4");
+      s.aperture.ratio = value;
     } else {
       throw ScriptError(script.name + ": unknown setting '" + name +
                         "' (pull_time, zoom, hip_f_number, aim_f_number, transition, "
-                        "manual_focus, fov)");
+                        "manual_focus, fov, aperture_blades, aperture_rotation, aperture_ratio)");
     }
   }
 }
@@ -145,6 +155,7 @@ postfx::CocSettings Game::coc() const {
   // The thin lens needs the focus beyond the focal length; a few cm more is always true here.
   c.lens.focus_m = std::max(ads_.focus_m(), c.lens.focal_length_mm * 1e-3f + 0.05f);
   c.max_coc_px = settings_.max_coc_px;
+  c.lens.aperture = settings_.aperture;
   return c;
 }
 

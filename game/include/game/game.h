@@ -49,7 +49,9 @@ struct DofChoice {
 DofChoice make_choice(std::string_view method, std::string_view quality = "medium");
 // Moves to the tier preset of this quality, keeping the parameters it does not set.
 void set_quality(DofChoice& choice, std::string_view quality);
-// The post-FX settings of a choice (parameters the method does not have are left out).
+// The post-FX settings of a choice (parameters the method does not have are left out; a
+// method that draws round discs only gets the round aperture of the lens, so the player may
+// switch methods under a shaped one).
 postfx::DofSettings dof_settings(const DofChoice& choice, const postfx::CocSettings& coc);
 
 struct GameSettings {
@@ -61,6 +63,7 @@ struct GameSettings {
   float sensor_width_mm = 36.0f;
   float max_coc_px = 24.0f;
   float exposure_ev = 0.0f;
+  base::Aperture aperture;  // the lens's shape; methods that draw round discs only ignore it
   double sim_hz = 120;
   DofChoice dof;
   DebugView view = DebugView::Final;
