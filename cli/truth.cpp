@@ -57,7 +57,10 @@ int run_truth(std::span<const std::string> argv_in) {
                          "fixed and a sub-pixel jitter, averaged in linear HDR. The same\nlens "
                          "flags as dof apply give the same blur (a point's disc has the thin-lens "
                          "CoC diameter).\nResults are cached by scene contents, camera, lens, "
-                         "samples and size: a re-run is instant.")
+                         "samples and size: a re-run is instant.\nThe aperture may have blades "
+                         "and a ratio (Cycles' layout); the lens has no barrel, so no\ncat-eye "
+                         "(optical vignetting): the layered method's --cat-eye has no truth "
+                         "here.")
                    .c_str(),
                stdout);
     return 0;
