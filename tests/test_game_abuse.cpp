@@ -245,6 +245,9 @@ engine::Scene small_room() {
 // frame's record (what run_headless did before) grew it about 290 bytes a frame, over kBound
 // in any run of more than 1800 frames (this one has several thousand on a quiet machine).
 TEST(Headless, SoakKeepsResidentMemoryFlat) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer keeps freed memory resident (ASan's quarantine, TSan's shadow)";
+#endif
   const engine::Scene scene = small_room();
   const game::Script script = game::parse_script(
       "fps 30\nduration 2\n"
