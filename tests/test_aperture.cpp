@@ -29,6 +29,42 @@ ThinLens shaped_lens(float coc_px, const base::Aperture& aperture) {
   return l;
 }
 
+// The layered method on this lens, with a clamp wide enough for the tests' discs.
+DofSettings layered(const ThinLens& lens, const MethodParams& params = {},
+                    Target target = Target::Best) {
+  DofSettings s;
+  s.method = "layered";
+  s.params = params;
+  s.coc.lens = lens;
+  s.coc.max_coc_px = 96;
+  s.target = target;
+  s.threads = 2;
+  return s;
+}
+
+// A black frame at one depth with a 2x2 light of kPoint at (lx, ly) (its top-left pixel).
+struct PointFrame {
+  RgbImage color{kW, kH};
+  Plane depth{kW, kH};
+};
+PointFrame point_frame(int lx, int ly, float depth) {
+  PointFrame f;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      const bool on = (x == lx || x == lx + 1) && (y == ly || y == ly + 1);
+      for (int c = 0; c < 3; ++c) f.color.c[c].at(x, y) = on ? kPoint : 0.0f;
+      f.depth.at(x, y) = depth;
+    }
+  return f;
+}
+
+RgbImage apply_layered(const DofSettings& s, const PointFrame& f) {
+  DepthOfField dof(s);
+  RgbImage out(kW, kH);
+  dof.apply(f.color.view(), f.depth.view(), out.view());
+  return out;
+}
+
 struct Disc {
   double iou = 0;  // of the pixels above half the plateau against the thin lens's disc
   double iou_upright = 0, iou_turned = 0;  // against the aperture upright, and turned
@@ -44,24 +80,9 @@ Disc point_disc(const base::Aperture& aperture, float coc_px, bool lens_inversio
   const float scale = thin_lens_scale_px(lens, kW);
   const float depth = lens.focus_m / (1.0f - coc_px / scale);
   const int px = 96, py = 64;  // the point's top-left pixel; its centre is at (96, 64) + 0.5
-  RgbImage color(kW, kH);
-  Plane depth_plane(kW, kH);
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      const bool on = (x == px || x == px + 1) && (y == py || y == py + 1);
-      for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = on ? kPoint : 0.0f;
-      depth_plane.at(x, y) = depth;
-    }
-  DofSettings s;
-  s.method = "layered";
-  s.params = {{"lens-inversion", lens_inversion ? 1 : 0}};
-  s.coc.lens = lens;
-  s.coc.max_coc_px = 96;
-  s.target = target;
-  s.threads = 2;
-  DepthOfField dof(s);
-  RgbImage out(kW, kH);
-  dof.apply(color.view(), depth_plane.view(), out.view());
+  const RgbImage out =
+      apply_layered(layered(lens, {{"lens-inversion", lens_inversion ? 1 : 0}}, target),
+                    point_frame(px, py, depth));
 
   const double r = 0.5 * std::abs(coc_px), cx = px + 1.0, cy = py + 1.0;
   double total = 0, peak = 0;
@@ -212,12 +233,7 @@ TEST(Aperture, SharpBarInFrontCutsAFarHighlightsDisc) {
       for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = bar ? 0.2f : on ? kPoint : 0.0f;
       depth.at(x, y) = bar ? lens.focus_m : far_depth;
     }
-  DofSettings s;
-  s.method = "layered";
-  s.coc.lens = lens;
-  s.coc.max_coc_px = 96;
-  s.threads = 2;
-  DepthOfField dof(s);
+  DepthOfField dof(layered(lens));
   RgbImage out(kW, kH);
   dof.apply(color.view(), depth.view(), out.view());
   // The bar's pixels two in from its edges, within the disc, keep the bar's colour.
@@ -237,29 +253,11 @@ TEST(Aperture, SharpBarInFrontCutsAFarHighlightsDisc) {
 TEST(Aperture, AMovingSmallLightKeepsItsDiscFromFrameToFrame) {
   const ThinLens lens = shaped_lens(80.0f, base::Aperture{6, 0, 1});
   const float depth = lens.focus_m / (1.0f - 40.0f / thin_lens_scale_px(lens, kW));
-  DofSettings s;
-  s.method = "layered";
-  s.coc.lens = lens;
-  s.coc.max_coc_px = 96;
-  s.threads = 2;
-  DepthOfField dof(s);
+  const DofSettings s = layered(lens);
   double first_energy = 0;
   for (int step = 0; step < 6; ++step) {
     const int lx = 90 + step, ly = 64;  // the light's 2x2 pixels' top left
-    RgbImage color(kW, kH);
-    const Plane depth_plane = [&] {
-      Plane p(kW, kH);
-      for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) p.at(x, y) = depth;
-      return p;
-    }();
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x) {
-        const bool on = (x == lx || x == lx + 1) && (y == ly || y == ly + 1);
-        for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = on ? kPoint : 0.0f;
-      }
-    RgbImage out(kW, kH);
-    dof.apply(color.view(), depth_plane.view(), out.view());
+    const RgbImage out = apply_layered(s, point_frame(lx, ly, depth));
     double energy = 0, cx = 0;
     for (int y = 0; y < kH; ++y)
       for (int x = 0; x < kW; ++x) {
@@ -286,23 +284,8 @@ TEST(Aperture, CatEyeCutsDiscsTowardsTheCornersIntoTheLensShape) {
     int lx, ly;  // the 2x2 light's top-left pixel
   };
   for (const Case k : {Case{96, 64}, Case{30, 24}}) {
-    RgbImage color(kW, kH);
-    Plane depth_plane(kW, kH);
-    for (int y = 0; y < kH; ++y)
-      for (int x = 0; x < kW; ++x) {
-        const bool on = (x == k.lx || x == k.lx + 1) && (y == k.ly || y == k.ly + 1);
-        for (int c = 0; c < 3; ++c) color.c[c].at(x, y) = on ? kPoint : 0.0f;
-        depth_plane.at(x, y) = depth;
-      }
-    DofSettings s;
-    s.method = "layered";
-    s.params = {{"cat-eye", 60}};
-    s.coc.lens = lens;
-    s.coc.max_coc_px = 96;
-    s.threads = 2;
-    DepthOfField dof(s);
-    RgbImage out(kW, kH);
-    dof.apply(color.view(), depth_plane.view(), out.view());
+    const RgbImage out =
+        apply_layered(layered(lens, {{"cat-eye", 60}}), point_frame(k.lx, k.ly, depth));
     // The clip: 0.6 at the corner, in proportion to the light's texel's distance from the
     // quarter-res frame's centre, in aperture coordinates (y up); the cut circle sits at -o.
     const double hw = kW / 2.0, hh = kH / 2.0;
@@ -336,6 +319,8 @@ TEST(Aperture, CatEyeCutsDiscsTowardsTheCornersIntoTheLensShape) {
         k.lx, k.ly, std::hypot(ox, oy), iou, iou_round, total / (4.0 * kPoint));
     EXPECT_GE(iou, 0.9);
     EXPECT_NEAR(total / (4.0 * kPoint), 1.0, 0.02);
-    if (std::hypot(ox, oy) > 0.3) EXPECT_LT(iou_round, iou - 0.1);
+    if (std::hypot(ox, oy) > 0.3) {
+      EXPECT_LT(iou_round, iou - 0.1);
+    }
   }
 }

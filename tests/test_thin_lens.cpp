@@ -16,31 +16,41 @@ namespace {
 // The disc a small light at `distance` spreads into, measured on the ground truth, against
 // the CoC formula postfx uses (base/lens.h): A f |S2 - S1| / (S2 S1) for a camera that keeps
 // its pinhole framing. Returns the measured diameter in pixels.
-double measured_disc_px(float f_mm, float n, float focus, float distance) {
-  constexpr int kSize = 400;
-  constexpr float kSensor = 36.0f;
-  // A square light 2 px wide on the axis, seen against black (unlit: no sky).
-  const float metres_per_px = distance * kSensor / (kSize * f_mm);
-  const float h = 1.0f * metres_per_px;
+// A square emissive light `width_px` wide on the axis at `distance`, seen against black
+// (unlit: no sky), from a camera at the origin whose square image of `size` px shows it so.
+struct AxisLight {
   engine::Scene scene;
+  engine::Camera camera;
+  engine::RenderSettings settings;
+};
+AxisLight axis_light(int size, float sensor_mm, float f_mm, float distance, float width_px) {
+  AxisLight a;
+  const float h = 0.5f * width_px * distance * sensor_mm / (size * f_mm);
   engine::Material light;
   light.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   light.emissive = glm::vec3(50.0f);
-  scene.materials.push_back(light);
+  a.scene.materials.push_back(light);
   engine::Mesh m;
   m.positions = {{-h, -h, -distance}, {h, -h, -distance}, {h, h, -distance}, {-h, h, -distance}};
   m.normals.assign(4, glm::vec3(0, 0, 1));
   m.indices = {0, 1, 2, 0, 2, 3};
   m.material = 0;
-  scene.meshes.push_back(m);
+  a.scene.meshes.push_back(m);
+  a.camera.forward = {0, 0, -1};
+  a.camera.up = {0, 1, 0};
+  a.camera.yfov = 2.0f * std::atan(sensor_mm / (2.0f * f_mm));  // square image: height = width
+  a.settings.width = a.settings.height = size;
+  a.settings.shading = engine::Shading::Unlit;
+  return a;
+}
 
-  engine::Camera camera;
-  camera.forward = {0, 0, -1};
-  camera.up = {0, 1, 0};
-  camera.yfov = 2.0f * std::atan(kSensor / (2.0f * f_mm));  // square image: height = width
-  engine::RenderSettings settings;
-  settings.width = settings.height = kSize;
-  settings.shading = engine::Shading::Unlit;
+double measured_disc_px(float f_mm, float n, float focus, float distance) {
+  constexpr int kSize = 400;
+  constexpr float kSensor = 36.0f;
+  const AxisLight a = axis_light(kSize, kSensor, f_mm, distance, 2.0f);
+  const engine::Scene& scene = a.scene;
+  const engine::Camera& camera = a.camera;
+  const engine::RenderSettings& settings = a.settings;
   const engine::ThinLensSettings lens{{f_mm, n, focus, kSensor}, 1024};
 
   engine::Renderer renderer(scene, 2);
@@ -69,26 +79,10 @@ double measured_disc_px(float f_mm, float n, float focus, float distance) {
 double bladed_disc_iou(const base::Aperture& aperture, float distance) {
   constexpr int kSize = 256;
   constexpr float kSensor = 36.0f, kF = 50.0f, kN = 1.4f, kFocus = 2.0f;
-  const float metres_per_px = distance * kSensor / (kSize * kF);
-  const float h = 0.5f * metres_per_px;
-  engine::Scene scene;
-  engine::Material light;
-  light.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-  light.emissive = glm::vec3(50.0f);
-  scene.materials.push_back(light);
-  engine::Mesh m;
-  m.positions = {{-h, -h, -distance}, {h, -h, -distance}, {h, h, -distance}, {-h, h, -distance}};
-  m.normals.assign(4, glm::vec3(0, 0, 1));
-  m.indices = {0, 1, 2, 0, 2, 3};
-  m.material = 0;
-  scene.meshes.push_back(m);
-  engine::Camera camera;
-  camera.forward = {0, 0, -1};
-  camera.up = {0, 1, 0};
-  camera.yfov = 2.0f * std::atan(kSensor / (2.0f * kF));
-  engine::RenderSettings settings;
-  settings.width = settings.height = kSize;
-  settings.shading = engine::Shading::Unlit;
+  const AxisLight a = axis_light(kSize, kSensor, kF, distance, 1.0f);
+  const engine::Scene& scene = a.scene;
+  const engine::Camera& camera = a.camera;
+  const engine::RenderSettings& settings = a.settings;
   base::ThinLens lens{kF, kN, kFocus, kSensor};
   lens.aperture = aperture;
   engine::Renderer renderer(scene, 2);
