@@ -181,8 +181,8 @@ void GlDepthOfField::run_passes(postfx::PassTimes* gpu_times) {
     s.timers->end();
   }
 
-  const GlHalfRes half{s.half.get(), s.blurred.get(),         s.half_w,    s.half_h,
-                       s.in_color,   s.coc_full.get(),        s.out.get(), s.width,
+  const GlHalfRes half{s.half.get(), s.blurred.get(),          s.half_w,          s.half_h,
+                       s.in_color,   s.coc_full.get(),         s.out.get(),       s.width,
                        s.height,     settings_.coc.max_coc_px, s.coc_params.get()};
   for (const GlPass& p : s.method->passes()) {
     s.timers->begin(pass++);

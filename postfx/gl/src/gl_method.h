@@ -28,7 +28,7 @@ struct GlHalfRes {
   int width = 0, height = 0;
   GLuint color = 0, coc = 0, out = 0;  // full-res: the frame, its CoC, the output
   int full_width = 0, full_height = 0;
-  float max_coc_px = 0;  // the frame's CoC clamp
+  float max_coc_px = 0;   // the frame's CoC clamp
   GLuint coc_params = 0;  // the frame's lens: coc_params.glsl's std140 block (aperture included)
 };
 
