@@ -41,9 +41,12 @@ bash scripts/test_package.sh build/release
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_mesa.supp" \
   build_and_test asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DBOKEH_SANITIZE=ON -DBOKEH_BUILD_BENCH=OFF
-# TSan: the threaded code: the post-FX suite (its pool at 1, 2 and 7 threads) and the renderer.
-TSAN_OPTIONS=halt_on_error=1 CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Layered|Raster)\.' \
-  BUILD_TARGETS="postfx_tests engine_tests" \
+# TSan: the threaded code: the post-FX suite (its pool at 1, 2 and 7 threads), the renderer, and
+# the game's frame path: the tone map's helper thread on the CPU path and on the GL stage (Mesa's
+# driver threads suppressed by library name: scripts/tsan_mesa.supp).
+TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/scripts/tsan_mesa.supp" \
+  CTEST_FILTER='^(Dof|Simd|Coc|Downsample|Bokeh|Layered|Raster|game\.FramePath)\.|^game\.GameGl\.DisplayPixels' \
+  BUILD_TARGETS="postfx_tests engine_tests game_tests game_gl_tests" \
   build_and_test tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBOKEH_TSAN=ON -DBOKEH_BUILD_BENCH=OFF
 # Fuzzing: every past finding replayed, then each target fuzzed 12 s from the seeds (about a
 # minute in all, plus the fuzz build); scripts/fuzz.sh SECONDS for a longer run.
