@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -91,11 +92,24 @@ void pause_ms(int ms) {
 
 TEST(GameWindowAbuse, ResizeStormFocusChangesAndUnmapping) {
   if (!have("Xvfb")) GTEST_SKIP() << "Xvfb is not installed (scripts/deps.sh: xvfb)";
-  Xvfb x;
-  ASSERT_GE(x.display, 0) << "Xvfb did not start";
-  // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string.
-  std::string display(1, ':');
-  display.append(std::to_string(x.display));
+  // An Xvfb that accepts a client: now and then one named its display and then refused every
+  // connection (seen in the test command under load), so a few are tried, each for 5 s.
+  std::unique_ptr<Xvfb> x;
+  std::string display;
+  Display* dpy = nullptr;
+  for (int attempt = 0; attempt < 3 && !dpy; ++attempt) {
+    x.reset();  // the previous one, stopped before the next starts
+    x = std::make_unique<Xvfb>();
+    if (x->display < 0) continue;
+    // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string.
+    display.assign(1, ':');
+    display.append(std::to_string(x->display));
+    for (int i = 0; i < 50 && !dpy; ++i) {
+      dpy = XOpenDisplay(display.c_str());
+      if (!dpy) pause_ms(100);
+    }
+  }
+  ASSERT_TRUE(dpy) << "no Xvfb accepted a client (last display " << display << ")";
   const fs::path dir = fs::temp_directory_path() / "bokeh_test_game_window_abuse";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -120,8 +134,6 @@ TEST(GameWindowAbuse, ResizeStormFocusChangesAndUnmapping) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  Display* dpy = XOpenDisplay(display.c_str());
-  ASSERT_TRUE(dpy) << "cannot open " << display;
   Window win = 0;
   for (int i = 0; i < 600 && !win; ++i) {  // up to a minute: the scene loads first
     win = find_window(dpy, DefaultRootWindow(dpy), "dofgame");
