@@ -56,8 +56,10 @@ int find(const std::vector<std::string>& names, const std::string& name) {
 std::vector<ColorChannels> color_layers(const std::vector<std::string>& names) {
   std::vector<ColorChannels> out;
   for (int i = 0; i < static_cast<int>(names.size()); ++i) {
-    const auto [prefix, last] = split_last(names[i]);
-    if (last != "R") continue;
+    // Named, not bound: clang 14 (the fuzz build) lets no lambda capture a structured binding.
+    const auto split = split_last(names[i]);
+    const std::string& prefix = split.first;
+    if (split.second != "R") continue;
     const int g = find(names, join_name(prefix, "G")), b = find(names, join_name(prefix, "B"));
     const bool seen = std::any_of(out.begin(), out.end(),
                                   [&](const ColorChannels& c) { return c.prefix == prefix; });
@@ -82,8 +84,9 @@ std::vector<DepthChannel> depth_candidates(const std::vector<std::string>& names
       out.push_back({i, ""});
       continue;
     }
-    const auto [prefix, last] = split_last(names[i]);
-    if (last != "Z" || prefix.empty()) continue;
+    const auto split = split_last(names[i]);
+    const std::string& prefix = split.first;
+    if (split.second != "Z" || prefix.empty()) continue;
     const auto [layer, pass] = split_last(prefix);
     if (same_ignoring_case(pass, "depth")) {
       out.push_back({i, layer});  // ViewLayer.Depth.Z, depth.Z
