@@ -39,8 +39,8 @@ step "package (cmake --install, examples/ against it, pkg-config)"
 bash scripts/test_package.sh build/release
 # LSan: Mesa's GL driver (the GL path's tests) keeps allocations it never frees; suppressed by
 # library name only (scripts/lsan_mesa.supp). GameWindowAbuse runs in the Release build only:
-# under ASan the Xvfb it starts named a display and then took no client, in two runs of three
-# (not understood yet; the Release build's run of it passes).
+# under ASan, when it still started its own Xvfb, that server named a display and then took no
+# client in two runs of three; it now runs under xvfb-run, not yet tried under ASan.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_mesa.supp" CTEST_EXCLUDE='GameWindowAbuse' \
   build_and_test asan-ubsan -DCMAKE_BUILD_TYPE=Debug -DBOKEH_SANITIZE=ON -DBOKEH_BUILD_BENCH=OFF

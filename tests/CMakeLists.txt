@@ -53,7 +53,9 @@ if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
                              "GAME_SANITIZED=$<BOOL:${BOKEH_SANITIZE}>"
                              "DOFGAME_HAS_GL=$<BOOL:${BOKEH_HAVE_GL}>")
   add_dependencies(game_window_tests dofgame scenes)
-  gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # RESOURCE_LOCK: two xvfb-run -a started at once can pick the same display.
+  gtest_discover_tests(game_window_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb_run)
   # The window under abuse (resize storm, focus, unmapping) on its own Xvfb, as an X client.
   find_package(X11)
   if(X11_FOUND)
@@ -64,8 +66,15 @@ if(BOKEH_GAME_WINDOW AND NOT BOKEH_TSAN)
                                "DOFGAME_EXE=\"$<TARGET_FILE:dofgame>\""
                                "GAME_SANITIZED=$<BOOL:${BOKEH_SANITIZE}>")
     add_dependencies(game_window_abuse_tests dofgame scenes)
-    gtest_discover_tests(game_window_abuse_tests TEST_PREFIX "game." DISCOVERY_TIMEOUT 60
-                         PROPERTIES TIMEOUT 300)
+    # Under xvfb-run, as the other windowed tests (see the test's comment on why not its own).
+    find_program(XVFB_RUN xvfb-run)
+    if(XVFB_RUN)
+      add_test(NAME game.GameWindowAbuse.ResizeStormFocusChangesAndUnmapping
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24 -nolisten tcp"
+                       $<TARGET_FILE:game_window_abuse_tests>)
+      set_tests_properties(game.GameWindowAbuse.ResizeStormFocusChangesAndUnmapping PROPERTIES
+                           TIMEOUT 300 RESOURCE_LOCK xvfb_run)
+    endif()
   endif()
 endif()
 
@@ -110,7 +119,7 @@ if(BOKEH_HAVE_GL)
              COMMAND ${XVFB_RUN} -a $<TARGET_FILE:dof> gl-info --window)
     set_tests_properties(cli.GlCli.WindowContextUnderXvfb PROPERTIES
                          PASS_REGULAR_EXPRESSION "platform +GLFW.*GL_VERSION +4\\.[5-9]" TIMEOUT 120
-                         ENVIRONMENT "${_gl_lsan}")
+                         ENVIRONMENT "${_gl_lsan}" RESOURCE_LOCK xvfb_run)
   endif()
 endif()
 

@@ -1,4 +1,4 @@
-// The windowed sample under abuse, on a virtual X server (Xvfb, Mesa llvmpipe): while dofgame
+// The windowed sample under abuse, on a virtual X server (xvfb-run, Mesa llvmpipe): while dofgame
 // plays a script, this test, as another X client, storms the window with resizes (down to
 // 1x1), takes its focus away and gives it back, and unmaps and maps it. dofgame must carry on
 // to the script's end and exit 0, and its last screenshot must be the scene at the window's
@@ -18,7 +18,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
@@ -32,42 +31,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-
-bool have(const char* program) {
-  return std::system((std::string("command -v ") + program + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-// Xvfb on a free display; its number, or -1.
-struct Xvfb {
-  pid_t pid = -1;
-  int display = -1;
-  Xvfb() {
-    int fds[2];
-    if (::pipe(fds) != 0) return;
-    pid = ::fork();
-    if (pid == 0) {
-      ::close(fds[0]);
-      const std::string fd = std::to_string(fds[1]);
-      const int null = ::open("/dev/null", O_WRONLY);
-      ::dup2(null, 1);
-      ::dup2(null, 2);
-      ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1024x768x24", "-nolisten",
-               "tcp", static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    ::close(fds[1]);
-    char buf[16] = {};
-    const ssize_t n = ::read(fds[0], buf, sizeof buf - 1);  // "N\n" once it listens
-    ::close(fds[0]);
-    if (n > 0) display = std::atoi(buf);
-  }
-  ~Xvfb() {
-    if (pid > 0) {
-      ::kill(pid, SIGTERM);
-      ::waitpid(pid, nullptr, 0);
-    }
-  }
-};
 
 Window find_window(Display* dpy, Window w, const char* name) {
   char* title = nullptr;
@@ -91,25 +54,16 @@ void pause_ms(int ms) {
 }
 
 TEST(GameWindowAbuse, ResizeStormFocusChangesAndUnmapping) {
-  if (!have("Xvfb")) GTEST_SKIP() << "Xvfb is not installed (scripts/deps.sh: xvfb)";
-  // An Xvfb that accepts a client: now and then one named its display and then refused every
-  // connection (seen in the test command under load), so a few are tried, each for 5 s.
-  std::unique_ptr<Xvfb> x;
-  std::string display;
-  Display* dpy = nullptr;
-  for (int attempt = 0; attempt < 3 && !dpy; ++attempt) {
-    x.reset();  // the previous one, stopped before the next starts
-    x = std::make_unique<Xvfb>();
-    if (x->display < 0) continue;
-    // Appended piece by piece: GCC 12's -Wrestrict misfires on "literal" + std::string.
-    display.assign(1, ':');
-    display.append(std::to_string(x->display));
-    for (int i = 0; i < 50 && !dpy; ++i) {
-      dpy = XOpenDisplay(display.c_str());
-      if (!dpy) pause_ms(100);
-    }
-  }
-  ASSERT_TRUE(dpy) << "no Xvfb accepted a client (last display " << display << ")";
+  // The X server is xvfb-run's (tests/CMakeLists.txt runs this test under it), found through
+  // DISPLAY and XAUTHORITY as dofgame finds it. An Xvfb of its own, on the first free display
+  // (-displayfd, so :0), took no client in CI: most likely another server's abstract socket
+  // of that name, outside the test's /tmp, answered and refused us.
+  const char* display_env = std::getenv("DISPLAY");
+  if (!display_env || !*display_env)
+    GTEST_SKIP() << "no DISPLAY: run this test under xvfb-run (ctest does)";
+  const std::string display = display_env;
+  Display* dpy = XOpenDisplay(display.c_str());
+  ASSERT_TRUE(dpy) << "the X server at " << display << " took no client";
   const fs::path dir = fs::temp_directory_path() / "bokeh_test_game_window_abuse";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -123,7 +77,6 @@ TEST(GameWindowAbuse, ResizeStormFocusChangesAndUnmapping) {
   const fs::path shot = dir / "shot.png", log = dir / "log.txt";
   const pid_t game = ::fork();
   if (game == 0) {
-    ::setenv("DISPLAY", display.c_str(), 1);
     // As in test_game_window.cpp: under ASan the GL driver's leaks are not ours.
     if (GAME_SANITIZED) ::setenv("ASAN_OPTIONS", "detect_leaks=0:abort_on_error=1", 1);
     const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
