@@ -1,5 +1,5 @@
 # postfx_bench: Google Benchmark (Debian's libbenchmark-dev) over the postfx passes and chain.
-add_executable(postfx_bench postfx_bench.cpp peak_fma.cpp)
+add_executable(postfx_bench postfx_bench.cpp peak_fma.cpp chain_floor.cpp)
 # peak_fma.cpp re-includes itself through hwy/foreach_target.h, which needs this folder.
 target_include_directories(postfx_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(postfx_bench PRIVATE postfx hwy::hwy benchmark::benchmark Threads::Threads)

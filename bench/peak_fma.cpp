@@ -66,9 +66,51 @@ struct Entry {
   int (*accumulators)();
 };
 
+// postfx's plain C++ reference (Target::Scalar) runs one lane in the baseline ISA: its peak
+// is this loop, compiled the same way (here, outside Highway's per-target code). The empty asm
+// pins each accumulator to a register of its own, so the compiler can neither pack them into
+// vectors nor keep them in memory (checked in the disassembly: 12 mulss + addss on registers).
+constexpr int kScalarAcc = 12;
+
+inline void scalar_step(float& acc, float m, float a) {
+  acc = acc * m + a;
+#if defined(__x86_64__) || defined(__i386__)
+  asm volatile("" : "+x"(acc));
+#elif defined(__aarch64__)
+  asm volatile("" : "+w"(acc));
+#endif
+}
+
+double scalar_loop(std::int64_t rounds, float* sink) {
+  const float m = 0.999f, a = 0.001f;
+  float a0 = 1.00f, a1 = 1.01f, a2 = 1.02f, a3 = 1.03f, a4 = 1.04f, a5 = 1.05f;
+  float a6 = 1.06f, a7 = 1.07f, a8 = 1.08f, a9 = 1.09f, a10 = 1.10f, a11 = 1.11f;
+  for (std::int64_t i = 0; i < rounds; ++i) {
+    scalar_step(a0, m, a);
+    scalar_step(a1, m, a);
+    scalar_step(a2, m, a);
+    scalar_step(a3, m, a);
+    scalar_step(a4, m, a);
+    scalar_step(a5, m, a);
+    scalar_step(a6, m, a);
+    scalar_step(a7, m, a);
+    scalar_step(a8, m, a);
+    scalar_step(a9, m, a);
+    scalar_step(a10, m, a);
+    scalar_step(a11, m, a);
+  }
+  *sink = a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7 + a8 + a9 + a10 + a11;
+  return static_cast<double>(rounds) * kScalarAcc * 2.0;
+}
+int scalar_lanes() {
+  return 1;
+}
+int scalar_accumulators() {
+  return kScalarAcc;
+}
+
 std::int64_t hwy_bit(postfx::Target t) {
   switch (t) {
-    case postfx::Target::Scalar:
     case postfx::Target::HwyScalar: return HWY_SCALAR;
     case postfx::Target::Sse4: return HWY_SSE4;
     case postfx::Target::Avx2: return HWY_AVX2;
@@ -78,6 +120,10 @@ std::int64_t hwy_bit(postfx::Target t) {
 }
 
 const Entry* entry(postfx::Target t) {
+  if (t == postfx::Target::Scalar) {
+    static const Entry e{&scalar_loop, &scalar_lanes, &scalar_accumulators};
+    return &e;
+  }
   const std::int64_t bit = hwy_bit(t);
   if ((hwy::SupportedTargets() & bit) == 0) return nullptr;
 #define BENCH_ENTRY(NS)                                              \

@@ -9,7 +9,8 @@
 namespace bench {
 
 // Whether this build compiled the FMA loop for `t` and this CPU runs it. Target::Scalar
-// (postfx's plain C++ reference) counts as Highway's one-lane target here.
+// (postfx's plain C++ reference) has a plain C++ one-lane loop of its own, compiled for the
+// baseline ISA as the reference is (a multiply and an add where that ISA has no FMA).
 bool fma_available(postfx::Target t);
 
 // Runs `rounds` rounds of fma_accumulators(t) independent vector multiply-adds and returns

@@ -8,6 +8,13 @@
 // mem/{copy,triad}/threads:<n>. Methods, presets and pass names all come from the postfx
 // registry (postfx::methods(), DepthOfField::pass_names()); a pass name's spaces become _.
 // Every benchmark is timed by wall clock (so Google Benchmark appends /real_time).
+//
+// floor_ratio (every chain row, linear/ rows included): the row's ms per frame over its floor,
+// floor_ms = useful FMAs / peak FMA rate + compulsory bytes / triad bandwidth, the model in
+// bench/chain_floor.cpp. Both rates are measured at start-up in this process: the peak at
+// the row's own target and thread count (a scalar row's floor uses the scalar reference's
+// one-lane peak, an avx2 row the AVX2 peak), the triad over 64 MiB arrays at the row's
+// thread count. 1 would be a chain at the machine's limit.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -28,6 +35,7 @@
 
 #include <unistd.h>  // sysconf
 
+#include "chain_floor.h"
 #include "peak_fma.h"
 #include "postfx/dof.h"
 #include "postfx/image.h"
@@ -283,27 +291,13 @@ bool shared_pass(const std::string& name) {
   return name == "coc" || name == "downsample" || name == "composite";
 }
 
-double quarter_pixels(int w, int h) {
-  return static_cast<double>((w + 1) / 2) * static_cast<double>((h + 1) / 2);
-}
+using bench::quarter_pixels;
 
-// A model of a method pass's useful work from its parameters (the registry holds no flop
-// counts): a separable convolution pass runs `taps` taps per quarter-res pixel, or 2 radius + 1
-// when the parameter is a radius, over 3 channels and, with `components`, a complex (re, im)
-// product per component; one FMA is 2 flops, the interpolation is not counted. A method with
-// neither parameter (a gather) counts none, as before.
+// Useful flops of a method's blur or gather pass (2 per FMA), from the model in
+// bench/chain_floor.cpp; 0 for the shared passes and the passes the model leaves out.
 double conv_flops(const MethodSpec& m, int w, int h, const std::string& pass) {
   if (shared_pass(pass)) return 0;
-  const postfx::MethodInfo& info = *m.method;
-  double taps = 0;
-  if (postfx::find_param(info, "taps"))
-    taps = postfx::param_value(info, m.params, "taps");
-  else if (postfx::find_param(info, "radius"))
-    taps = 2 * postfx::param_value(info, m.params, "radius") + 1;
-  const double lanes = postfx::find_param(info, "components")
-                           ? 2 * postfx::param_value(info, m.params, "components")
-                           : 1;
-  return quarter_pixels(w, h) * taps * 3 * lanes * 2;
+  return 2 * bench::pass_fmas(*m.method, m.params, w, h, pass);
 }
 
 // Least bytes a pass must read and write (each buffer touched once, no write-allocate). The
@@ -370,7 +364,6 @@ double measure_peak(Target t, int threads) {
 }
 
 double peak_for(Target t, int threads) {
-  if (t == Target::Scalar) t = Target::HwyScalar;  // plain scalar code, one lane
   const auto it = g_peak.find({t, threads});
   return it == g_peak.end() ? 0.0 : it->second;
 }
@@ -436,28 +429,65 @@ std::vector<float>& stream_array(int which) {
   return a;
 }
 
-void bm_stream(benchmark::State& st, bool triad, int threads) {
+double stream_bytes(bool triad) {
+  return static_cast<double>(kStreamFloats) * sizeof(float) * (triad ? 3 : 2);
+}
+
+// One pass of copy (a = b) or triad (a = b + s c) over the arrays, split across `threads`.
+void stream_pass(bool triad, int threads) {
   float* a = stream_array(0).data();
   const float* b = stream_array(1).data();
   const float* c = stream_array(2).data();
   const float s = 0.5f;
+  run_threads(threads, [&](int i) {
+    const std::size_t lo =
+        kStreamFloats * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
+    const std::size_t hi =
+        kStreamFloats * static_cast<std::size_t>(i + 1) / static_cast<std::size_t>(threads);
+    if (triad)
+      for (std::size_t k = lo; k < hi; ++k) a[k] = b[k] + s * c[k];
+    else
+      for (std::size_t k = lo; k < hi; ++k) a[k] = b[k];
+  });
+  benchmark::ClobberMemory();
+}
+
+void bm_stream(benchmark::State& st, bool triad, int threads) {
   const LoopClock clock;
-  for (auto _ : st) {
-    run_threads(threads, [&](int i) {
-      const std::size_t lo =
-          kStreamFloats * static_cast<std::size_t>(i) / static_cast<std::size_t>(threads);
-      const std::size_t hi =
-          kStreamFloats * static_cast<std::size_t>(i + 1) / static_cast<std::size_t>(threads);
-      if (triad)
-        for (std::size_t k = lo; k < hi; ++k) a[k] = b[k] + s * c[k];
-      else
-        for (std::size_t k = lo; k < hi; ++k) a[k] = b[k];
-    });
-    benchmark::ClobberMemory();
-  }
+  for (auto _ : st) stream_pass(triad, threads);
   const double secs = clock.seconds();
-  const double bytes = static_cast<double>(kStreamFloats) * sizeof(float) * (triad ? 3 : 2);
-  st.counters["GB/s"] = rate(st, bytes, secs, 1e-9);
+  st.counters["GB/s"] = rate(st, stream_bytes(triad), secs, 1e-9);
+}
+
+// Triad GB/s per thread count, measured once at start-up as the peak is (best of 10 passes
+// after one that faults the arrays in): the bandwidth term of the chains' floor.
+std::map<int, double> g_triad;
+
+double measure_triad(int threads) {
+  stream_pass(true, threads);
+  double best = 0;
+  for (int rep = 0; rep < 10; ++rep) {
+    const double t0 = seconds_now();
+    stream_pass(true, threads);
+    const double dt = seconds_now() - t0;
+    if (dt > 0) best = std::max(best, stream_bytes(true) / dt * 1e-9);
+  }
+  return best;
+}
+
+double triad_for(int threads) {
+  const auto it = g_triad.find(threads);
+  return it == g_triad.end() ? 0.0 : it->second;
+}
+
+// The floor of a chain at its own target and thread count (bench/chain_floor.h): its useful
+// FMAs at that target's measured peak plus its compulsory bytes at the measured triad
+// bandwidth; 0 when either was not measured or the method has no model.
+double chain_floor_seconds(const MethodSpec& m, Target t, int threads, int w, int h,
+                           const std::vector<std::string>& passes) {
+  if (!bench::floor_modelled(*m.method)) return 0;
+  return bench::floor_seconds(bench::chain_fmas(*m.method, m.params, w, h, passes),
+                              bench::chain_bytes(w, h), peak_for(t, threads), triad_for(threads));
 }
 
 // One DepthOfField at a time, kept while consecutive benchmarks (and the library's repeated
@@ -516,6 +546,12 @@ void bm_chain(benchmark::State& st, const MethodSpec& m, Target t, int threads, 
   double flops = 0;
   for (const std::string& p : dof.pass_names()) flops += conv_flops(m, w, h, p);
   set_flop_counters(st, flops, secs, t, threads);
+  if (const double floor = chain_floor_seconds(m, t, threads, w, h, dof.pass_names());
+      floor > 0 && secs > 0) {
+    const double per_frame = secs / static_cast<double>(st.iterations());
+    st.counters["floor_ms"] = floor * 1e3;
+    st.counters["floor_ratio"] = per_frame / floor;
+  }
   const auto bytes = static_cast<double>(dof.working_bytes());
   st.counters["working_bytes"] = bytes;
   st.counters["working_MB"] = bytes * 1e-6;
@@ -591,6 +627,45 @@ void print_working_memory() {
     }
 }
 
+// Every preset's floor (bench/chain_floor.h) at the best target's peak and the triad bandwidth
+// measured at start-up, at the sizes and thread counts the chain rows run; each chain row's
+// floor_ratio divides by the floor at its own target instead.
+void print_floor_table() {
+  const Target best = postfx::best_target();
+  std::fprintf(stderr,
+               "\nChain floor: useful FMAs at the %s peak + compulsory bytes (colour and depth in, "
+               "colour out,\n28 B a pixel) at the triad bandwidth; floor_ratio = ms / floor at "
+               "the row's own target.\n",
+               postfx::to_string(best));
+  std::fprintf(stderr, "  %-22s %11s %9s %9s %9s %9s %9s\n", "preset", "MFMA 1080p", "MB 1080p",
+               "720p t1", "720p t2", "1080p t1", "1080p t2");
+  for (const postfx::MethodInfo* method : postfx::methods()) {
+    if (!bench::floor_modelled(*method)) continue;
+    for (const postfx::Preset& preset : method->presets) {
+      const MethodSpec m = from_preset(*method, preset);
+      const std::vector<std::string> passes =
+          DepthOfField(settings_for(m, Target::Scalar, 1)).pass_names();
+      std::string cells;
+      for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
+        for (int threads : {1, 2}) {
+          const double ms = chain_floor_seconds(m, best, threads, w, h, passes) * 1e3;
+          char cell[32];
+          if (ms > 0)
+            std::snprintf(cell, sizeof cell, " %6.2f ms", ms);
+          else
+            std::snprintf(cell, sizeof cell, " %9s", "-");
+          cells += cell;
+          benchmark::AddCustomContext(
+              "floor_ms_" + m.name + "_" + size_name(w, h) + "_threads" + std::to_string(threads),
+              fixed(ms, 3));
+        }
+      std::fprintf(stderr, "  %-22s %11.1f %9.1f%s\n", m.name.c_str(),
+                   bench::chain_fmas(*method, m.params, 1920, 1080, passes) * 1e-6,
+                   bench::chain_bytes(1920, 1080) * 1e-6, cells.c_str());
+    }
+  }
+}
+
 void print_header() {
   const std::string cpu = cpu_model();
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
@@ -628,7 +703,7 @@ void print_header() {
   std::fprintf(stderr,
                "\nPeak FMA rate (independent accumulators in registers, best of 10 x 7-15 ms):\n");
   for (Target t : postfx::available_targets()) {
-    if (t == Target::Scalar || !bench::fma_available(t)) continue;
+    if (!bench::fma_available(t)) continue;
     for (int threads : {1, 2}) {
       const double g = measure_peak(t, threads);
       g_peak[{t, threads}] = g;
@@ -652,6 +727,18 @@ void print_header() {
                  "  WARNING: two threads reach only %.2fx one thread's peak: something else is "
                  "probably\n  using the CPU, and every threads:2 result below will be low.\n",
                  machine_peak(2) / machine_peak(1));
+  std::fprintf(
+      stderr,
+      "\nTriad bandwidth (a = b + s c, 64 MiB arrays, best of 10 passes, bytes counted the "
+      "STREAM way):\n");
+  for (int threads : {1, 2}) {
+    const double g = measure_triad(threads);
+    g_triad[threads] = g;
+    std::fprintf(stderr, "  threads:%d %8.1f GB/s (the chains' floor divides by this)\n", threads,
+                 g);
+    benchmark::AddCustomContext("triad_gbs_threads" + std::to_string(threads), fixed(g, 2));
+  }
+  print_floor_table();
   print_working_memory();
   std::fprintf(stderr, "\n");
 }
@@ -673,7 +760,7 @@ void register_all() {
   const int thread_counts[] = {1, 2};
 
   for (Target t : targets) {
-    if (t == Target::Scalar || !bench::fma_available(t)) continue;
+    if (!bench::fma_available(t)) continue;
     for (int n : thread_counts)
       add(std::string("peak/fma/") + postfx::to_string(t) + "/threads:" + std::to_string(n),
           [t, n](benchmark::State& st) { bm_peak(st, t, n); });

@@ -93,7 +93,7 @@ def load(path):
         row = dict(fields)
         row["ms"] = src["real_time"] * TIME_SCALE_TO_MS.get(src.get("time_unit", "ns"), 1e-6)
         for key in ("MP/s", "GFLOP/s", "fraction_of_peak", "fraction_of_target_peak", "working_MB", "GB/s",
-                    "ns_per_px"):
+                    "ns_per_px", "floor_ms", "floor_ratio"):
             if key in src:
                 row[key] = src[key]
         cv = g.get("cv")
@@ -140,13 +140,14 @@ def chain_key(r):
 
 def chain_table(rows, show_cv):
     header = ["method", "target", "resolution", "threads", "ms / frame", "MP/s", "GFLOP/s", "fraction of peak",
-              "working MB"]
+              "floor ms", "floor ratio", "working MB"]
     if show_cv:
         header.append("cv")
     body = []
     for r in sorted(rows, key=chain_key):
         line = [r["method"], r["target"], r["res"], r["threads"], fmt(r["ms"]), fmt(r.get("MP/s"), 1),
-                fmt(r.get("GFLOP/s"), 1), pct(r.get("fraction_of_peak")), fmt(r.get("working_MB"), 1)]
+                fmt(r.get("GFLOP/s"), 1), pct(r.get("fraction_of_peak")), fmt(r.get("floor_ms")),
+                fmt(r.get("floor_ratio"), 1), fmt(r.get("working_MB"), 1)]
         if show_cv:
             line.append(pct(r.get("cv")))
         body.append(line)
@@ -195,8 +196,10 @@ def main():
         counts = {p: sum(1 for r in rows if r["source"] == p) for p in args.json}
         out.append("- Sources (later replace earlier): " + ", ".join(f"{p} ({n} rows)" for p, n in counts.items()))
     out.append("- Times are wall clock, median of the repetitions where there were several. GFLOP/s counts the "
-               "convolution passes' useful FMAs only (2 flops each); fraction of peak divides by the measured "
-               "peak FMA rate of the best target at the same thread count.\n")
+               "blur and gather passes' useful FMAs only (2 flops each, bench/chain_floor.cpp); fraction of peak "
+               "divides by the measured peak FMA rate of the best target at the same thread count. Floor: those "
+               "FMAs and the composite's at the row's own target's peak plus 28 bytes a pixel at the triad "
+               "bandwidth, both measured at start-up; floor ratio = ms / floor.\n")
 
     peaks = [r for r in rows if r["kind"] == "peak"]
     mems = [r for r in rows if r["kind"] == "mem"]
