@@ -130,3 +130,9 @@ target_compile_definitions(golden_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE
                            "BOKEH_GOLDEN_FILE=\"${CMAKE_CURRENT_SOURCE_DIR}/data/golden_dof_hashes.txt\"")
 add_dependencies(golden_tests scenes)
 gtest_discover_tests(golden_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The chain-floor model behind postfx_bench's floor_ratio (bench/chain_floor.cpp), by hand count.
+add_executable(chain_floor_tests test_chain_floor.cpp ${CMAKE_SOURCE_DIR}/bench/chain_floor.cpp)
+target_include_directories(chain_floor_tests PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+target_link_libraries(chain_floor_tests PRIVATE postfx GTest::gtest_main)
+gtest_discover_tests(chain_floor_tests DISCOVERY_TIMEOUT 60)
