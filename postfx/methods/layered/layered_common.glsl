@@ -35,9 +35,10 @@ float layeredReachRadius(float sampleCoc, float centreCoc, float scale) {
 // A sample's weight: its disc's density over `area`, the area the sample stands for, times how
 // much of that area its disc covers at distance d (in the disc's own shape, apertureDistance):
 // a ramp as wide as the samples' spacing (at least a pixel), centred on the disc's edge.
-// unitArea is the area of the disc's shape at radius 1 (pi for a circle).
+// unitArea is the area of the disc's shape at radius 1 (pi for a circle). The ramp multiplies
+// by its width's reciprocal: one division a sample fewer in the SIMD rows, which hoist it.
 float layeredSampleWeight(float radius, float d, float area, float spacing, float unitArea) {
-  float cover = clamp((radius - d) / max(spacing, 1.0f) + 0.5f, 0.0f, 1.0f);
+  float cover = clamp((radius - d) * (1.0f / max(spacing, 1.0f)) + 0.5f, 0.0f, 1.0f);
   float r = max(radius, 0.5f);
   return cover * area / (unitArea * r * r);
 }

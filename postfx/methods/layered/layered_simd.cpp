@@ -13,6 +13,7 @@
 #include <hwy/highway.h>
 
 #include <cmath>
+#include <vector>
 
 #include "methods/layered/layered.h"
 
@@ -37,9 +38,10 @@ HWY_INLINE hn::Vec<D> SampleWeight(D d, hn::Vec<D> sample_coc, hn::Vec<D> centre
   const hn::Vec<D> radius =
       hn::IfThenElse(hn::Gt(sample_coc, centre_coc), hn::Min(r, centre_radius), r);
   const hn::Vec<D> cover = hn::Min(
-      hn::Max(hn::Add(hn::Div(hn::Sub(radius, distance), hn::Set(d, std::max(spacing, 1.0f))),
-                      hn::Set(d, 0.5f)),
-              hn::Zero(d)),
+      hn::Max(
+          hn::Add(hn::Mul(hn::Sub(radius, distance), hn::Set(d, 1.0f / std::max(spacing, 1.0f))),
+                  hn::Set(d, 0.5f)),
+          hn::Zero(d)),
       hn::Set(d, 1.0f));
   const hn::Vec<D> rr = hn::Max(radius, hn::Set(d, 0.5f));
   return hn::Div(hn::Mul(cover, hn::Set(d, area)), hn::Mul(hn::Mul(hn::Set(d, unit_area), rr), rr));
@@ -60,59 +62,90 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
     return;
   }
   const hn::CappedTag<float, kLayeredTileHalf> d;
+  const hn::RebindToSigned<decltype(d)> di;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = half_coc.width, h = half_coc.height;
   const int ring_count = static_cast<int>(t.ring_x.size());
+  // The samples' offsets and aperture distances for one reach, kept while the reach repeats.
+  struct SampleOffset {
+    int x, y;
+    float far_distance, near_distance;
+  };
+  std::vector<SampleOffset> offsets;
+  float table_reach = -1.0f, spacing = 1.0f, area = 1.0f;
+  bool texels = true;
+  int count = 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < w; x += n) {
       const float r_half = 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf);
-      const int dense = static_cast<int>(std::floor(r_half + 0.5f));
-      const int side = 2 * dense + 1;
-      const bool texels = side * side <= ring_count;
-      const int extent = texels ? dense : static_cast<int>(std::ceil(r_half + 0.5f));
-      const bool inside = x + n <= w && x - extent >= 0 && x + n - 1 + extent < w &&
-                          y - extent >= 0 && y + extent < h;
-      if (r_half < 0.25f || !inside) {
+      if (r_half < 0.25f || x + n > w) {
         for (int i = x; i < std::min(x + n, w); ++i)
           ref::layered_gather(t, lens, half, half_coc, share, reach, out, i, y);
         continue;
       }
-      const int count = texels ? side * side : ring_count;
-      const float spacing = texels ? 1.0f : r_half / static_cast<float>(t.rings);
-      const float area = texels ? 1.0f : glsl::layeredSampleArea(spacing);
+      if (r_half != table_reach) {  // neighbouring tiles mostly share the dilated reach
+        table_reach = r_half;
+        const int dense = static_cast<int>(std::floor(r_half + 0.5f));
+        const int side = 2 * dense + 1;
+        texels = side * side <= ring_count;
+        count = texels ? side * side : ring_count;
+        spacing = texels ? 1.0f : r_half / static_cast<float>(t.rings);
+        area = texels ? 1.0f : glsl::layeredSampleArea(spacing);
+        offsets.resize(static_cast<std::size_t>(count));
+        for (int i = 0; i < count; ++i) {
+          SampleOffset& o = offsets[static_cast<std::size_t>(i)];
+          if (texels) {
+            o.x = i % side - dense;
+            o.y = i / side - dense;
+          } else {
+            const std::size_t k = static_cast<std::size_t>(i);
+            o.x = static_cast<int>(std::floor(t.ring_x[k] * r_half + 0.5f));
+            o.y = static_cast<int>(std::floor(t.ring_y[k] * r_half + 0.5f));
+          }
+          const glm::vec2 offset(static_cast<float>(o.x), static_cast<float>(o.y));
+          o.far_distance = shape.apertureDistance(offset, false, glm::vec2(0.0f));
+          o.near_distance =
+              inverts ? shape.apertureDistance(offset, true, glm::vec2(0.0f)) : o.far_distance;
+        }
+      }
       const V centre = hn::LoadU(d, half_coc.row(y) + x);
       const V centre_radius = hn::Mul(hn::Abs(centre), hn::Set(d, 0.25f));
       V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
       V hr = nr, hg = nr, hb = nr, hw = nr;
       const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
-      for (int i = 0; i < count; ++i) {
-        int ox, oy;
-        if (texels) {
-          ox = i % side - dense;
-          oy = i / side - dense;
-        } else {
-          ox = static_cast<int>(std::floor(t.ring_x[static_cast<std::size_t>(i)] * r_half + 0.5f));
-          oy = static_cast<int>(std::floor(t.ring_y[static_cast<std::size_t>(i)] * r_half + 0.5f));
-        }
-        const glm::vec2 offset(static_cast<float>(ox), static_cast<float>(oy));
-        const V far_dist = hn::Set(d, shape.apertureDistance(offset, false, glm::vec2(0.0f)));
+      for (const SampleOffset& o : offsets) {
+        const int ox = o.x, oy = o.y;
         const int qx = x + ox, qy = y + oy;
-        const V sc = hn::LoadU(d, half_coc.row(qy) + qx);
+        if (qy < 0 || qy >= h) continue;  // off the image for every lane: skipped, as the reference
+        // A sample whose lanes straddle the image's left or right edge: the lanes off it load 0
+        // and weigh nothing (the reference skips them), so the border needs no scalar pixels.
+        const bool straddles = qx < 0 || qx + n > w;
+        const auto on_image =
+            straddles ? hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
+                                                  hn::Gt(hn::Set(di, w), hn::Iota(di, qx))))
+                      : hn::FirstN(d, static_cast<std::size_t>(n));
+        auto load = [&](ConstImageView plane) {
+          if (!straddles) return hn::LoadU(d, plane.row(qy) + qx);
+          HWY_ALIGN float lane[kLayeredTileHalf];
+          for (int k = 0; k < n; ++k)
+            lane[k] = qx + k >= 0 && qx + k < w ? plane.row(qy)[qx + k] : 0.0f;
+          return hn::Load(d, lane);
+        };
+        const V far_dist = hn::Set(d, o.far_distance);
+        const V sc = load(half_coc);
         const V dist =
-            inverts
-                ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)),
-                                 hn::Set(d, shape.apertureDistance(offset, true, glm::vec2(0.0f))),
-                                 far_dist)
-                : far_dist;
-        const V wt = hn::Mul(
-            hn::LoadU(d, share.row(qy) + qx),
-            SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area, spacing, unit_area));
-        const V r = hn::LoadU(d, half.c[0].row(qy) + qx);
-        const V g = hn::LoadU(d, half.c[1].row(qy) + qx);
-        const V b = hn::LoadU(d, half.c[2].row(qy) + qx);
+            inverts ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)), hn::Set(d, o.near_distance), far_dist)
+                    : far_dist;
+        const V wt = hn::IfThenElseZero(
+            on_image, hn::Mul(load(share), SampleWeight(d, sc, centre, centre_radius, 0.25f, dist,
+                                                        area, spacing, unit_area)));
+        const V r = load(half.c[0]);
+        const V g = load(half.c[1]);
+        const V b = load(half.c[2]);
         const auto is_near = hn::Le(sc, near_min);
         const V wn = hn::IfThenElseZero(is_near, wt), wf = hn::IfThenZeroElse(is_near, wt);
+        const auto is_hole = hn::AndNot(is_near, on_image);  // on the image and not near
         nr = hn::Add(nr, hn::Mul(wn, r));
         ng = hn::Add(ng, hn::Mul(wn, g));
         nb = hn::Add(nb, hn::Mul(wn, b));
@@ -121,10 +154,10 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
         fg = hn::Add(fg, hn::Mul(wf, g));
         fb = hn::Add(fb, hn::Mul(wf, b));
         fw = hn::Add(fw, wf);
-        hr = hn::Add(hr, hn::IfThenZeroElse(is_near, r));
-        hg = hn::Add(hg, hn::IfThenZeroElse(is_near, g));
-        hb = hn::Add(hb, hn::IfThenZeroElse(is_near, b));
-        hw = hn::Add(hw, hn::IfThenZeroElse(is_near, one));
+        hr = hn::Add(hr, hn::IfThenElseZero(is_hole, r));
+        hg = hn::Add(hg, hn::IfThenElseZero(is_hole, g));
+        hb = hn::Add(hb, hn::IfThenElseZero(is_hole, b));
+        hw = hn::Add(hw, hn::IfThenElseZero(is_hole, one));
       }
       const V alpha = hn::Min(nw, one);
       const auto has_near = hn::Gt(nw, hn::Zero(d));
@@ -176,11 +209,15 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       }
       const V c = hn::LoadU(d, coc.row(y) + x);
       const V c_radius = hn::Mul(hn::Abs(c), hn::Set(d, 0.5f));
-      // The full-res gather of slight blur, for every lane (the lanes that need none ignore it).
+      // The full-res gather of slight blur, for every lane (the lanes that need none ignore it),
+      // unless no lane needs it: blurred past kLayeredSlightTo, a pixel takes the far layer alone.
+      const bool slight_needed =
+          !hn::AllTrue(d, hn::Le(hn::Set(d, glsl::kLayeredSlightTo), hn::Abs(c)));
       V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
       const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
-      for (int dy = -dense; dy <= dense; ++dy)
-        for (int dx = -dense; dx <= dense; ++dx) {
+      const int slight_dense = slight_needed ? dense : -1;
+      for (int dy = -slight_dense; dy <= slight_dense; ++dy)
+        for (int dx = -slight_dense; dx <= slight_dense; ++dx) {
           const int qx = x + dx, qy = y + dy;
           const V qc = hn::LoadU(d, coc.row(qy) + qx);
           const V dist = hn::Set(d, std::sqrt(static_cast<float>(dx * dx + dy * dy)));
