@@ -39,9 +39,10 @@ struct Frame {
 
 // Random HDR colour with highlights over a depth that sweeps near to far with steps, so every
 // CoC sign, the clamp and the sky appear.
-Frame generated_frame() {
+Frame generated_frame(const char* name = "generated",
+                      postfx::ThinLens lens = {50.0f, 1.4f, 3.0f, 36.0f}) {
   const int w = 160, h = 96;
-  Frame f{"generated", postfx::RgbImage(w, h), postfx::Plane(w, h), {50.0f, 1.4f, 3.0f, 36.0f}};
+  Frame f{name, postfx::RgbImage(w, h), postfx::Plane(w, h), lens};
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (int y = 0; y < h; ++y)
@@ -85,6 +86,9 @@ const std::vector<Frame>& frames() {
   static const std::vector<Frame> all = [] {
     std::vector<Frame> v;
     v.push_back(generated_frame());
+    // The same with discs up to the clamp (29 px at infinity): the blurs past a few pixels,
+    // such as the layered gather's rings, which the frames above barely reach.
+    v.push_back(generated_frame("generated-wide", {85.0f, 1.2f, 1.0f, 36.0f}));
 #ifdef NDEBUG
     // The scenes' frames come from the renderer, whose teapots frame is not the same to the
     // bit at -O0 as at -O2 (this test found it; not yet explained): the Debug (sanitizer)
