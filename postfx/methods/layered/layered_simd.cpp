@@ -12,6 +12,8 @@
 
 #include <hwy/highway.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -27,6 +29,12 @@ template <class D>
 HWY_INLINE hn::Vec<D> SanitizeColor(D d, hn::Vec<D> v) {
   const hn::Vec<D> max = hn::Set(d, glsl::kMaxColor);
   return hn::IfThenZeroElse(hn::IsNaN(v), hn::Min(hn::Max(v, hn::Neg(max)), max));
+}
+
+// Mirrors sampling.glsl's lerpTaps: a + t (b - a).
+template <class V>
+HWY_INLINE V Lerp(V a, V b, V t) {
+  return hn::Add(a, hn::Mul(t, hn::Sub(b, a)));
 }
 
 // Mirrors layered_common.glsl's layeredReachRadius and layeredSampleWeight.
@@ -187,9 +195,62 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = coc.width, h = coc.height;
-  glsl::LayeredCompositeShader s{t, color, coc, reach, layers};
+  const int hw = layers.near_alpha.width, hh = layers.near_alpha.height;
   HWY_ALIGN float slight[3][2 * kLayeredTileHalf];
+  // The two quarter-res rows a full-res row blends, spread to full-res width block by block as
+  // the blend first needs them: plane k's texel left (bilinearTaps' lo.x) and right (hi.x) of
+  // each pixel at 2k w and (2k + 1) w, so the blend loads lanes instead of gathering them.
+  enum { kNearRgb = 0, kNearAlpha = 3, kFarRgb = 4, kHalfCoc = 7, kSpreadPlanes = 8 };
+  const std::array<ConstImageView, kSpreadPlanes> planes = {
+      layers.near_rgb.c[0], layers.near_rgb.c[1], layers.near_rgb.c[2], layers.near_alpha,
+      layers.far_rgb.c[0],  layers.far_rgb.c[1],  layers.far_rgb.c[2],  layers.half_coc};
+  std::vector<int> spread_lo(static_cast<std::size_t>(w)), spread_hi(spread_lo.size());
+  std::vector<float> spread_fx(spread_lo.size());
+  for (int x = 0; x < w; ++x) {
+    const int i = x / 2 + ((x & 1) != 0 ? 0 : -1);
+    spread_lo[static_cast<std::size_t>(x)] = std::clamp(i, 0, hw - 1);
+    spread_hi[static_cast<std::size_t>(x)] = std::clamp(i + 1, 0, hw - 1);
+    spread_fx[static_cast<std::size_t>(x)] = (x & 1) != 0 ? 0.25f : 0.75f;
+  }
+  struct SpreadRow {
+    int row = -1;
+    std::vector<float> values;
+    std::vector<char> filled;  // per block of n pixels
+  };
+  SpreadRow spread[2];
+  // Slot `which`'s pointer to quarter-res row q with block x filled; `other` is the row the
+  // other slot must keep.
+  auto spread_block = [&](int which, int q, int other, int x) -> const float* {
+    SpreadRow* r = nullptr;
+    for (SpreadRow& s : spread)
+      if (s.row == q) r = &s;
+    if (!r) {
+      r = &spread[spread[which].row == other ? 1 - which : which];
+      r->row = q;
+      r->values.resize(static_cast<std::size_t>(2 * kSpreadPlanes) * w);
+      r->filled.assign(static_cast<std::size_t>((w + n - 1) / n), 0);
+    }
+    char& done = r->filled[static_cast<std::size_t>(x / n)];
+    if (!done) {
+      done = 1;
+      for (int k = 0; k < kSpreadPlanes; ++k) {
+        const float* src = planes[static_cast<std::size_t>(k)].row(q);
+        float* lo = r->values.data() + static_cast<std::ptrdiff_t>(2 * k) * w;
+        float* hi = lo + w;
+        for (int i = x; i < std::min(x + n, w); ++i) {
+          lo[i] = src[spread_lo[static_cast<std::size_t>(i)]];
+          hi[i] = src[spread_hi[static_cast<std::size_t>(i)]];
+        }
+      }
+    }
+    return r->values.data();
+  };
   for (int y = y0; y < y1; ++y) {
+    // layeredTaps along y: the row's quarter-res rows and fraction, as sampling.glsl's
+    // bilinearTaps gives them.
+    const int iy = y / 2 + ((y & 1) != 0 ? 0 : -1);
+    const int row_lo = std::clamp(iy, 0, hh - 1), row_hi = std::clamp(iy + 1, 0, hh - 1);
+    const float row_f = (y & 1) != 0 ? 0.25f : 0.75f;
     for (int x = 0; x < w; x += n) {
       const float r_full = reach.at(x / (2 * kLayeredTileHalf), y / (2 * kLayeredTileHalf));
       const int dense =
@@ -237,18 +298,56 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
         const V sharp = SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x));
         hn::Store(hn::IfThenElse(has, hn::Div(*sums[ch], sw), sharp), d, slight[ch]);
       }
-      // The layers' upsampling and the blend, per pixel as the reference does them.
-      for (int i = 0; i < n; ++i) {
-        const glm::ivec2 p(x + i, y);
-        const float ci = coc.at(p.x, p.y);
-        const float tt = glsl::clamp((std::abs(ci) - glsl::kLayeredSlightFrom) /
-                                         (glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom),
-                                     0.0f, 1.0f);
-        glm::vec3 base =
-            tt < 1.0f ? glm::vec3(slight[0][i], slight[1][i], slight[2][i]) : glm::vec3(0.0f);
-        if (tt > 0.0f) base = glsl::mix(base, s.layeredUpsampleFar(p, ci), tt);
-        const glm::vec4 near = s.layeredUpsampleNear(p);
-        glsl::store_rgb(out, p, glm::vec3(near) + (1.0f - near.w) * base);
+      // The layers' upsampling (layeredTaps: the texel pair either side of each lane's pixel,
+      // with the reference's fractions and clamping, from the spread rows) and the blend, op
+      // for op as the reference does them.
+      const float* lo_row = spread_block(0, row_lo, row_hi, x);
+      const float* hi_row = spread_block(1, row_hi, row_lo, x);
+      const V fx = hn::LoadU(d, spread_fx.data() + x);
+      const V fy = hn::Set(d, row_f);
+      // Plane k's texel at (lo or hi row, lo or hi column) of every lane.
+      auto tap = [&](int k, bool hi_y, bool hi_x) {
+        return hn::LoadU(d, (hi_y ? hi_row : lo_row) + (2 * k + (hi_x ? 1 : 0)) * w + x);
+      };
+      auto bilinear = [&](int k) {
+        return Lerp(Lerp(tap(k, false, false), tap(k, false, true), fx),
+                    Lerp(tap(k, true, false), tap(k, true, true), fx), fy);
+      };
+      const V near_a = bilinear(kNearAlpha);
+      // The far taps, weighed by bilinear weight times CoC likeness (layeredFarTap).
+      const V one = hn::Set(d, 1.0f);
+      const V like_scale = hn::Add(one, hn::Mul(hn::Set(d, 0.5f), hn::Abs(c)));
+      auto far_weight = [&](bool hi_y, bool hi_x, V bw) {
+        const V like = hn::Max(
+            hn::Sub(one, hn::Div(hn::Abs(hn::Sub(tap(kHalfCoc, hi_y, hi_x), c)), like_scale)),
+            hn::Set(d, 1e-3f));
+        return hn::Mul(bw, like);
+      };
+      const V gx = hn::Sub(one, fx), gy = hn::Sub(one, fy);
+      const V w00 = far_weight(false, false, hn::Mul(gx, gy));
+      const V w10 = far_weight(false, true, hn::Mul(fx, gy));
+      const V w01 = far_weight(true, false, hn::Mul(gx, fy));
+      const V w11 = far_weight(true, true, hn::Mul(fx, fy));
+      const V far_w = hn::Add(hn::Add(hn::Add(w00, w10), w01), w11);
+      const V tt =
+          hn::Min(hn::Max(hn::Div(hn::Sub(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightFrom)),
+                                  hn::Set(d, glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom)),
+                          hn::Zero(d)),
+                  one);
+      const auto some_slight = hn::Lt(tt, one), some_far = hn::Gt(tt, hn::Zero(d));
+      const V keep = hn::Sub(one, near_a);
+      for (int ch = 0; ch < 3; ++ch) {
+        const int f = kFarRgb + ch;
+        const V far_sum = hn::Add(
+            hn::Add(hn::Add(hn::Mul(w00, tap(f, false, false)), hn::Mul(w10, tap(f, false, true))),
+                    hn::Mul(w01, tap(f, true, false))),
+            hn::Mul(w11, tap(f, true, true)));
+        const V far = hn::Div(far_sum, far_w);
+        V base = hn::IfThenElseZero(some_slight, hn::Load(d, slight[ch]));
+        base = hn::IfThenElse(some_far, hn::Add(hn::Mul(base, hn::Sub(one, tt)), hn::Mul(far, tt)),
+                              base);
+        const V near = bilinear(kNearRgb + ch);
+        hn::StoreU(hn::Add(near, hn::Mul(keep, base)), d, out.c[ch].row(y) + x);
       }
     }
   }
