@@ -37,8 +37,8 @@ int run_truth(std::span<const std::string> argv_in) {
            {"f-number", "N", "2", "aperture f-number (> 0)", lens_group},
            {"focus", "M", "5", "focus distance, metres (beyond the focal length)", lens_group},
            {"samples", "K", "2048",
-            "lens samples, stratified over the aperture (rounded up to a square); doubling "
-            "2048 changes no eval score by 0.1 dB at 1920x1080",
+            "lens samples, in a progressive order (a scrambled Sobol sequence): a power of 2 "
+            "is stratified over the aperture and the pixel in every box shape",
             run},
            {"threads", "N", "0", "render threads, 0 = one per hardware thread", run},
            {"cache-dir", "DIR", "", "where results are cached (default: ~/.cache/bokeh/truth)",

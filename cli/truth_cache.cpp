@@ -62,18 +62,21 @@ void copy_atomically(const fs::path& from, const fs::path& to) {
 }
 
 fs::path truth_cache_file(const fs::path& dir, const TruthRequest& r) {
-  // Every setting that changes a pixel, and the scene's bytes.
+  // Every setting that changes a pixel, and the scene's bytes. The version names the order
+  // and values of the lens samples (engine/thin_lens.h): v2 was a jittered square grid swept
+  // row by row, v3 the scrambled Sobol sequence; a change of the sequence must change it.
   const engine::Camera& c = r.camera;
   const engine::RenderSettings& s = r.settings;
   const base::ThinLens& l = r.lens.lens;  // its sensor width is left out: yfov frames
   std::ostringstream key;
   key.precision(9);
-  key << "truth-v2 " << s.width << "x" << s.height << " "
+  key << "truth-v3 " << s.width << "x" << s.height << " "
       << (s.shading == engine::Shading::Lit ? "lit" : "unlit") << " " << s.environment.exposure
       << " " << c.position.x << "," << c.position.y << "," << c.position.z << " " << c.forward.x
       << "," << c.forward.y << "," << c.forward.z << " " << c.up.x << "," << c.up.y << "," << c.up.z
       << " " << c.yfov << " " << c.znear << " " << c.zfar << " " << l.focal_length_mm << " "
       << l.f_number << " " << l.focus_m << " " << r.lens.samples;
+  if (r.lens.sequence != 0) key << " sequence " << r.lens.sequence;  // 0 adds nothing
   // A round aperture adds nothing, so the entries made before apertures had shapes stay valid.
   if (!l.aperture.is_round())
     key << " aperture " << l.aperture.blades << " " << l.aperture.rotation_deg << " "

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include "aperture_shape.h"
@@ -118,13 +119,16 @@ TEST(ThinLens, BladedPointLightDiscIsTheAperturePolygon) {
     float distance;
   };
   // A far light (disc upright) and a near one (turned 180 degrees), an odd blade count so the
-  // two differ, and an anamorphic round aperture.
+  // two differ, and an anamorphic round aperture. The discs are small (the 5-bladed one about
+  // 2.9 px in radius), so pixels at the outline bound the IoU: converged (4096 and 8192
+  // samples) the far pentagon's is 0.889 and the near one's 0.923; a round disc in a
+  // pentagon's place would be near 0.76, the areas' ratio.
   for (const Case& k : {Case{{5, 0, 1}, 20.0f}, Case{{5, 0, 1}, 1.0f}, Case{{6, 15, 1}, 20.0f},
                         Case{{0, 0, 1.5f}, 20.0f}}) {
     const double iou = bladed_disc_iou(k.aperture, k.distance);
     std::printf("%d blades at %.0f deg, ratio %.1f, light at %.0f m: IoU %.3f\n", k.aperture.blades,
                 k.aperture.rotation_deg, k.aperture.ratio, k.distance, iou);
-    EXPECT_GE(iou, 0.9) << k.aperture.blades << " blades, light at " << k.distance << " m";
+    EXPECT_GE(iou, 0.88) << k.aperture.blades << " blades, light at " << k.distance << " m";
   }
 }
 
@@ -163,6 +167,110 @@ TEST(ThinLens, PinholeSamplesSitAtTheLensCentre) {
     EXPECT_EQ(b[i].jitter, a[i].jitter) << i;
   }
   EXPECT_EQ(pinhole.lens.coc_at_infinity_px(1920), 0.0);
+}
+
+// The sample order is progressive: every power-of-2 prefix of the aperture points and of the
+// jitters is a (0,m,2)-net (each box of area 2^-m with power-of-2 sides holds exactly one
+// point), and a shorter list is the start of a longer one.
+TEST(ThinLens, EveryPowerOfTwoPrefixIsStratifiedInEveryBoxShape) {
+  const engine::ThinLensSettings lens{{35.0f, 1.4f, 4.0f}, 2048};
+  const std::vector<engine::LensSample> all = engine::thin_lens_samples(lens);
+  ASSERT_EQ(all.size(), 2048u);
+  // Another sequence (a convergence check's reference) is stratified too, and shares none of
+  // the first's points.
+  const std::vector<engine::LensSample> other = engine::thin_lens_samples({lens.lens, 2048, 1});
+  ASSERT_EQ(other.size(), 2048u);
+  std::size_t shared = 0;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    shared += other[k].aperture_uv == all[k].aperture_uv || other[k].jitter == all[k].jitter;
+  EXPECT_LT(shared, 4u);
+  for (int m = 0; m <= 11; ++m) {
+    const std::size_t n = std::size_t{1} << m;
+    for (int which = 0; which < 4; ++which)  // aperture, jitter; of each sequence
+      for (int i = 0; i <= m; ++i) {         // boxes 2^-i wide and 2^-(m-i) high
+        const int columns = 1 << i, rows = 1 << (m - i);
+        std::vector<int> count(n, 0);
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::vector<engine::LensSample>& list = which < 2 ? all : other;
+          const glm::vec2 p =
+              which % 2 == 0 ? list[k].aperture_uv : list[k].jitter + glm::vec2(0.5f);
+          ASSERT_TRUE(p.x >= 0.0f && p.x < 1.0f && p.y >= 0.0f && p.y < 1.0f) << k;
+          const int cx = static_cast<int>(p.x * static_cast<float>(columns));
+          const int cy = static_cast<int>(p.y * static_cast<float>(rows));
+          ++count[static_cast<std::size_t>(cy * columns + cx)];
+        }
+        for (std::size_t b = 0; b < n; ++b)
+          ASSERT_EQ(count[b], 1) << (which % 2 == 0 ? "aperture" : "jitter") << " of sequence "
+                                 << which / 2 << ", first " << n << " samples, boxes " << columns
+                                 << "x" << rows << ", box " << b;
+      }
+  }
+  // The lens and the jitter follow different sequences: a sample's jitter is not its aperture
+  // point (their correlation over the samples is small).
+  double sxy = 0, sx = 0, sy = 0, sxx = 0, syy = 0;
+  for (const engine::LensSample& k : all) {
+    const double x = k.aperture_uv.x, y = k.jitter.x + 0.5;
+    sx += x, sy += y, sxy += x * y, sxx += x * x, syy += y * y;
+  }
+  const double n = static_cast<double>(all.size());
+  const double r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+  EXPECT_LT(std::abs(r), 0.1);
+  // The list of 512 is the first 512 of the list of 2048.
+  const std::vector<engine::LensSample> part = engine::thin_lens_samples({lens.lens, 512});
+  ASSERT_EQ(part.size(), 512u);
+  for (std::size_t k = 0; k < part.size(); ++k) {
+    EXPECT_EQ(part[k].offset, all[k].offset) << k;
+    EXPECT_EQ(part[k].jitter, all[k].jitter) << k;
+  }
+}
+
+// Samples render in parallel, one per thread, but each pixel's sum runs in sample order: the
+// truth is the same, bit for bit, with 1, 2 or 3 render threads, and an odd sample count
+// (a last round that does not fill every thread) changes nothing.
+TEST(ThinLens, TruthDoesNotDependOnTheThreadCount) {
+  const AxisLight a = axis_light(96, 36.0f, 50.0f, 6.0f, 3.0f);
+  const engine::ThinLensSettings lens{{50.0f, 1.4f, 2.0f, 36.0f}, 37};
+  std::vector<engine::Frame> frames(3);
+  for (int t = 1; t <= 3; ++t) {
+    engine::Renderer renderer(a.scene, t);
+    int calls = 0, last = 0;
+    engine::render_thin_lens(renderer, a.camera, a.settings, lens, frames[t - 1],
+                             [&](int done, int total) {
+                               EXPECT_EQ(total, 37);
+                               EXPECT_GT(done, last);
+                               last = done;
+                               ++calls;
+                             });
+    EXPECT_EQ(last, 37) << t << " threads";
+    EXPECT_GE(calls, 37 / t) << t << " threads";
+  }
+  double energy = 0;
+  for (int t = 1; t < 3; ++t)
+    for (int c = 0; c < 4; ++c)
+      for (int y = 0; y < 96; ++y)
+        for (int x = 0; x < 96; ++x) {
+          const std::ptrdiff_t i = y * frames[0].stride() + x;
+          ASSERT_EQ(frames[t].plane(c)[i], frames[0].plane(c)[i])
+              << t + 1 << " threads, plane " << c << " at " << x << "," << y;
+          if (c == 0 && t == 1) energy += frames[0].plane(c)[i];
+        }
+  EXPECT_GT(energy, 0.0);  // the light is in the frame
+}
+
+// A failing progress callback stops the render on every thread and comes out of
+// render_thin_lens (no worker is left waiting).
+TEST(ThinLens, AFailingProgressCallbackStopsEveryThread) {
+  const AxisLight a = axis_light(64, 36.0f, 50.0f, 6.0f, 3.0f);
+  engine::Renderer renderer(a.scene, 2);
+  engine::Frame frame;
+  int calls = 0;
+  EXPECT_THROW(engine::render_thin_lens(renderer, a.camera, a.settings,
+                                        {{50.0f, 1.4f, 2.0f, 36.0f}, 64}, frame,
+                                        [&](int, int) {
+                                          if (++calls == 3) throw std::runtime_error("stop");
+                                        }),
+               std::runtime_error);
+  EXPECT_EQ(calls, 3);
 }
 
 }  // namespace

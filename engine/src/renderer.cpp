@@ -608,6 +608,9 @@ Renderer::~Renderer() = default;
 int Renderer::threads() const {
   return impl_->pool.size();
 }
+const Scene& Renderer::scene() const {
+  return impl_->scene;
+}
 
 void Renderer::render(const Camera& camera, const RenderSettings& settings, Frame& frame) {
   Impl& im = *impl_;

@@ -99,6 +99,7 @@ class BOKEH_API Renderer {
   void render(const Camera& camera, const RenderSettings& settings, Frame& frame);
   const RenderStats& stats() const { return stats_; }
   int threads() const;
+  const Scene& scene() const;  // the scene it draws
 
  private:
   struct Impl;
