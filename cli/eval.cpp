@@ -36,7 +36,9 @@ int run_eval(std::span<const std::string> argv) {
       {"width", "PX", "960", "image width, pixels"},
       {"height", "PX", "540", "image height, pixels"},
       {"samples", "K", "2048", "ground-truth lens samples"},
-      {"convergence", "", "off", "also render the truth with 2K samples and report the change"},
+      {"convergence", "", "off",
+       "also render the truth with 2K samples (another scrambling: none shared) and report the "
+       "change, in the whole frame and the halo and near-edge bands"},
       {"temporal-frames", "N", "5",
        "frames of a quarter-pixel camera pan for the flicker metric (0: skip it)"},
       {"temporal-samples", "K", "256", "lens samples of each flicker frame's truth"},

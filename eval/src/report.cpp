@@ -185,12 +185,17 @@ void write_report(const std::filesystem::path& dir, const ReportInputs& in) {
   for (const std::string& p : order)
     md << "| " << p << " | " << format_number(mean_of(p, bytes) / (1024.0 * 1024.0), 2) << " |\n";
   if (in.convergence) {
-    md << "\n## Convergence of the ground truth\n\nEach preset scored against the truth with K "
-          "and with 2K lens samples; the largest change of its sRGB PSNR.\n\n"
-          "| shot | truth K vs 2K, PSNR sRGB dB | largest change of a preset's PSNR, dB |\n"
-          "|---|---|---|\n";
+    md << "\n## Convergence of the ground truth\n\nThe truth with K lens samples against one "
+          "with 2K from another scrambling of the sequence (no sample shared, so the difference "
+          "is the K truth's error plus the smaller one of the 2K), and each preset scored "
+          "against both: the largest change of its sRGB PSNR.\n\n"
+          "| shot | truth K vs 2K, PSNR sRGB dB | in the halo band | in the near-edge band | "
+          "largest change of a preset's PSNR, dB |\n"
+          "|---|---|---|---|---|\n";
     for (const ShotSummary& s : in.shots)
       md << "| " << s.name << " | " << format_number(s.truth_k_vs_2k_psnr, 2) << " | "
+         << format_number(s.truth_k_vs_2k_halo_psnr, 2) << " | "
+         << format_number(s.truth_k_vs_2k_near_psnr, 2) << " | "
          << format_number(s.max_convergence_delta, 3) << " |\n";
   }
   if (in.gallery) {

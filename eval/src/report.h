@@ -28,7 +28,10 @@ struct ShotSummary {
   Motion motion = Motion::None;
   std::vector<std::pair<std::string, std::string>> crops;  // what, file
   RegionCounts counts;
-  double truth_k_vs_2k_psnr = NAN, max_convergence_delta = NAN;
+  // --convergence: the truth with K lens samples against the one with 2K (sRGB PSNR), over
+  // the whole frame and in the halo and near-edge bands (NaN where a band has no pixel).
+  double truth_k_vs_2k_psnr = NAN, truth_k_vs_2k_halo_psnr = NAN, truth_k_vs_2k_near_psnr = NAN;
+  double max_convergence_delta = NAN;
 };
 
 struct ReportInputs {

@@ -241,6 +241,9 @@ void run(const Options& o, const Services& services) {
     if (o.convergence) {
       engine::ThinLensSettings twice = thin_lens;
       twice.samples = 2 * o.samples;
+      // Another scrambling: the reference shares no sample with the truth, so the difference
+      // measures the truth's error (plus the reference's own, smaller) rather than half of it.
+      twice.sequence = 1;
       truth_2k = truth_of(camera, twice, "truth, 2K samples");
       summary.truth_k_vs_2k_psnr =
           psnr_srgb(truth.color(), truth_2k.color(), everything(width, height));
@@ -313,6 +316,14 @@ void run(const Options& o, const Services& services) {
         summary.counts.halo_pixels = regions.halo.count();
         summary.counts.near_pixels = regions.near.count();
         summary.counts.moving_pixels = moving_pixels(pan_truth_views);
+        if (o.convergence) {
+          if (summary.counts.halo_pixels > 0)
+            summary.truth_k_vs_2k_halo_psnr =
+                psnr_srgb(truth.color(), truth_2k.color(), regions.halo);
+          if (summary.counts.near_pixels > 0)
+            summary.truth_k_vs_2k_near_psnr =
+                psnr_srgb(truth.color(), truth_2k.color(), regions.near);
+        }
       }
       row.shot = shot->name;
       row.scene = shot->scene;
@@ -372,9 +383,10 @@ void run(const Options& o, const Services& services) {
   for (const ShotSummary& s : summaries)
     if (o.convergence)
       std::printf(
-          "convergence %s: truth K vs 2K %.2f dB; largest change of a preset's PSNR "
-          "%.3f dB\n",
-          s.name.c_str(), s.truth_k_vs_2k_psnr, s.max_convergence_delta);
+          "convergence %s: truth K vs 2K %.2f dB (halo band %.2f, near-edge band %.2f); "
+          "largest change of a preset's PSNR %.3f dB\n",
+          s.name.c_str(), s.truth_k_vs_2k_psnr, s.truth_k_vs_2k_halo_psnr,
+          s.truth_k_vs_2k_near_psnr, s.max_convergence_delta);
   std::printf("wrote %s (with eval.csv, eval.json, chart_psnr and chart_ssim .svg/.png%s)\n",
               (o.out_dir / "report.md").string().c_str(), o.gallery ? ", gallery/" : "");
 }
