@@ -343,6 +343,46 @@ TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
 // pixels sharp, so the square keeps a hard edge. The near-edge band must show that, and
 // score a near layer scattered over the background (the usual fix, done here in the test)
 // clearly better.
+// A flat polygon on a dark ground, drawn analytically (4x4 subsamples a pixel): blades 0 is a
+// circle, else a regular polygon with its corners on the circle of radius r.
+postfx::RgbImage flat_aperture(int size, float r, int blades, float right_half_gain = 1.0f) {
+  postfx::RgbImage img(size, size);
+  const float c = 0.5f * size;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      int in = 0;
+      for (int sy = 0; sy < 4; ++sy)
+        for (int sx = 0; sx < 4; ++sx) {
+          const double dx = x + (sx + 0.5) / 4 - c, dy = y + (sy + 0.5) / 4 - c;
+          double radius = std::hypot(dx, dy);
+          if (blades >= 3) {
+            const double sector = 2.0 * 3.14159265358979 / blades;
+            const double a = std::atan2(dy, dx);
+            radius *= std::cos(a - sector * std::floor(a / sector + 0.5)) / std::cos(0.5 * sector);
+          }
+          in += radius <= r;
+        }
+      const float v = 0.01f + 10.0f * in / 16.0f * (x >= c ? right_half_gain : 1.0f);
+      for (int ch = 0; ch < 3; ++ch) img.c[ch].at(x, y) = v;
+    }
+  return img;
+}
+
+// Asymmetry is measured against the truth's sectors: a perfect pentagon is not lopsided for its
+// own shape (its 8 sectors alone spread by 0.054, over the 0.05), a dimmed side is.
+TEST(Metrics, AsymmetryIsAgainstTheTruthsOwnSectors) {
+  constexpr int kSize = 128;
+  const eval::Highlight light{kSize / 2.0f, kSize / 2.0f, 48.0f};
+  const postfx::RgbImage pentagon = flat_aperture(kSize, 24.0f, 5);
+  const postfx::RgbImage circle = flat_aperture(kSize, 24.0f, 0);
+  const std::vector<double> truth_sectors = eval::sector_means(pentagon.view(), light);
+  EXPECT_LT(eval::bokeh_shape(circle.view(), light).asymmetry, 0.01);
+  EXPECT_GT(eval::bokeh_shape(pentagon.view(), light).asymmetry, 0.04);
+  EXPECT_LT(eval::bokeh_shape(pentagon.view(), light, {}, truth_sectors).asymmetry, 1e-9);
+  const postfx::RgbImage lopsided = flat_aperture(kSize, 24.0f, 5, 0.85f);
+  EXPECT_GT(eval::bokeh_shape(lopsided.view(), light, {}, truth_sectors).asymmetry, 0.05);
+}
+
 TEST(Metrics, NearEdgeBandCatchesHardNearEdges) {
   constexpr int kW = 192, kH = 128;
   const Lens lens{100.0f, 2.0f, 4.0f};  // the square's CoC about -20 px

@@ -371,8 +371,27 @@ HighlightMatch match_highlight(const postfx::ConstRgbView& image, const postfx::
   return m;
 }
 
+std::vector<double> sector_means(const postfx::ConstRgbView& image, const Highlight& h) {
+  const HighlightWindow win = window_of(image, h);
+  const float r = 0.5f * h.diameter_px;
+  std::vector<double> sectors(8, 0.0), pixels(8, 0.0);
+  for (int y = win.y0; y <= win.y1; ++y)
+    for (int x = win.x0; x <= win.x1; ++x) {
+      const double dx = x + 0.5 - h.x, dy = y + 0.5 - h.y;
+      if (std::hypot(dx, dy) > 1.2 * r) continue;
+      // Mean per pixel: the sectors hold unequal pixel counts.
+      const double turn = std::atan2(dy, dx) / (2.0 * 3.14159265358979) + 0.5;
+      const auto k = static_cast<std::size_t>(std::min(7.0, std::floor(turn * 8.0)));
+      sectors[k] += std::max(luminance(image, x, y) - win.background, 0.0);
+      pixels[k] += 1;
+    }
+  for (std::size_t k = 0; k < 8; ++k) sectors[k] /= std::max(pixels[k], 1.0);
+  return sectors;
+}
+
 BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
-                       const std::vector<double>& reference_profile) {
+                       const std::vector<double>& reference_profile,
+                       const std::vector<double>& reference_sectors) {
   const HighlightWindow win = window_of(image, h);
   const float r = 0.5f * h.diameter_px;
   double inner = 0, inner_n = 0;
@@ -385,7 +404,6 @@ BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
   const double plateau = inner_n > 0 ? inner / inner_n : 0.0;
   BokehShape shape;
   double both = 0, either = 0;
-  std::array<double, 8> sectors{}, sector_pixels{};
   for (int y = win.y0; y <= win.y1; ++y)
     for (int x = win.x0; x <= win.x1; ++x) {
       const double v = luminance(image, x, y) - win.background;
@@ -393,17 +411,13 @@ BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
       const bool disc = std::hypot(x + 0.5f - h.x, y + 0.5f - h.y) <= r;
       both += lit && disc;
       either += lit || disc;
-      const double dx = x + 0.5 - h.x, dy = y + 0.5 - h.y;
-      if (std::hypot(dx, dy) <= 1.2 * r) {  // mean per pixel: sectors hold unequal pixel counts
-        const double turn = std::atan2(dy, dx) / (2.0 * 3.14159265358979) + 0.5;
-        const auto k = static_cast<std::size_t>(std::min(7.0, std::floor(turn * 8.0)));
-        sectors[k] += std::max(v, 0.0);
-        sector_pixels[k] += 1;
-      }
     }
   shape.iou = either > 0 ? both / either : 0.0;
+  std::vector<double> sectors = sector_means(image, h);
+  if (reference_sectors.size() == sectors.size())
+    for (std::size_t k = 0; k < sectors.size(); ++k)
+      sectors[k] = reference_sectors[k] > 0 ? sectors[k] / reference_sectors[k] : 0.0;
   double mean = 0, var = 0;
-  for (std::size_t k = 0; k < 8; ++k) sectors[k] /= std::max(sector_pixels[k], 1.0);
   for (const double e : sectors) mean += e / 8.0;
   for (const double e : sectors) var += (e - mean) * (e - mean) / 8.0;
   shape.asymmetry = mean > 0 ? std::sqrt(var) / mean : 1.0;

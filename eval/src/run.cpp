@@ -64,6 +64,7 @@ struct Regions {
   Mask everything, halo, near;
   std::vector<Highlight> lights;
   std::vector<std::vector<double>> truth_profiles;
+  std::vector<std::vector<double>> truth_sectors;  // sector_means() of each light in the truth
   MinimumCounts minimum;
   std::optional<SsimReference> truth_ssim;  // the truth's side of every preset's SSIM
 };
@@ -110,7 +111,8 @@ void score(Row& row, postfx::DepthOfField& dof, const postfx::RgbImage& out,
   if (row.counts.highlights >= g.minimum.highlights) {
     std::array<double, 6> sum{};
     for (std::size_t i = 0; i < g.lights.size(); ++i) {
-      const BokehShape b = bokeh_shape(out.view(), g.lights[i], g.truth_profiles[i]);
+      const BokehShape b =
+          bokeh_shape(out.view(), g.lights[i], g.truth_profiles[i], g.truth_sectors[i]);
       sum[0] += b.iou;
       sum[1] += b.asymmetry;
       sum[2] += b.ripple;
@@ -310,8 +312,10 @@ void run(const Options& o, const Services& services) {
         regions.halo = halo_band(sharp.depth_view(), coc.view(), 8);
         regions.near = near_edge_band(sharp.depth_view(), coc.view());
         regions.lights = find_highlights(sharp.color(), coc.view());
-        for (const Highlight& h : regions.lights)
+        for (const Highlight& h : regions.lights) {
           regions.truth_profiles.push_back(radial_profile(truth.color(), h));
+          regions.truth_sectors.push_back(sector_means(truth.color(), h));
+        }
         summary.counts.highlights = regions.lights.size();
         summary.counts.halo_pixels = regions.halo.count();
         summary.counts.near_pixels = regions.near.count();

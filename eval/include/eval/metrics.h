@@ -84,14 +84,22 @@ std::vector<double> radial_profile(const postfx::ConstRgbView& image, const High
 // How a highlight's bokeh compares with the ideal disc of its diameter:
 struct BokehShape {
   double iou = 0;         // area overlap of the pixels above half the plateau, with the disc
-  double asymmetry = 0;   // spread of the energy over 8 sectors about the centre: std / mean
+  double asymmetry = 0;   // spread over 8 sectors about the centre of the mean energy, each over
+                          // the reference's in that sector (uniform without one): std / mean
   double ripple = 0;      // RMS of the radial profile about 1 over radii 0.1..0.8 (rings)
   double edge_error = 0;  // RMS of the radial profile minus the reference's over 0.6..1.4
 };
 // `reference_profile` is radial_profile() of the ground truth (empty: edge_error against the
-// ideal step at radius 1).
+// ideal step at radius 1), `reference_sectors` its sector_means() (empty: a round disc's equal
+// sectors). Against the truth's sectors a polygon is not counted lopsided for its own shape: a
+// perfect pentagon's 8 sectors alone spread by 0.054.
 BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
-                       const std::vector<double>& reference_profile = {});
+                       const std::vector<double>& reference_profile = {},
+                       const std::vector<double>& reference_sectors = {});
+
+// A highlight's mean above-background luminance per pixel in 8 sectors of 45 degrees about its
+// centre, out to 1.2 radii (sector 0 starts at -180 degrees, image y down).
+std::vector<double> sector_means(const postfx::ConstRgbView& image, const Highlight& h);
 
 // A highlight's disc against the ground truth's, each above its own background (as
 // bokeh_shape measures it): the energy within 1.3 radii over the truth's (1: energy-true), and
