@@ -55,6 +55,93 @@ HWY_INLINE hn::Vec<D> SampleWeight(D d, hn::Vec<D> sample_coc, hn::Vec<D> centre
   return hn::Div(hn::Mul(cover, hn::Set(d, area)), hn::Mul(hn::Mul(hn::Set(d, unit_area), rr), rr));
 }
 
+// A sample's offset from the pixel and its aperture distances (far: upright, near: turned
+// when the lens inverts near discs), the same for every pixel of a reach.
+struct SampleOffset {
+  int x, y;
+  float far_distance, near_distance;
+};
+
+// The gather of the Lanes(d) quarter-res pixels from (x, y) on, whose tiles share one reach
+// (so `offsets`, area and spacing). Per lane the same arithmetic whatever the vector's width.
+template <class D>
+HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_coc,
+                             ConstImageView share, const LayeredHalf& out,
+                             const std::vector<SampleOffset>& offsets, float area, float spacing,
+                             float unit_area, bool inverts, int x, int y) {
+  const hn::RebindToSigned<D> di;
+  using V = hn::Vec<D>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = half_coc.width, h = half_coc.height;
+  const V centre = hn::LoadU(d, half_coc.row(y) + x);
+  const V centre_radius = hn::Mul(hn::Abs(centre), hn::Set(d, 0.25f));
+  V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
+  V hr = nr, hg = nr, hb = nr, hw = nr;
+  const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
+  for (const SampleOffset& o : offsets) {
+    const int ox = o.x, oy = o.y;
+    const int qx = x + ox, qy = y + oy;
+    if (qy < 0 || qy >= h) continue;  // off the image for every lane: skipped, as the reference
+    // A sample whose lanes straddle the image's left or right edge: the lanes off it load 0
+    // and weigh nothing (the reference skips them), so the border needs no scalar pixels.
+    const bool straddles = qx < 0 || qx + n > w;
+    const auto on_image = straddles
+                              ? hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
+                                                          hn::Gt(hn::Set(di, w), hn::Iota(di, qx))))
+                              : hn::FirstN(d, static_cast<std::size_t>(n));
+    auto load = [&](ConstImageView plane) {
+      if (!straddles) return hn::LoadU(d, plane.row(qy) + qx);
+      HWY_ALIGN float lane[2 * kLayeredTileHalf];
+      for (int k = 0; k < n; ++k)
+        lane[k] = qx + k >= 0 && qx + k < w ? plane.row(qy)[qx + k] : 0.0f;
+      return hn::Load(d, lane);
+    };
+    const V far_dist = hn::Set(d, o.far_distance);
+    const V sc = load(half_coc);
+    const V dist =
+        inverts ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)), hn::Set(d, o.near_distance), far_dist)
+                : far_dist;
+    const V wt = hn::IfThenElseZero(
+        on_image, hn::Mul(load(share), SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area,
+                                                    spacing, unit_area)));
+    const V r = load(half.c[0]);
+    const V g = load(half.c[1]);
+    const V b = load(half.c[2]);
+    const auto is_near = hn::Le(sc, near_min);
+    const V wn = hn::IfThenElseZero(is_near, wt), wf = hn::IfThenZeroElse(is_near, wt);
+    const auto is_hole = hn::AndNot(is_near, on_image);  // on the image and not near
+    nr = hn::Add(nr, hn::Mul(wn, r));
+    ng = hn::Add(ng, hn::Mul(wn, g));
+    nb = hn::Add(nb, hn::Mul(wn, b));
+    nw = hn::Add(nw, wn);
+    fr = hn::Add(fr, hn::Mul(wf, r));
+    fg = hn::Add(fg, hn::Mul(wf, g));
+    fb = hn::Add(fb, hn::Mul(wf, b));
+    fw = hn::Add(fw, wf);
+    hr = hn::Add(hr, hn::IfThenElseZero(is_hole, r));
+    hg = hn::Add(hg, hn::IfThenElseZero(is_hole, g));
+    hb = hn::Add(hb, hn::IfThenElseZero(is_hole, b));
+    hw = hn::Add(hw, hn::IfThenElseZero(is_hole, one));
+  }
+  const V alpha = hn::Min(nw, one);
+  const auto has_near = hn::Gt(nw, hn::Zero(d));
+  const V k = hn::Div(alpha, nw);
+  hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nr, k)), d, out.near_rgb.c[0].row(y) + x);
+  hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(ng, k)), d, out.near_rgb.c[1].row(y) + x);
+  hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nb, k)), d, out.near_rgb.c[2].row(y) + x);
+  hn::StoreU(hn::IfThenElseZero(has_near, alpha), d, out.near_alpha.row(y) + x);
+  const auto has_far = hn::Gt(fw, hn::Set(d, 1e-6f));
+  const auto has_hole = hn::Gt(hw, hn::Zero(d));
+  const V* far[3] = {&fr, &fg, &fb};
+  const V* hole[3] = {&hr, &hg, &hb};
+  for (int ch = 0; ch < 3; ++ch) {
+    const V c = hn::LoadU(d, half.c[ch].row(y) + x);
+    const V v = hn::IfThenElse(has_far, hn::Div(*far[ch], fw),
+                               hn::IfThenElse(has_hole, hn::Div(*hole[ch], hw), c));
+    hn::StoreU(v, d, out.far_rgb.c[ch].row(y) + x);
+  }
+}
+
 void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
                 ConstImageView half_coc, ConstImageView share, ConstImageView reach,
                 const LayeredHalf& out, int y0, int y1) {
@@ -69,27 +156,26 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
         ref::layered_gather(t, lens, half, half_coc, share, reach, out, x, y);
     return;
   }
+  // One tile's pixels a vector; two tiles' where the vector holds 16 lanes (AVX-512, wide
+  // SVE) and the neighbour tile has the same reach.
   const hn::CappedTag<float, kLayeredTileHalf> d;
-  const hn::RebindToSigned<decltype(d)> di;
-  using V = hn::Vec<decltype(d)>;
-  const int n = static_cast<int>(hn::Lanes(d));
-  const int w = half_coc.width, h = half_coc.height;
+  const hn::CappedTag<float, 2 * kLayeredTileHalf> d2;
+  const int n = static_cast<int>(hn::Lanes(d)), n2 = static_cast<int>(hn::Lanes(d2));
+  const int w = half_coc.width;
   const int ring_count = static_cast<int>(t.ring_x.size());
-  // The samples' offsets and aperture distances for one reach, kept while the reach repeats.
-  struct SampleOffset {
-    int x, y;
-    float far_distance, near_distance;
-  };
+  // The samples for one reach, kept while the reach repeats.
   std::vector<SampleOffset> offsets;
   float table_reach = -1.0f, spacing = 1.0f, area = 1.0f;
   bool texels = true;
   int count = 0;
   for (int y = y0; y < y1; ++y) {
-    for (int x = 0; x < w; x += n) {
-      const float r_half = 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf);
+    for (int x = 0; x < w;) {
+      const int tx = x / kLayeredTileHalf, ty = y / kLayeredTileHalf;
+      const float r_half = 0.5f * reach.at(tx, ty);
       if (r_half < 0.25f || x + n > w) {
         for (int i = x; i < std::min(x + n, w); ++i)
           ref::layered_gather(t, lens, half, half_coc, share, reach, out, i, y);
+        x += n;
         continue;
       }
       if (r_half != table_reach) {  // neighbouring tiles mostly share the dilated reach
@@ -117,72 +203,16 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
               inverts ? shape.apertureDistance(offset, true, glm::vec2(0.0f)) : o.far_distance;
         }
       }
-      const V centre = hn::LoadU(d, half_coc.row(y) + x);
-      const V centre_radius = hn::Mul(hn::Abs(centre), hn::Set(d, 0.25f));
-      V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
-      V hr = nr, hg = nr, hb = nr, hw = nr;
-      const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
-      for (const SampleOffset& o : offsets) {
-        const int ox = o.x, oy = o.y;
-        const int qx = x + ox, qy = y + oy;
-        if (qy < 0 || qy >= h) continue;  // off the image for every lane: skipped, as the reference
-        // A sample whose lanes straddle the image's left or right edge: the lanes off it load 0
-        // and weigh nothing (the reference skips them), so the border needs no scalar pixels.
-        const bool straddles = qx < 0 || qx + n > w;
-        const auto on_image =
-            straddles ? hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
-                                                  hn::Gt(hn::Set(di, w), hn::Iota(di, qx))))
-                      : hn::FirstN(d, static_cast<std::size_t>(n));
-        auto load = [&](ConstImageView plane) {
-          if (!straddles) return hn::LoadU(d, plane.row(qy) + qx);
-          HWY_ALIGN float lane[kLayeredTileHalf];
-          for (int k = 0; k < n; ++k)
-            lane[k] = qx + k >= 0 && qx + k < w ? plane.row(qy)[qx + k] : 0.0f;
-          return hn::Load(d, lane);
-        };
-        const V far_dist = hn::Set(d, o.far_distance);
-        const V sc = load(half_coc);
-        const V dist =
-            inverts ? hn::IfThenElse(hn::Lt(sc, hn::Zero(d)), hn::Set(d, o.near_distance), far_dist)
-                    : far_dist;
-        const V wt = hn::IfThenElseZero(
-            on_image, hn::Mul(load(share), SampleWeight(d, sc, centre, centre_radius, 0.25f, dist,
-                                                        area, spacing, unit_area)));
-        const V r = load(half.c[0]);
-        const V g = load(half.c[1]);
-        const V b = load(half.c[2]);
-        const auto is_near = hn::Le(sc, near_min);
-        const V wn = hn::IfThenElseZero(is_near, wt), wf = hn::IfThenZeroElse(is_near, wt);
-        const auto is_hole = hn::AndNot(is_near, on_image);  // on the image and not near
-        nr = hn::Add(nr, hn::Mul(wn, r));
-        ng = hn::Add(ng, hn::Mul(wn, g));
-        nb = hn::Add(nb, hn::Mul(wn, b));
-        nw = hn::Add(nw, wn);
-        fr = hn::Add(fr, hn::Mul(wf, r));
-        fg = hn::Add(fg, hn::Mul(wf, g));
-        fb = hn::Add(fb, hn::Mul(wf, b));
-        fw = hn::Add(fw, wf);
-        hr = hn::Add(hr, hn::IfThenElseZero(is_hole, r));
-        hg = hn::Add(hg, hn::IfThenElseZero(is_hole, g));
-        hb = hn::Add(hb, hn::IfThenElseZero(is_hole, b));
-        hw = hn::Add(hw, hn::IfThenElseZero(is_hole, one));
-      }
-      const V alpha = hn::Min(nw, one);
-      const auto has_near = hn::Gt(nw, hn::Zero(d));
-      const V k = hn::Div(alpha, nw);
-      hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nr, k)), d, out.near_rgb.c[0].row(y) + x);
-      hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(ng, k)), d, out.near_rgb.c[1].row(y) + x);
-      hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nb, k)), d, out.near_rgb.c[2].row(y) + x);
-      hn::StoreU(hn::IfThenElseZero(has_near, alpha), d, out.near_alpha.row(y) + x);
-      const auto has_far = hn::Gt(fw, hn::Set(d, 1e-6f));
-      const auto has_hole = hn::Gt(hw, hn::Zero(d));
-      const V* far[3] = {&fr, &fg, &fb};
-      const V* hole[3] = {&hr, &hg, &hb};
-      for (int ch = 0; ch < 3; ++ch) {
-        const V c = hn::LoadU(d, half.c[ch].row(y) + x);
-        const V v = hn::IfThenElse(has_far, hn::Div(*far[ch], fw),
-                                   hn::IfThenElse(has_hole, hn::Div(*hole[ch], hw), c));
-        hn::StoreU(v, d, out.far_rgb.c[ch].row(y) + x);
+      const bool pair = n2 == 2 * n && n == kLayeredTileHalf && x + n2 <= w &&
+                        tx + 1 < reach.width && 0.5f * reach.at(tx + 1, ty) == r_half;
+      if (pair) {
+        GatherVector(d2, half, half_coc, share, out, offsets, area, spacing, unit_area, inverts, x,
+                     y);
+        x += n2;
+      } else {
+        GatherVector(d, half, half_coc, share, out, offsets, area, spacing, unit_area, inverts, x,
+                     y);
+        x += n;
       }
     }
   }
