@@ -413,13 +413,21 @@ BokehShape bokeh_shape(const postfx::ConstRgbView& image, const Highlight& h,
       either += lit || disc;
     }
   shape.iou = either > 0 ? both / either : 0.0;
-  std::vector<double> sectors = sector_means(image, h);
-  if (reference_sectors.size() == sectors.size())
-    for (std::size_t k = 0; k < sectors.size(); ++k)
-      sectors[k] = reference_sectors[k] > 0 ? sectors[k] / reference_sectors[k] : 0.0;
-  double mean = 0, var = 0;
-  for (const double e : sectors) mean += e / 8.0;
-  for (const double e : sectors) var += (e - mean) * (e - mean) / 8.0;
+  // Each sector against the reference's, scaled to the same total: a difference, not a ratio,
+  // so a sector the truth leaves nearly dark (a disc cut by a bar) does not blow up.
+  const std::vector<double> sectors = sector_means(image, h);
+  std::vector<double> expected(sectors.size(), 1.0);
+  if (reference_sectors.size() == sectors.size()) expected = reference_sectors;
+  double total = 0, expected_total = 0;
+  for (std::size_t k = 0; k < sectors.size(); ++k) {
+    total += sectors[k];
+    expected_total += expected[k];
+  }
+  const double scale = expected_total > 0 ? total / expected_total : 0.0;
+  const double mean = total / 8.0;
+  double var = 0;
+  for (std::size_t k = 0; k < sectors.size(); ++k)
+    var += (sectors[k] - scale * expected[k]) * (sectors[k] - scale * expected[k]) / 8.0;
   shape.asymmetry = mean > 0 ? std::sqrt(var) / mean : 1.0;
   constexpr int kBins = 24;
   const std::vector<double> profile = radial_profile(image, h, kBins);

@@ -84,8 +84,9 @@ std::vector<double> radial_profile(const postfx::ConstRgbView& image, const High
 // How a highlight's bokeh compares with the ideal disc of its diameter:
 struct BokehShape {
   double iou = 0;         // area overlap of the pixels above half the plateau, with the disc
-  double asymmetry = 0;   // spread over 8 sectors about the centre of the mean energy, each over
-                          // the reference's in that sector (uniform without one): std / mean
+  double asymmetry = 0;   // RMS over 8 sectors about the centre of the mean energy less the
+                          // reference's scaled to the same total (a round disc's equal sectors
+                          // without one), over the mean: std / mean for a round disc
   double ripple = 0;      // RMS of the radial profile about 1 over radii 0.1..0.8 (rings)
   double edge_error = 0;  // RMS of the radial profile minus the reference's over 0.6..1.4
 };
