@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "aperture_shape.h"
 #include "base/srgb.h"
 #include "engine/renderer.h"
 #include "engine/thin_lens.h"
@@ -343,25 +344,18 @@ TEST(Metrics, BokehShapeCatchesLopsidedPoissonAndOneComponentRipple) {
 // pixels sharp, so the square keeps a hard edge. The near-edge band must show that, and
 // score a near layer scattered over the background (the usual fix, done here in the test)
 // clearly better.
-// A flat polygon on a dark ground, drawn analytically (4x4 subsamples a pixel): blades 0 is a
-// circle, else a regular polygon with its corners on the circle of radius r.
+// A flat aperture (tests/aperture_shape.h) of radius r on a dark ground, 4x4 subsamples a pixel.
 postfx::RgbImage flat_aperture(int size, float r, int blades, float right_half_gain = 1.0f) {
   postfx::RgbImage img(size, size);
   const float c = 0.5f * size;
+  const base::Aperture aperture{blades, 0.0f, 1.0f};
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       int in = 0;
       for (int sy = 0; sy < 4; ++sy)
-        for (int sx = 0; sx < 4; ++sx) {
-          const double dx = x + (sx + 0.5) / 4 - c, dy = y + (sy + 0.5) / 4 - c;
-          double radius = std::hypot(dx, dy);
-          if (blades >= 3) {
-            const double sector = 2.0 * 3.14159265358979 / blades;
-            const double a = std::atan2(dy, dx);
-            radius *= std::cos(a - sector * std::floor(a / sector + 0.5)) / std::cos(0.5 * sector);
-          }
-          in += radius <= r;
-        }
+        for (int sx = 0; sx < 4; ++sx)
+          in += testutil::inside_disc(aperture, (x + (sx + 0.5) / 4 - c) / r,
+                                      (y + (sy + 0.5) / 4 - c) / r, false);
       const float v = 0.01f + 10.0f * in / 16.0f * (x >= c ? right_half_gain : 1.0f);
       for (int ch = 0; ch < 3; ++ch) img.c[ch].at(x, y) = v;
     }

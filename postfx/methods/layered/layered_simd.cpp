@@ -166,8 +166,6 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
   // The samples for one reach, kept while the reach repeats.
   std::vector<SampleOffset> offsets;
   float table_reach = -1.0f, spacing = 1.0f, area = 1.0f;
-  bool texels = true;
-  int count = 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < w;) {
       const int tx = x / kLayeredTileHalf, ty = y / kLayeredTileHalf;
@@ -182,8 +180,8 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
         table_reach = r_half;
         const int dense = static_cast<int>(std::floor(r_half + 0.5f));
         const int side = 2 * dense + 1;
-        texels = side * side <= ring_count;
-        count = texels ? side * side : ring_count;
+        const bool texels = side * side <= ring_count;
+        const int count = texels ? side * side : ring_count;
         spacing = texels ? 1.0f : r_half / static_cast<float>(t.rings);
         area = texels ? 1.0f : glsl::layeredSampleArea(spacing);
         offsets.resize(static_cast<std::size_t>(count));
@@ -226,7 +224,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = coc.width, h = coc.height;
   const int hw = layers.near_alpha.width, hh = layers.near_alpha.height;
-  HWY_ALIGN float slight[3][2 * kLayeredTileHalf];
+  HWY_ALIGN float slight[3][2 * kLayeredTileHalf] = {};  // read only where some lane needs it
   // The two quarter-res rows a full-res row blends, spread to full-res width block by block as
   // the blend first needs them: plane k's texel left (bilinearTaps' lo.x) and right (hi.x) of
   // each pixel at 2k w and (2k + 1) w, so the blend loads lanes instead of gathering them.
@@ -304,29 +302,30 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       // unless no lane needs it: blurred past kLayeredSlightTo, a pixel takes the far layer alone.
       const bool slight_needed =
           !hn::AllTrue(d, hn::Le(hn::Set(d, glsl::kLayeredSlightTo), hn::Abs(c)));
-      V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
-      const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
-      const int slight_dense = slight_needed ? dense : -1;
-      for (int dy = -slight_dense; dy <= slight_dense; ++dy)
-        for (int dx = -slight_dense; dx <= slight_dense; ++dx) {
-          const int qx = x + dx, qy = y + dy;
-          const V qc = hn::LoadU(d, coc.row(qy) + qx);
-          const V dist = hn::Set(d, std::sqrt(static_cast<float>(dx * dx + dy * dy)));
-          const V wt = hn::IfThenZeroElse(
-              hn::Le(qc, near_min),
-              SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, 1.0f, 3.14159265f));
-          sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx))));
-          sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx))));
-          sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx))));
-          sw = hn::Add(sw, wt);
-          if (dx != 0 || dy != 0) others = hn::Add(others, wt);
+      if (slight_needed) {
+        V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
+        const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
+        for (int dy = -dense; dy <= dense; ++dy)
+          for (int dx = -dense; dx <= dense; ++dx) {
+            const int qx = x + dx, qy = y + dy;
+            const V qc = hn::LoadU(d, coc.row(qy) + qx);
+            const V dist = hn::Set(d, std::sqrt(static_cast<float>(dx * dx + dy * dy)));
+            const V wt = hn::IfThenZeroElse(
+                hn::Le(qc, near_min),
+                SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, 1.0f, 3.14159265f));
+            sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx))));
+            sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx))));
+            sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx))));
+            sw = hn::Add(sw, wt);
+            if (dx != 0 || dy != 0) others = hn::Add(others, wt);
+          }
+        // Nothing else reaches a lane's pixel: itself, exactly, as the reference.
+        const auto has = hn::Gt(others, hn::Zero(d));
+        const V* sums[3] = {&sr, &sg, &sb};
+        for (int ch = 0; ch < 3; ++ch) {
+          const V sharp = SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x));
+          hn::Store(hn::IfThenElse(has, hn::Div(*sums[ch], sw), sharp), d, slight[ch]);
         }
-      // Nothing else reaches a lane's pixel: itself, exactly, as the reference.
-      const auto has = hn::Gt(others, hn::Zero(d));
-      const V* sums[3] = {&sr, &sg, &sb};
-      for (int ch = 0; ch < 3; ++ch) {
-        const V sharp = SanitizeColor(d, hn::LoadU(d, color.c[ch].row(y) + x));
-        hn::Store(hn::IfThenElse(has, hn::Div(*sums[ch], sw), sharp), d, slight[ch]);
       }
       // The layers' upsampling (layeredTaps: the texel pair either side of each lane's pixel,
       // with the reference's fractions and clamping, from the spread rows) and the blend, op
