@@ -29,3 +29,7 @@ if(BOKEH_HAVE_GL)
   target_compile_definitions(gl_bench PRIVATE "BOKEH_SCENE_DIR=\"${CMAKE_BINARY_DIR}/assets\"")
   add_dependencies(gl_bench scenes)
 endif()
+
+# game_bench: the game's display tone map per SIMD target (README, "The game sample").
+add_executable(game_bench game_bench.cpp)
+target_link_libraries(game_bench PRIVATE game_core hwy::hwy benchmark::benchmark)

@@ -11,12 +11,13 @@ add_library(game_core STATIC
   src/script.cpp
   src/simulation.cpp
   src/frame_path.cpp
+  src/display_encode.cpp
   src/sights.cpp
   src/headless.cpp
   src/window_input.cpp
 )
-target_include_directories(game_core PUBLIC include)
-target_link_libraries(game_core PUBLIC engine postfx glm::glm PRIVATE OpenImageIO::OpenImageIO)
+target_include_directories(game_core PUBLIC include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(game_core PUBLIC engine postfx glm::glm PRIVATE OpenImageIO::OpenImageIO hwy::hwy)
 
 # dofgame. The window needs GLFW, Dear ImGui and epoxy (Debian packages); Debian ships ImGui's
 # GLFW and OpenGL 3 backends only as source, so they are compiled from the package's path.

@@ -38,7 +38,7 @@ gtest_discover_tests(shots_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The game sample: everything but the window, on simulated time.
 add_executable(game_tests test_game.cpp test_game_abuse.cpp)
-target_link_libraries(game_tests PRIVATE game_core GTest::gtest_main)
+target_link_libraries(game_tests PRIVATE game_core hwy::hwy GTest::gtest_main)
 target_compile_definitions(game_tests PRIVATE "BOKEH_SCENE_DIR=\"${BOKEH_SCENE_DIR}\""
                                              "BOKEH_GAME_ASSETS=\"${CMAKE_SOURCE_DIR}/assets/game\"")
 add_dependencies(game_tests scenes)

@@ -11,9 +11,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include <hwy/highway.h>
+
+#include "base/srgb.h"
 #include "engine/scene.h"
 #include "game/clock.h"
 #include "game/collision.h"
+#include "game/display_encode.h"
 #include "game/focus.h"
 #include "game/game.h"
 #include "game/headless.h"
@@ -91,6 +95,59 @@ TEST(FocusPull, RetargetMidPullNeverPassesTheNewTarget) {
   for (int i = 0; i < 18; ++i) back.update(2.0f, kDt);
   for (int i = 0; i < 60; ++i) back.update(8.0f, kDt);
   EXPECT_NEAR(back.distance_m(), 8.0f, 0.1f);
+}
+
+// --- display encode -----------------------------------------------------------------------
+
+// Every SIMD target this CPU runs gives encode_srgb8's bytes, the exact curve's code at the
+// anchors, and turns what is not a colour (NaN, negative, infinite) into black or white.
+TEST(DisplayEncode, SimdRowsMatchTheScalarTableOnEveryTarget) {
+  std::vector<float> r, g, b;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  const float specials[] = {0.0f, -0.0f, 1.0f, 0.5f, -1.0f, nan, inf, -inf, 1e-8f, 2.0f};
+  for (float v : specials) r.push_back(v);
+  // Values on and beside every third table step's rounding boundary, where rounding instead
+  // of truncating the index would pick the neighbouring entry.
+  for (int i = 0; i < game::kDisplayLutSize; i += 3) {
+    const float edge = (static_cast<float>(i) + 0.5f) / game::kDisplayLutSize;
+    r.push_back(std::nextafter(edge, 0.0f));
+    r.push_back(edge);
+    r.push_back(std::nextafter(edge, 2.0f));
+  }
+  r.push_back(0.25f);  // an odd length: the row's tail takes the scalar path
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    g.push_back(r[(i * 7 + 3) % r.size()]);
+    b.push_back(r[(i * 13 + 5) % r.size()]);
+  }
+  const int n = static_cast<int>(r.size());
+  ASSERT_NE(n % 16, 0);
+  const std::uint32_t* lut = game::display_lut().data();
+  for (const float scale : {1.0f, 0.75f, 4.0f}) {
+    std::vector<std::uint8_t> want(static_cast<std::size_t>(n) * 4);
+    for (int x = 0; x < n; ++x) {
+      want[4 * x + 0] = game::encode_srgb8(lut, r[x], scale);
+      want[4 * x + 1] = game::encode_srgb8(lut, g[x], scale);
+      want[4 * x + 2] = game::encode_srgb8(lut, b[x], scale);
+      want[4 * x + 3] = 255;
+    }
+    const std::int64_t compiled = HWY_SCALAR | HWY_SSE4 | HWY_AVX2 | HWY_AVX3;
+    for (std::int64_t t = compiled & hwy::SupportedTargets(); t != 0; t &= t - 1) {
+      const std::int64_t target = t & -t;
+      hwy::SetSupportedTargetsForTest(target);
+      std::vector<std::uint8_t> got(want.size(), 7);
+      game::encode_rgba8_row(r.data(), g.data(), b.data(), n, scale, got.data());
+      hwy::SetSupportedTargetsForTest(0);
+      EXPECT_EQ(got, want) << hwy::TargetName(target) << " scale " << scale;
+    }
+  }
+  // The anchors: the table's codes are the sRGB curve's, rounded.
+  EXPECT_EQ(game::encode_srgb8(lut, 0.0f, 1), 0);
+  EXPECT_EQ(game::encode_srgb8(lut, 1.0f, 1), 255);
+  EXPECT_EQ(game::encode_srgb8(lut, 0.5f, 1), std::lround(255 * base::linear_to_srgb(0.5)));
+  EXPECT_EQ(game::encode_srgb8(lut, 0.25f, 2), game::encode_srgb8(lut, 0.5f, 1));
+  EXPECT_EQ(game::encode_srgb8(lut, nan, 1), 0);
+  EXPECT_EQ(game::encode_srgb8(lut, inf, 1), 255);
 }
 
 // --- crosshair probe --------------------------------------------------------------------

@@ -10,8 +10,8 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include "base/srgb.h"
 #include "base/timing.h"
+#include "game/display_encode.h"
 #include "game/game.h"
 
 namespace game {
@@ -19,28 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using base::ms_since;
-
-// Linear [0, 1] -> 8-bit sRGB through a table: a pow per channel would cost more than the
-// whole composite pass. 4096 steps keep the darkest codes within one level.
-constexpr int kLutSize = 4096;
-const std::array<std::uint8_t, kLutSize + 1>& srgb_lut() {
-  static const auto lut = [] {
-    std::array<std::uint8_t, kLutSize + 1> t{};
-    for (int i = 0; i <= kLutSize; ++i) {
-      const double v = static_cast<double>(i) / kLutSize;
-      const double s = base::linear_to_srgb(v);
-      t[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(s * 255.0));
-    }
-    return t;
-  }();
-  return lut;
-}
-
-// The table is passed in: a function-local static would be guard-checked per pixel.
-inline std::uint8_t to_srgb8(const std::uint8_t* lut, float v, float scale) {
-  const float x = std::min(std::max(v * scale, 0.0f), 1.0f) * kLutSize + 0.5f;
-  return lut[static_cast<int>(x)];
-}
 
 }  // namespace
 
@@ -190,7 +168,7 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
   const auto t_display = Clock::now();
   rgba_.resize(static_cast<std::size_t>(w) * h * 4);
   const float scale = std::exp2(s.exposure_ev);
-  const std::uint8_t* lut = srgb_lut().data();
+  const std::uint32_t* lut = display_lut().data();
   auto display_rows = [&](int y0, int y1) {
     for (int y = y0; y < y1; ++y) {
       std::uint8_t* px = rgba_.data() + static_cast<std::size_t>(y) * w * 4;
@@ -201,12 +179,7 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
           const float* r = sharp ? frame_.red() + y * frame_.stride() : out_.c[0].row(y);
           const float* g = sharp ? frame_.green() + y * frame_.stride() : out_.c[1].row(y);
           const float* b = sharp ? frame_.blue() + y * frame_.stride() : out_.c[2].row(y);
-          for (int x = 0; x < w; ++x, px += 4) {
-            px[0] = to_srgb8(lut, r[x], scale);
-            px[1] = to_srgb8(lut, g[x], scale);
-            px[2] = to_srgb8(lut, b[x], scale);
-            px[3] = 255;
-          }
+          encode_rgba8_row(r, g, b, w, scale, px);
           break;
         }
         case DebugView::Coc: {  // green in focus, red behind, blue in front (as dof render)
@@ -215,9 +188,9 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
           for (int x = 0; x < w; ++x, px += 4) {
             const float t = std::min(1.0f, std::abs(c[x]) / full);
             const bool in_focus = std::abs(c[x]) <= 1.0f;
-            px[0] = in_focus ? 0 : (c[x] > 0 ? to_srgb8(lut, t, 1) : 0);
+            px[0] = in_focus ? 0 : (c[x] > 0 ? encode_srgb8(lut, t, 1) : 0);
             px[1] = in_focus ? 255 : 0;
-            px[2] = in_focus ? 0 : (c[x] < 0 ? to_srgb8(lut, t, 1) : 0);
+            px[2] = in_focus ? 0 : (c[x] < 0 ? encode_srgb8(lut, t, 1) : 0);
             px[3] = 255;
           }
           break;
@@ -225,7 +198,7 @@ void FramePath::render(const engine::Camera& camera, const GameSettings& s,
         case DebugView::Depth: {  // 1 / (1 + depth) as grey: near white, sky black
           const float* d = frame_.depth() + y * frame_.stride();
           for (int x = 0; x < w; ++x, px += 4) {
-            const std::uint8_t v = to_srgb8(lut, 1.0f / (1.0f + d[x]), 1);
+            const std::uint8_t v = encode_srgb8(lut, 1.0f / (1.0f + d[x]), 1);
             px[0] = px[1] = px[2] = v;
             px[3] = 255;
           }
