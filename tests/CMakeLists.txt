@@ -19,7 +19,7 @@ add_dependencies(test_cli dof scenes)
 gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # engine: glTF loading and the software renderer.
-add_executable(engine_tests test_gltf.cpp test_raster.cpp test_thin_lens.cpp)
+add_executable(engine_tests test_gltf.cpp test_raster.cpp test_culling.cpp test_thin_lens.cpp)
 target_link_libraries(engine_tests PRIVATE engine hwy::hwy GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -44,11 +44,22 @@ using base::ms_since;
 constexpr std::uint32_t kTrianglesPerChunk = 4096;
 constexpr int kChunkShift = 20;  // visibility id = chunk << 20 | index within the chunk
 constexpr int kVerticesPerTask = 16384;
+// Triangles are culled against the frustum a cluster at a time (consecutive triangles of a
+// chunk, their vertices' bounding box) before any is looked at one by one.
+constexpr std::uint32_t kTrianglesPerCluster = 128;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
   if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
   return q;
+}
+
+// std::llround for |x| < 2^24, inlined and branch-free (the library call was a tenth of the
+// set-up, and halves are not predictable): truncation and x - trunc(x) are exact there.
+inline std::int64_t round_half_away(float x) {
+  const std::int64_t i = static_cast<std::int64_t>(x);
+  const float frac = x - static_cast<float>(i);
+  return i + static_cast<std::int64_t>(frac >= 0.5f) - static_cast<std::int64_t>(frac <= -0.5f);
 }
 
 // A clip-space vertex (X, Y scaled so the viewport is |X|, |Y| <= W; W = view depth) and
@@ -67,8 +78,65 @@ struct FrameGeometry {
   int width, height;
 };
 
+// A vertex snapped to the sub-pixel grid (relative to the viewport centre, y up) and its
+// q = 1/w: what the set-up reads of each corner.
+struct ScreenVertex {
+  std::int64_t x, y;
+  double q;
+};
+
+inline ScreenVertex snap(float x, float y, float w, const FrameGeometry& g) {
+  const float half_w = 0.5f * static_cast<float>(g.width);
+  const float half_h = 0.5f * static_cast<float>(g.height);
+  constexpr float kLimit = kGuardBandPixels * kSubpixel;
+  const float inv_w = 1.0f / w;
+  const float sx = std::clamp(x * inv_w * half_w * kSubpixel, -kLimit, kLimit);
+  const float sy = std::clamp(y * inv_w * half_h * kSubpixel, -kLimit, kLimit);
+  return {round_half_away(sx), round_half_away(sy), 1.0 / static_cast<double>(w)};
+}
+
+// A world-space box around some triangles' vertices; finite is false when a position is not
+// (such a box is never culled).
+struct Bounds {
+  glm::vec3 lo{std::numeric_limits<float>::infinity()};
+  glm::vec3 hi{-std::numeric_limits<float>::infinity()};
+  bool finite = true;
+  void add(const glm::vec3& p) {
+    finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+};
+
+// True when every point of the box is outside one plane of the view volume as the
+// per-triangle trivial rejection tests it (x > w, x < -w, y > w, y < -w, w < near, w > far),
+// so every triangle inside would be rejected there too. The clip coordinates are linear in
+// the position: each test's extreme over the box is at the centre plus or minus the extent,
+// evaluated in double with a margin far above the float rounding of the per-vertex transform.
+bool box_outside(const Bounds& b, const FrameGeometry& g) {
+  if (!b.finite || b.lo.x > b.hi.x) return false;
+  const glm::dvec3 c = 0.5 * (glm::dvec3(b.lo) + glm::dvec3(b.hi));
+  const glm::dvec3 e = 0.5 * (glm::dvec3(b.hi) - glm::dvec3(b.lo));
+  const glm::dvec3 abs_c = glm::abs(c) + e;
+  // The least of f(p) = n.p + k over the box, less the margin: > 0 means f > 0 everywhere.
+  const auto least = [&](const glm::dvec3& n, double k) {
+    const double scale = glm::dot(glm::abs(n), abs_c) + std::fabs(k);
+    return glm::dot(n, c) + k - glm::dot(glm::abs(n), e) - 1e-5 * scale;
+  };
+  const glm::dvec3 rx(g.row_x), ry(g.row_y), rw(g.row_w);
+  const double ox = g.off_x, oy = g.off_y, ow = g.off_w;
+  return least(rx - rw, ox - ow) > 0 ||                          // x > w
+         least(-rx - rw, -ox - ow) > 0 ||                        // x < -w
+         least(ry - rw, oy - ow) > 0 ||                          // y > w
+         least(-ry - rw, -oy - ow) > 0 ||                        // y < -w
+         least(-rw, g.znear - ow) > 0 ||                         // w < near
+         (std::isfinite(g.zfar) && least(rw, ow - g.zfar) > 0);  // w > far
+}
+
 struct Chunk {
   std::uint32_t mesh = 0, first_triangle = 0, triangle_count = 0;
+  std::vector<Bounds> clusters;  // triangles [first + k * kTrianglesPerCluster, ...) each
+  std::uint32_t box_culled = 0;  // this frame: triangles rejected with their box
   std::vector<SetupTriangle> triangles;
   std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into triangles
 };
@@ -126,6 +194,11 @@ struct Renderer::Impl {
   std::vector<MipTexture> textures;
   std::vector<MaterialData> materials;       // the scene's, then the default one last
   std::vector<std::vector<glm::vec3>> clip;  // per mesh: (X, Y, W) per vertex
+  // Per mesh: each vertex snapped, where it is in front of the near plane (what an unclipped
+  // triangle's corner needs; a vertex is snapped once, not once per triangle using it).
+  std::vector<std::vector<ScreenVertex>> screen;
+  std::vector<Bounds> mesh_bounds;
+  std::vector<char> mesh_visible;  // per frame: the mesh's box is not wholly outside
   std::vector<Chunk> chunks;
   struct VertexTask {
     std::uint32_t mesh, first, count;
@@ -167,9 +240,14 @@ struct Renderer::Impl {
     materials.push_back(MaterialData{});  // glTF's default material: white, single-sided
 
     clip.resize(scene.meshes.size());
+    screen.resize(scene.meshes.size());
+    mesh_bounds.resize(scene.meshes.size());
+    mesh_visible.assign(scene.meshes.size(), 1);
     for (std::uint32_t mi = 0; mi < scene.meshes.size(); ++mi) {
       const Mesh& mesh = scene.meshes[mi];
       clip[mi].resize(mesh.positions.size());
+      screen[mi].resize(mesh.positions.size());
+      for (const glm::vec3& p : mesh.positions) mesh_bounds[mi].add(p);
       for (std::size_t v = 0; v < mesh.positions.size(); v += kVerticesPerTask)
         vertex_tasks.push_back({mi, static_cast<std::uint32_t>(v),
                                 static_cast<std::uint32_t>(std::min<std::size_t>(
@@ -180,6 +258,13 @@ struct Renderer::Impl {
         c.mesh = mi;
         c.first_triangle = t;
         c.triangle_count = std::min(kTrianglesPerChunk, tris - t);
+        for (std::uint32_t k = 0; k < c.triangle_count; k += kTrianglesPerCluster) {
+          Bounds b;
+          const std::uint32_t end = std::min(c.triangle_count, k + kTrianglesPerCluster);
+          for (std::uint32_t j = 3 * (t + k); j < 3 * (t + end); ++j)
+            b.add(mesh.positions[mesh.indices[j]]);
+          c.clusters.push_back(b);
+        }
         chunks.push_back(std::move(c));
       }
     }
@@ -196,34 +281,31 @@ struct Renderer::Impl {
   }
 
   void transform_vertices(const VertexTask& task) {
+    if (!mesh_visible[task.mesh]) return;  // no triangle of it is looked at
     const Mesh& mesh = scene.meshes[task.mesh];
     glm::vec3* out = clip[task.mesh].data();
+    ScreenVertex* snapped = screen[task.mesh].data();
     const FrameGeometry& g = geometry;
     for (std::uint32_t v = task.first; v < task.first + task.count; ++v) {
       const glm::vec3 p = mesh.positions[v];
-      out[v] = {glm::dot(g.row_x, p) + g.off_x, glm::dot(g.row_y, p) + g.off_y,
-                glm::dot(g.row_w, p) + g.off_w};
+      const glm::vec3 c = {glm::dot(g.row_x, p) + g.off_x, glm::dot(g.row_y, p) + g.off_y,
+                           glm::dot(g.row_w, p) + g.off_w};
+      out[v] = c;
+      // Only an unclipped triangle reads this: all its corners finite and w - near >= 0.
+      const bool usable =
+          std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && c.z - g.znear >= 0.0f;
+      snapped[v] = usable ? snap(c.x, c.y, c.z, g) : ScreenVertex{0, 0, 0.0};
     }
   }
 
-  // Snaps, culls and sets up one (possibly clipped) triangle; false when nothing is drawn.
-  bool setup_triangle(const ClipVertex (&v)[3], const Chunk& chunk, std::uint32_t source,
-                      std::int32_t material_index, SetupTriangle& t) const {
+  // Culls and sets up one (possibly clipped) triangle from its snapped corners and where
+  // they lie on the source triangle; false when nothing is drawn.
+  bool setup_triangle(const ScreenVertex (&sv)[3], const glm::vec3 (&bary)[3], const Chunk& chunk,
+                      std::uint32_t source, std::int32_t material_index, SetupTriangle& t) const {
     const FrameGeometry& g = geometry;
     const MaterialData& mat = materials[static_cast<std::size_t>(material_index)];
-    const float half_w = 0.5f * static_cast<float>(g.width);
-    const float half_h = 0.5f * static_cast<float>(g.height);
-    constexpr float kLimit = kGuardBandPixels * kSubpixel;
-    std::int64_t xs[3], ys[3];
-    double qs[3];
-    for (int i = 0; i < 3; ++i) {
-      const float inv_w = 1.0f / v[i].w;
-      const float sx = std::clamp(v[i].x * inv_w * half_w * kSubpixel, -kLimit, kLimit);
-      const float sy = std::clamp(v[i].y * inv_w * half_h * kSubpixel, -kLimit, kLimit);
-      xs[i] = std::llround(sx);
-      ys[i] = std::llround(sy);
-      qs[i] = 1.0 / static_cast<double>(v[i].w);
-    }
+    const std::int64_t xs[3] = {sv[0].x, sv[1].x, sv[2].x};
+    const std::int64_t ys[3] = {sv[0].y, sv[1].y, sv[2].y};
     const std::int64_t area = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[1] - ys[0]);
     if (area == 0) return false;
     int order[3] = {0, 1, 2};
@@ -237,7 +319,7 @@ struct Renderer::Impl {
     for (int i = 0; i < 3; ++i) {
       X[i] = xs[order[i]];
       Y[i] = ys[order[i]];
-      t_bary[i] = v[order[i]].bary;
+      t_bary[i] = bary[order[i]];
     }
     // Pixel centres in the same fixed-point frame: p = 256 * (px, -row) + origin.
     const std::int64_t origin_x =
@@ -273,7 +355,7 @@ struct Renderer::Impl {
     for (int i = 0; i < 3; ++i) {
       col[i] = static_cast<double>(X[i] - origin_x) / kSubpixel;
       row[i] = static_cast<double>(origin_y - Y[i]) / kSubpixel;
-      q[i] = qs[order[i]];
+      q[i] = sv[order[i]].q;
     }
     const PlaneBasis basis(col, row);
     t.q_plane = basis.plane(q);
@@ -312,10 +394,22 @@ struct Renderer::Impl {
     const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * tiles_y;
     if (chunk.bins.size() != tile_count) chunk.bins.assign(tile_count, {});
     for (auto& b : chunk.bins) b.clear();
-
+    chunk.box_culled = 0;
+    if (!mesh_visible[chunk.mesh]) {
+      chunk.box_culled = chunk.triangle_count;
+      return;
+    }
     const bool far_finite = std::isfinite(g.zfar);
     const std::int32_t material_index = material_slot(mesh.material);
+    const ScreenVertex* snapped = screen[chunk.mesh].data();
+    static constexpr glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (std::uint32_t k = 0; k < chunk.triangle_count; ++k) {
+      if (k % kTrianglesPerCluster == 0 &&
+          box_outside(chunk.clusters[k / kTrianglesPerCluster], g)) {
+        chunk.box_culled += std::min(kTrianglesPerCluster, chunk.triangle_count - k);
+        k += kTrianglesPerCluster - 1;  // each would be rejected one by one below
+        continue;
+      }
       const std::uint32_t tri = chunk.first_triangle + k;
       ClipVertex v[3];
       bool finite = true;
@@ -350,7 +444,10 @@ struct Renderer::Impl {
                                needs(d_right) || needs(d_bottom) || needs(d_top);
       SetupTriangle st;
       if (!clip_needed) {
-        if (setup_triangle(v, chunk, tri, material_index, st)) chunk.triangles.push_back(st);
+        const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(tri)];
+        const ScreenVertex corners[3] = {snapped[idx[0]], snapped[idx[1]], snapped[idx[2]]};
+        if (setup_triangle(corners, kCorners, chunk, tri, material_index, st))
+          chunk.triangles.push_back(st);
         continue;
       }
       // Homogeneous clipping: the near plane for real, the guard band for the rest.
@@ -376,8 +473,15 @@ struct Renderer::Impl {
       apply(d_bottom);
       apply(d_top);
       for (int i = 1; i + 1 < n; ++i) {
-        const ClipVertex piece[3] = {cur[0], cur[i], cur[i + 1]};
-        if (setup_triangle(piece, chunk, tri, material_index, st)) chunk.triangles.push_back(st);
+        const ClipVertex* piece[3] = {&cur[0], &cur[i], &cur[i + 1]};
+        ScreenVertex corners[3];
+        glm::vec3 bary[3];
+        for (int c = 0; c < 3; ++c) {
+          corners[c] = snap(piece[c]->x, piece[c]->y, piece[c]->w, g);
+          bary[c] = piece[c]->bary;
+        }
+        if (setup_triangle(corners, bary, chunk, tri, material_index, st))
+          chunk.triangles.push_back(st);
       }
     }
     // Bin: every tile the bounding box touches, less those wholly outside one edge.
@@ -653,6 +757,8 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
   im.tiles_x = (width + kTileSize - 1) / kTileSize;
   im.tiles_y = (height + kTileSize - 1) / kTileSize;
 
+  for (std::size_t m = 0; m < im.mesh_bounds.size(); ++m)
+    im.mesh_visible[m] = !box_outside(im.mesh_bounds[m], g);
   im.pool.run(static_cast<int>(im.vertex_tasks.size()), [&](int i, int) {
     im.transform_vertices(im.vertex_tasks[static_cast<std::size_t>(i)]);
   });
@@ -661,6 +767,7 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
   im.chunk_triangles.clear();
   for (const Chunk& c : im.chunks) {
     stats_.triangles_setup += c.triangles.size();
+    stats_.triangles_box_culled += c.box_culled;
     im.chunk_triangles.push_back(c.triangles.data());
   }
   stats_.setup_ms = ms_since(t0);

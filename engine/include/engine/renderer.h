@@ -77,11 +77,12 @@ class BOKEH_API Frame {
 
 // Where the time of the last frame went, in milliseconds, and what was drawn.
 struct RenderStats {
-  double setup_ms = 0;              // transform, clip, cull, triangle set-up and binning
-  double raster_ms = 0;             // coverage, depth and G-buffer per tile
-  double light_ms = 0;              // the light pass per tile
-  std::size_t triangles_in = 0;     // in the scene
-  std::size_t triangles_setup = 0;  // after culling and clipping (clipped pieces counted)
+  double setup_ms = 0;                   // transform, clip, cull, triangle set-up and binning
+  double raster_ms = 0;                  // coverage, depth and G-buffer per tile
+  double light_ms = 0;                   // the light pass per tile
+  std::size_t triangles_in = 0;          // in the scene
+  std::size_t triangles_setup = 0;       // after culling and clipping (clipped pieces counted)
+  std::size_t triangles_box_culled = 0;  // rejected with their mesh's or cluster's box
   std::size_t tiles = 0;
 };
 
