@@ -14,23 +14,24 @@ double param(const MethodInfo& m, const MethodParams& p, const char* name) {
   return postfx::param_value(m, p, name);
 }
 
-// Gaussian, per pass (blur x, blur y): every quarter-res pixel takes `taps` taps of a weight
-// table over 3 channels, one FMA per tap and channel.
+// Gaussian, one pass (blur) of two halves, x and y: in each, every quarter-res pixel takes
+// `taps` taps of a weight table over 3 channels, one FMA per tap and channel.
 double gaussian_pass(const MethodInfo& m, const MethodParams& p, int w, int h,
                      std::string_view pass) {
-  if (pass != "blur x" && pass != "blur y") return 0;
-  return quarter_pixels(w, h) * param(m, p, "taps") * 3;
+  if (pass != "blur") return 0;
+  return 2 * quarter_pixels(w, h) * param(m, p, "taps") * 3;
 }
 
-// Circular, per pass (blur x, blur y): 2 radius + 1 taps per quarter-res pixel, 3 channels,
-// and per component 2 FMAs a tap: the x pass multiplies a real colour by a complex weight (re
-// and im), the y pass needs only the real part of the weighted sum, Re(u z) = u_re z_re -
-// u_im z_im, with the components' A and B folded into u (kernels.cpp, circularYWeights).
+// Circular, one pass (blur) of two halves, x and y, each: 2 radius + 1 taps per quarter-res
+// pixel, 3 channels, and per component 2 FMAs a tap: the x half multiplies a real colour by a
+// complex weight (re and im), the y half needs only the real part of the weighted sum,
+// Re(u z) = u_re z_re - u_im z_im, with the components' A and B folded into u (kernels.cpp,
+// circularYWeights).
 double circular_pass(const MethodInfo& m, const MethodParams& p, int w, int h,
                      std::string_view pass) {
-  if (pass != "blur x" && pass != "blur y") return 0;
+  if (pass != "blur") return 0;
   const double taps = 2 * param(m, p, "radius") + 1;
-  return quarter_pixels(w, h) * taps * 3 * 2 * param(m, p, "components");
+  return 2 * quarter_pixels(w, h) * taps * 3 * 2 * param(m, p, "components");
 }
 
 // Poisson, one pass (gather): `points` samples per quarter-res pixel, each added into 3

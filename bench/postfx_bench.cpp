@@ -599,29 +599,25 @@ std::string size_name(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
 }
 
-// Every preset of every method: its buffers at two sizes (README: working memory).
+// Every preset of every method: its buffers at two sizes (README: working memory), on the
+// best target with 2 threads (a rolling band per thread) and the benchmarks' 32 px clamp.
 void print_working_memory() {
   std::fprintf(stderr,
-               "\nWorking memory: DepthOfField::working_bytes(), float32 planes, full-res CoC "
-               "included\n(MB = 1e6 bytes). The fp16 columns halve ours, with and without the "
-               "full-res CoC plane.\n");
-  std::fprintf(stderr, "  %-22s %11s %11s %13s %17s\n", "preset", "1280x720", "1920x1080",
-               "720p as fp16", "720p fp16, no CoC");
+               "\nWorking memory: DepthOfField::working_bytes() (MB = 1e6 bytes), %s, 2 "
+               "threads\n",
+               postfx::to_string(postfx::best_target()));
+  std::fprintf(stderr, "  %-22s %11s %11s\n", "preset", "1280x720", "1920x1080");
   for (const postfx::MethodInfo* method : postfx::methods())
     for (const postfx::Preset& preset : method->presets) {
       const MethodSpec m = from_preset(*method, preset);
-      double mb[2] = {0, 0}, coc_mb = 0;
+      double mb[2] = {0, 0};
       int i = 0;
       for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
-        DepthOfField dof(settings_for(m, Target::Scalar, 1));
+        DepthOfField dof(settings_for(m, postfx::best_target(), 2));
         dof.prepare(w, h);
-        mb[i] = static_cast<double>(dof.working_bytes()) * 1e-6;
-        if (i == 0)
-          coc_mb = static_cast<double>(dof.coc().stride) * dof.coc().height * sizeof(float) * 1e-6;
-        ++i;
+        mb[i++] = static_cast<double>(dof.working_bytes()) * 1e-6;
       }
-      std::fprintf(stderr, "  %-22s %8.2f MB %8.2f MB %10.2f MB %14.2f MB\n", m.name.c_str(), mb[0],
-                   mb[1], mb[0] / 2, (mb[0] - coc_mb) / 2);
+      std::fprintf(stderr, "  %-22s %8.2f MB %8.2f MB\n", m.name.c_str(), mb[0], mb[1]);
       benchmark::AddCustomContext("working_MB_1280x720_" + m.name, fixed(mb[0], 3));
       benchmark::AddCustomContext("working_MB_1920x1080_" + m.name, fixed(mb[1], 3));
     }
@@ -886,10 +882,12 @@ int dump_frames(const std::string& dir) {
     write_pfm(dir + "/output_" + m.name + ".pfm", out.view());
     if (first) {  // CoC as grey: 0.5 in focus, 0 at -32 px, 1 at +32 px (the same for all)
       first = false;
+      postfx::Plane full(w, h);
+      postfx::coc_map(dof.settings().coc, f.depth.view(), full.view());
       postfx::RgbImage coc(w, h);
       for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-          for (int ch = 0; ch < 3; ++ch) coc.c[ch].at(x, y) = 0.5f + dof.coc().at(x, y) / 64.0f;
+          for (int ch = 0; ch < 3; ++ch) coc.c[ch].at(x, y) = 0.5f + full.at(x, y) / 64.0f;
       write_pfm(dir + "/input_coc.pfm", coc.view());
     }
   }

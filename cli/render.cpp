@@ -155,14 +155,13 @@ int run_render(std::span<const std::string> argv_in) {
   postfx::ConstRgbView rgb = frame.color();
   postfx::RgbImage coc_image;
   if (coc_view) {
-    postfx::DepthOfField dof(coc_settings);
-    dof.prepare(width, height);
-    dof.pass_coc(frame.depth_view());
+    postfx::Plane coc(width, height);
+    postfx::coc_map(coc_settings.coc, frame.depth_view(), coc.view());
     coc_image = postfx::RgbImage(width, height);
     const float full = coc_settings.coc.max_coc_px;
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
-        const float c = dof.coc().at(x, y);  // signed diameter, near < 0 < far
+        const float c = coc.at(x, y);  // signed diameter, near < 0 < far
         const float t = std::min(1.0f, std::abs(c) / full);
         const bool sharp = std::abs(c) <= 1.0f;  // where the composite keeps the sharp pixel
         coc_image.c[0].at(x, y) = sharp ? 0.0f : (c > 0 ? t : 0.0f);

@@ -32,19 +32,19 @@ Preset preset(const char* method, const char* name) {
 }  // namespace
 
 // circular2 (radius 8) at 1920x1080: 960 x 540 quarter-res pixels x 17 taps x 3 channels x
-// 2 components x 2 FMAs, in each of the two passes, then 12 FMAs a full-res pixel to composite.
+// 2 components x 2 FMAs, in each of the blur's two halves, then 12 FMAs a full-res pixel to
+// composite.
 TEST(ChainFloor, Circular2At1080pMatchesHandCount) {
   const Preset c = preset("circular", "circular2");
   const double per_pass = 960.0 * 540 * 17 * 3 * 2 * 2;
-  EXPECT_DOUBLE_EQ(bench::pass_fmas(*c.method, c.params, 1920, 1080, "blur x"), per_pass);
-  EXPECT_DOUBLE_EQ(bench::pass_fmas(*c.method, c.params, 1920, 1080, "blur y"), per_pass);
+  EXPECT_DOUBLE_EQ(bench::pass_fmas(*c.method, c.params, 1920, 1080, "blur"), 2 * per_pass);
   EXPECT_DOUBLE_EQ(bench::pass_fmas(*c.method, c.params, 1920, 1080, "coc"), 0.0);
   EXPECT_DOUBLE_EQ(bench::chain_fmas(*c.method, c.params, 1920, 1080, c.passes),
                    2 * per_pass + 1920.0 * 1080 * 12);
   EXPECT_DOUBLE_EQ(bench::chain_bytes(1920, 1080), 1920.0 * 1080 * 28);
 }
 
-// Odd sizes round the quarter-res frame up; gaussian13 takes 13 taps x 3 channels a pass.
+// Odd sizes round the quarter-res frame up; gaussian13 takes 13 taps x 3 channels a half.
 TEST(ChainFloor, Gaussian13AtOddSizeRoundsQuarterResUp) {
   const Preset g = preset("gaussian", "gaussian13");
   EXPECT_DOUBLE_EQ(bench::quarter_pixels(1281, 721), 641.0 * 361);

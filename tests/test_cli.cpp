@@ -311,7 +311,7 @@ TEST_F(CliApply, EveryMethodWritesExrOfTheRightSize) {
     EXPECT_EQ(img.channels, 3);
     EXPECT_EQ(img.format, "float");
     for (float v : img.pixels) ASSERT_TRUE(std::isfinite(v));
-    // Every method has the shared passes; its own (blur x and y, or one gather) come between.
+    // Every method has the shared passes; its own (a blur, or one gather) come between.
     for (const char* pass :
          {"coc", "downsample", "composite", "total", " ms", "target ", "thread", method})
       EXPECT_NE(r.out.find(pass), std::string::npos) << pass << " not in: " << r.out;
@@ -395,7 +395,7 @@ TEST_F(CliApply, EqualsFormAndScalarTarget) {
       out, {"--method=gaussian", "--taps=7", "--focus=4.5", "--target=scalar", "--threads=1"}));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("gaussian (taps 7, sigma 0.5)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("blur x"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("blur"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("target scalar, 1 thread"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(out));
 }

@@ -170,7 +170,11 @@ TEST(Metrics, HaloBandScoresTheHaloFix) {
     postfx::DepthOfField dof(s);
     postfx::RgbImage out(kW, kH);
     dof.apply(sharp.color(), depth, out.view());
-    if (band) *band = eval::halo_band(depth, dof.coc(), 8);
+    if (band) {
+      postfx::Plane coc(kW, kH);
+      postfx::coc_map(s.coc, depth, coc.view());
+      *band = eval::halo_band(depth, coc.view(), 8);
+    }
     return eval::psnr_linear(out.view(), truth.color(), *band);
   };
   eval::Mask band;
@@ -226,8 +230,7 @@ postfx::RgbImage apply_dof(const engine::Frame& sharp, const Lens& lens, const s
   dof.apply(sharp.color(), sharp.depth_view(), out.view());
   if (coc) {
     *coc = postfx::Plane(sharp.width(), sharp.height());
-    for (int y = 0; y < sharp.height(); ++y)
-      for (int x = 0; x < sharp.width(); ++x) coc->at(x, y) = dof.coc().at(x, y);
+    postfx::coc_map(s.coc, sharp.depth_view(), coc->view());
   }
   return out;
 }

@@ -156,7 +156,11 @@ Compared compare_paths(const DofSettings& settings, const ConstRgbView& color,
 
   Compared c;
   c.final_image = compare_tone_mapped(cpu_out.view(), gl_out.view());
-  c.coc = max_relative_diff(cpu.coc(), gl_coc.view());
+  // The CPU chain keeps a full-res CoC only for the methods that read one; coc_map() is the
+  // same CoC pass.
+  Plane cpu_coc(w, h);
+  postfx::coc_map(settings.coc, depth, cpu_coc.view());
+  c.coc = max_relative_diff(cpu_coc.view(), gl_coc.view());
   c.half = max_relative_diff(cpu.half_coc(), gl_half_coc.view());
   // Before the blur runs, the CPU's quarter-res colour is the downsample's output; Gaussian
   // and circular have overwritten it by now, so compare the blur outputs and the CoC only.

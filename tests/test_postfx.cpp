@@ -67,13 +67,13 @@ TEST(Coc, PassIsSignedClampedAndHandlesSky) {
   depth.at(1, 0) = 2.0f;                                    // in focus
   depth.at(2, 0) = 2.2f;                                    // slightly far
   depth.at(3, 0) = std::numeric_limits<float>::infinity();  // sky: clamped far
-  dof.prepare(4, 1);
-  dof.pass_coc(depth.view());
+  Plane coc(4, 1);
+  coc_map(s.coc, depth.view(), coc.view());
   const float scale = thin_lens_scale_px(s.coc.lens, 4);
-  EXPECT_LT(dof.coc().at(0, 0), 0.0f);
-  EXPECT_EQ(dof.coc().at(1, 0), 0.0f);
-  EXPECT_NEAR(dof.coc().at(2, 0), scale * (1 - 2.0f / 2.2f), 1e-5);
-  EXPECT_EQ(dof.coc().at(3, 0), std::min(scale, 20.0f));
+  EXPECT_LT(coc.at(0, 0), 0.0f);
+  EXPECT_EQ(coc.at(1, 0), 0.0f);
+  EXPECT_NEAR(coc.at(2, 0), scale * (1 - 2.0f / 2.2f), 1e-5);
+  EXPECT_EQ(coc.at(3, 0), std::min(scale, 20.0f));
 }
 
 // A pinhole (f-number +inf) is a valid lens with no blur at any depth, sky included.
@@ -88,9 +88,9 @@ TEST(Coc, PinholeIsValidAndBlursNothing) {
   depth.at(0, 0) = 0.5f;
   depth.at(1, 0) = 40.0f;
   depth.at(2, 0) = std::numeric_limits<float>::infinity();
-  dof.prepare(3, 1);
-  dof.pass_coc(depth.view());
-  for (int x = 0; x < 3; ++x) EXPECT_EQ(dof.coc().at(x, 0), 0.0f) << "x = " << x;
+  Plane coc(3, 1);
+  coc_map(s.coc, depth.view(), coc.view());
+  for (int x = 0; x < 3; ++x) EXPECT_EQ(coc.at(x, 0), 0.0f) << "x = " << x;
 }
 
 TEST(Coc, FocalRangeModelIsLinearAndSaturates) {
@@ -105,12 +105,12 @@ TEST(Coc, FocalRangeModelIsLinearAndSaturates) {
   depth.at(1, 0) = 4.0f;
   depth.at(2, 0) = 5.0f;
   depth.at(3, 0) = 100.0f;
-  dof.prepare(4, 1);
-  dof.pass_coc(depth.view());
-  EXPECT_FLOAT_EQ(dof.coc().at(0, 0), -5.0f);
-  EXPECT_FLOAT_EQ(dof.coc().at(1, 0), 0.0f);
-  EXPECT_FLOAT_EQ(dof.coc().at(2, 0), 5.0f);
-  EXPECT_FLOAT_EQ(dof.coc().at(3, 0), 10.0f);
+  Plane coc(4, 1);
+  coc_map(s.coc, depth.view(), coc.view());
+  EXPECT_FLOAT_EQ(coc.at(0, 0), -5.0f);
+  EXPECT_FLOAT_EQ(coc.at(1, 0), 0.0f);
+  EXPECT_FLOAT_EQ(coc.at(2, 0), 5.0f);
+  EXPECT_FLOAT_EQ(coc.at(3, 0), 10.0f);
 }
 
 TEST(Downsample, OddSizesAverageTheClampedTwoByTwoBlock) {
@@ -166,7 +166,7 @@ TEST(Dof, ConstantCocConservesEnergyForEveryMethod) {
       DepthOfField dof(s);
       RgbImage out(w, h);
       dof.apply(in.view(), depth.view(), out.view());
-      EXPECT_NEAR(dof.coc().at(10, 10), 24.0f, 1e-3);
+      EXPECT_NEAR(dof.half_coc().at(5, 5), 24.0f, 1e-3);
       for (int ch = 0; ch < 3; ++ch) {
         const double before = mean(in.c[ch].view()), after = mean(out.c[ch].view());
         EXPECT_NEAR(after / before, 1.0, 0.005) << m << " components " << components;
@@ -194,6 +194,57 @@ TEST(Dof, OutputDoesNotDependOnThreadCount) {
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_EQ(max_abs_diff(outs[0].c[ch].view(), outs[i].c[ch].view()), 0.0) << m;
   }
+}
+
+// Issue 13: working memory at 1280x720 (the benchmarks' settings: best target, 2 threads, a
+// 32 px clamp). circular2 is within the seed's 6 MB; the others are held to what they use now
+// (the seed's: 1.5 MB Gaussian and Poisson, 3.75 MB circular1), so the memory cannot grow back.
+TEST(Dof, WorkingMemoryAt720pStaysWithinItsBound) {
+  struct Bound {
+    const char* method;
+    int components;
+    double mb;
+  };
+  for (const Bound& b : {Bound{"gaussian", 2, 4.3}, Bound{"poisson", 2, 6.5},
+                         Bound{"circular", 1, 4.6}, Bound{"circular", 2, 6.0}}) {
+    DofSettings s = settings_for(b.method, best_target(), b.components);
+    ASSERT_EQ(s.coc.max_coc_px, 32.0f);
+    DepthOfField dof(s);
+    dof.prepare(1280, 720);
+    EXPECT_LE(static_cast<double>(dof.working_bytes()) * 1e-6, b.mb)
+        << b.method << " " << b.components;
+    EXPECT_EQ(dof.coc().width, 0) << "no full-res CoC kept";
+  }
+}
+
+// The rolling bands are sized by the CoC clamp: a chain whose clamp grows between frames
+// (set_coc, as a game pulls focus) gives a fresh chain's output, on any thread count.
+TEST(Dof, RollingBandsFollowTheClampBetweenFrames) {
+  const int w = 150, h = 97;
+  RgbImage in = testutil::random_color(w, h, 9);
+  Plane depth(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      depth.at(x, y) = 0.4f + 0.2f * static_cast<float>((x * 5 + y * 11) % 61);
+  for (const char* m : {"gaussian", "circular"})
+    for (Target t : {Target::Scalar, best_target()})
+      for (int threads : {1, 3}) {
+        DofSettings s = settings_for(m, t);
+        s.threads = threads;
+        s.coc.lens = lens_with_infinity_coc(40.0f, w);  // near pixels reach the clamp
+        s.coc.max_coc_px = 6;
+        DepthOfField grown(s);
+        RgbImage out(w, h), fresh_out(w, h);
+        grown.apply(in.view(), depth.view(), out.view());
+        s.coc.max_coc_px = 60;
+        grown.set_coc(s.coc);
+        grown.apply(in.view(), depth.view(), out.view());
+        DepthOfField fresh(s);
+        fresh.apply(in.view(), depth.view(), fresh_out.view());
+        for (int ch = 0; ch < 3; ++ch)
+          EXPECT_EQ(max_abs_diff(out.c[ch].view(), fresh_out.c[ch].view()), 0.0)
+              << m << "/" << to_string(t) << " threads " << threads;
+      }
 }
 
 TEST(Settings, ValidateRejectsOutOfRangeValues) {
@@ -274,7 +325,7 @@ TEST(Registry, DescribeAndPassNamesComeFromTheMethod) {
   s.params["taps"] = 7;
   EXPECT_EQ(describe(*find_method("gaussian"), s.params), "gaussian (taps 7, sigma 0.5)");
   DepthOfField dof(s);
-  const std::vector<std::string> expected = {"coc", "downsample", "blur x", "blur y", "composite"};
+  const std::vector<std::string> expected = {"coc", "downsample", "blur", "composite"};
   EXPECT_EQ(dof.pass_names(), expected);
   RgbImage color = testutil::random_color(32, 16, 5), out(32, 16);
   Plane depth = testutil::constant_plane(32, 16, 9.0f);

@@ -76,7 +76,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
           ref_half.c[ch].at(x, y) = ref.half_color().c[ch].at(x, y);
     ref.pass_blur();
     RgbImage ref_out(83, 51);
-    ref.pass_composite(f.color.view(), ref_out.view());
+    ref.pass_composite(f.color.view(), f.depth.view(), ref_out.view());
     const float tol = c.components >= 3 ? 1e-4f : 2e-5f;
     const float range = 4.0f;  // colour values are in [0, 4)
     for (Target t : available_targets()) {
@@ -85,12 +85,12 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
       DepthOfField simd(s);
       simd.prepare(83, 51);
       // Compare after every pass, so a difference points at the pass that made it.
+      // The CoC pass makes the quarter-res CoC from the depth (these methods keep no full-res
+      // one).
       simd.pass_coc(f.depth.view());
-      EXPECT_LE(max_abs_diff(simd.coc(), ref.coc()), 1e-5 * s.coc.max_coc_px)
+      EXPECT_LE(max_abs_diff(simd.half_coc(), ref.half_coc()), 1e-5 * s.coc.max_coc_px)
           << name(c, t) << " coc";
       simd.pass_downsample(f.color.view());
-      EXPECT_LE(max_abs_diff(simd.half_coc(), ref.half_coc()), 1e-5 * s.coc.max_coc_px)
-          << name(c, t);
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_LE(max_abs_diff(simd.half_color().c[ch], ref_half.c[ch].view()), 1e-6 * range)
             << name(c, t) << " downsample";
@@ -99,7 +99,7 @@ TEST(Simd, EveryPassOfEveryTargetMatchesTheScalarReference) {
         EXPECT_LE(max_abs_diff(simd.blurred().c[ch], ref.blurred().c[ch]), tol * range)
             << name(c, t) << " blur channel " << ch;
       RgbImage out(83, 51);
-      simd.pass_composite(f.color.view(), out.view());
+      simd.pass_composite(f.color.view(), f.depth.view(), out.view());
       for (int ch = 0; ch < 3; ++ch)
         EXPECT_LE(max_abs_diff(out.c[ch].view(), ref_out.c[ch].view()), tol * range)
             << name(c, t) << " composite";

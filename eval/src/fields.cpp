@@ -64,8 +64,8 @@ std::vector<Field> fields(const std::vector<Row>& rows) {
   };
   // The passes are whatever the methods have: one column each, empty where a method lacks it.
   // A name first met goes just before the next of its row's passes already listed, so the
-  // shared passes keep their places around each method's own: coc, downsample, gather, blur x,
-  // blur y, composite.
+  // shared passes keep their places around each method's own: coc, downsample, gather, blur,
+  // composite.
   std::vector<std::string> passes;
   for (const Row& r : rows) {
     const auto& row_passes = r.passes.passes;

@@ -119,6 +119,12 @@ std::size_t clamped_pixels(const ThinLens& lens, ConstImageView depth, float max
   return n;
 }
 
+void coc_map(const CocSettings& coc, ConstImageView depth, ImageView out) {
+  if (out.width != depth.width || out.height != depth.height)
+    throw std::invalid_argument("coc_map: the output must be the size of the depth image");
+  reference_shared_kernels().coc(make_coc_params(coc, depth.width), depth, out, 0, depth.height);
+}
+
 DofSettings with_preset(DofSettings settings, const MethodInfo& method, const Preset& preset) {
   if (settings.method != method.name) settings.params.clear();
   settings.method = method.name;
@@ -229,6 +235,7 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
   chain_ = module.make_chain(settings.params, bit);
   composites_ = module.composites;
   downsamples_ = module.downsamples;
+  full_coc_ = downsamples_ || composites_;
   pass_names_ = {"coc"};
   if (!downsamples_) pass_names_.push_back("downsample");
   for (const std::string& n : module.pass_names) pass_names_.push_back(n);
@@ -243,11 +250,13 @@ void DepthOfField::prepare(int width, int height) {
   width_ = width;
   height_ = height;
   const int hw = (width + 1) / 2, hh = (height + 1) / 2;
-  coc_ = Plane(width, height);
+  coc_ = full_coc_ ? Plane(width, height) : Plane();
   half_coc_ = Plane(hw, hh);
   half_color_ = RgbImage(hw, hh);
-  chain_->prepare({half_color_.view(), half_coc_.view(), coc_.view(), &frame_, &shared_->coc});
+  // The lens first: a method sizes its rolling bands by the CoC clamp.
   shared_->coc = make_coc_params(settings_.coc, width);
+  chain_->prepare(
+      {half_color_.view(), half_coc_.view(), coc_.view(), &frame_, &shared_->coc, pool_->size()});
 }
 
 void DepthOfField::set_coc(const CocSettings& coc) {
@@ -268,33 +277,45 @@ ConstRgbView DepthOfField::blurred() const {
 
 void DepthOfField::pass_coc(ConstImageView depth) {
   const Shared& k = *shared_;
-  pool_->parallel_for(height_,
-                      [&](int y0, int y1) { k.kernels->coc(k.coc, depth, coc_.view(), y0, y1); });
+  if (full_coc_) {
+    pool_->parallel_for(height_,
+                        [&](int y0, int y1) { k.kernels->coc(k.coc, depth, coc_.view(), y0, y1); });
+  } else {
+    pool_->parallel_for(half_coc_.height(), [&](int y0, int y1) {
+      k.kernels->half_coc(k.coc, depth, half_coc_.view(), y0, y1);
+    });
+  }
 }
 
 void DepthOfField::pass_downsample(const ConstRgbView& color) {
   if (downsamples_) throw std::logic_error("this method downsamples in its own first pass");
   const Shared& k = *shared_;
   const RgbView half = half_color_.view();
-  pool_->parallel_for(half_coc_.height(), [&](int y0, int y1) {
-    k.kernels->downsample(color, coc_.view(), half, half_coc_.view(), y0, y1);
-  });
+  pool_->parallel_for(half_coc_.height(),
+                      [&](int y0, int y1) { k.kernels->downsample(color, half, y0, y1); });
 }
 
 void DepthOfField::run_method_pass(const MethodPass& p) {
-  pool_->parallel_for(p.rows > 0 ? p.rows : half_coc_.height(), p.run);
+  const int rows = p.rows > 0 ? p.rows : half_coc_.height();
+  if (p.run_band) {
+    pool_->parallel_bands(rows, pool_->size(), p.run_band);
+    if (p.finish) p.finish();
+  } else {
+    pool_->parallel_for(rows, p.run);
+  }
 }
 
 void DepthOfField::pass_blur() {
   for (const MethodPass& p : chain_->passes()) run_method_pass(p);
 }
 
-void DepthOfField::pass_composite(const ConstRgbView& color, const RgbView& out) {
+void DepthOfField::pass_composite(const ConstRgbView& color, ConstImageView depth,
+                                  const RgbView& out) {
   if (composites_) throw std::logic_error("this method composites in its own last pass");
   const Shared& k = *shared_;
   const ConstRgbView blurred_view = blurred();
   pool_->parallel_for(height_, [&](int y0, int y1) {
-    k.kernels->composite(color, coc_.view(), blurred_view, out, y0, y1);
+    k.kernels->composite(k.coc, color, depth, blurred_view, out, y0, y1);
   });
 }
 
@@ -309,7 +330,7 @@ void DepthOfField::run_pass(std::size_t index, const FrameIo& io) {
   else if (index < first + method_passes)
     run_method_pass(chain_->passes()[index - first]);
   else if (index == first + method_passes && !composites_)
-    pass_composite(io.color, io.out);
+    pass_composite(io.color, io.depth, io.out);
   else
     throw std::out_of_range("DepthOfField::run_pass: no pass " + std::to_string(index));
 }

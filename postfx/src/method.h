@@ -16,9 +16,12 @@
 namespace postfx {
 
 // What the shared passes leave for a method: the quarter-res colour, which a method may
-// overwrite once its first pass has read it, the quarter-res CoC, and the full-res CoC. A
-// method that composites itself also reads the frame: `frame` points at the colour, depth and
-// output of the frame being processed, and `coc_params` at its lens, valid while passes run.
+// overwrite once its first pass has read it, the quarter-res CoC, and the full-res CoC (only
+// for a method that downsamples or composites itself; the others' shared passes make the CoC
+// from the depth where they need it, so no full-res CoC is kept). A method that composites
+// itself also reads the frame: `frame` points at the colour, depth and output of the frame
+// being processed, and `coc_params` at its lens (set before prepare(); a game may change it
+// between frames), valid while passes run. `threads`: how many bands a banded pass runs as.
 struct CocParams;
 struct HalfRes {
   RgbView color;
@@ -26,15 +29,20 @@ struct HalfRes {
   ConstImageView full_coc;
   const DepthOfField::FrameIo* frame = nullptr;
   const CocParams* coc_params = nullptr;  // the lens of the frame being processed
+  int threads = 1;
 };
 
 // One of a method's passes, bound to its buffers: fills rows [y0, y1) of its output, which has
 // `rows` rows (0: the quarter-res height). Rows never depend on each other's results, so the
-// rows of one pass may run on any number of threads.
+// rows of one pass may run on any number of threads. A pass that keeps state per band (a
+// rolling band of rows, rolling_band.h) sets run_band instead of run: it runs as one band per
+// thread, run_band(band, y0, y1) with band < HalfRes::threads, then finish() once all are done.
 struct MethodPass {
   std::string name;
   std::function<void(int y0, int y1)> run;
   int rows = 0;
+  std::function<void(int band, int y0, int y1)> run_band = nullptr;
+  std::function<void()> finish = nullptr;
 };
 
 // A method's CPU passes for one target: its tables (made at construction), its temporaries

@@ -24,12 +24,17 @@ static_assert(sizeof(CocParams) == 8 * 4, "CocParams must match its std140 block
 // The CoC pass's parameters for a frame this wide.
 CocParams make_coc_params(const CocSettings& coc, int image_width);
 
+// The full-res CoC is a plane only for the methods that read it (they downsample and
+// composite themselves) and for coc_map(): the shared downsample and composite take the CoC
+// of each pixel from its depth, as the CoC pass would have, which saves the plane (issue 13).
 struct SharedKernels {
   void (*coc)(const CocParams&, ConstImageView depth, ImageView coc, int y0, int y1);
-  void (*downsample)(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
-                     ImageView half_coc, int y0, int y1);
-  void (*composite)(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
-                    const RgbView& out, int y0, int y1);
+  // The quarter-res CoC: the CoC pass's value at each pixel of the 2x2 block, averaged as
+  // downsample.glsl averages the full-res CoC.
+  void (*half_coc)(const CocParams&, ConstImageView depth, ImageView half_coc, int y0, int y1);
+  void (*downsample)(const ConstRgbView& color, const RgbView& half, int y0, int y1);
+  void (*composite)(const CocParams&, const ConstRgbView& color, ConstImageView depth,
+                    const ConstRgbView& blurred, const RgbView& out, int y0, int y1);
 };
 
 const SharedKernels& reference_shared_kernels();
@@ -59,20 +64,26 @@ struct CocShader : CocParams {
 #include "../shaders/coc.glsl"
 };
 
+// The downsample of the colour (CoC 0) or, from the depth, of the CoC (colour 0).
 struct DownsampleShader {
-  ConstRgbView color;
-  ConstImageView coc;
-  ivec2 fullSize() const { return ivec2(coc.width, coc.height); }
-  vec4 fullColorCoc(ivec2 p) const { return rgb_coc_at(color, coc, p); }
+  const ConstRgbView* color;
+  ConstImageView depth;
+  const CocParams* coc;
+  ivec2 fullSize() const { return ivec2(depth.width, depth.height); }
+  vec4 fullColorCoc(ivec2 p) const {
+    if (color) return vec4(rgb_at(*color, p), 0.0f);
+    return vec4(vec3(0.0f), CocShader{*coc}.cocPixel(depth.at(p.x, p.y)));
+  }
 #include "../shaders/downsample.glsl"
 };
 
 struct CompositeShader {
   ConstRgbView color;
-  ConstImageView coc;
+  ConstImageView depth;
+  const CocParams& coc;
   ConstRgbView blurred;
   vec3 sharpColor(ivec2 p) const { return rgb_at(color, p); }
-  float fullCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+  float fullCoc(ivec2 p) const { return CocShader{coc}.cocPixel(depth.at(p.x, p.y)); }
   ivec2 blurredSize() const { return ivec2(blurred.width(), blurred.height()); }
   vec3 blurredTexel(ivec2 p) const { return rgb_at(blurred, p); }
 #include "../shaders/composite.glsl"
@@ -91,17 +102,20 @@ inline float coc(const CocParams& p, float depth) {
   return s.cocPixel(depth);
 }
 
-inline void downsample(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
-                       ImageView half_coc, int x, int y) {
-  glsl::DownsampleShader s{color, coc};
-  const glm::vec4 v = s.downsamplePixel(glm::ivec2(x, y));
-  glsl::store_rgb(half, {x, y}, glm::vec3(v));
-  half_coc.at(x, y) = v.w;
+inline float half_coc(const CocParams& p, ConstImageView depth, int x, int y) {
+  glsl::DownsampleShader s{nullptr, depth, &p};
+  return s.downsamplePixel(glm::ivec2(x, y)).w;
 }
 
-inline void composite(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
-                      const RgbView& out, int x, int y) {
-  glsl::CompositeShader s{color, coc, blurred};
+inline void downsample(const ConstRgbView& color, const RgbView& half, int x, int y) {
+  glsl::DownsampleShader s{&color, ConstImageView(nullptr, color.width(), color.height(), 0),
+                           nullptr};
+  glsl::store_rgb(half, {x, y}, glm::vec3(s.downsamplePixel(glm::ivec2(x, y))));
+}
+
+inline void composite(const CocParams& p, const ConstRgbView& color, ConstImageView depth,
+                      const ConstRgbView& blurred, const RgbView& out, int x, int y) {
+  glsl::CompositeShader s{color, depth, p, blurred};
   glsl::store_rgb(out, {x, y}, s.compositePixel(glm::ivec2(x, y)));
 }
 

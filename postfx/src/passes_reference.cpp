@@ -11,22 +11,26 @@ void coc_rows(const CocParams& p, ConstImageView depth, ImageView coc, int y0, i
     for (int x = 0; x < coc.width; ++x) coc.at(x, y) = ref::coc(p, depth.at(x, y));
 }
 
-void downsample_rows(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
-                     ImageView half_coc, int y0, int y1) {
+void half_coc_rows(const CocParams& p, ConstImageView depth, ImageView half_coc, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < half_coc.width; ++x) ref::downsample(color, coc, half, half_coc, x, y);
+    for (int x = 0; x < half_coc.width; ++x) half_coc.at(x, y) = ref::half_coc(p, depth, x, y);
 }
 
-void composite_rows(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
-                    const RgbView& out, int y0, int y1) {
+void downsample_rows(const ConstRgbView& color, const RgbView& half, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::composite(color, coc, blurred, out, x, y);
+    for (int x = 0; x < half.width(); ++x) ref::downsample(color, half, x, y);
+}
+
+void composite_rows(const CocParams& p, const ConstRgbView& color, ConstImageView depth,
+                    const ConstRgbView& blurred, const RgbView& out, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = 0; x < out.width(); ++x) ref::composite(p, color, depth, blurred, out, x, y);
 }
 
 }  // namespace
 
 const SharedKernels& reference_shared_kernels() {
-  static const SharedKernels table{coc_rows, downsample_rows, composite_rows};
+  static const SharedKernels table{coc_rows, half_coc_rows, downsample_rows, composite_rows};
   return table;
 }
 

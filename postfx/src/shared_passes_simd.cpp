@@ -16,62 +16,81 @@ HWY_BEFORE_NAMESPACE();
 namespace postfx {
 namespace HWY_NAMESPACE {
 
+// Mirrors coc.glsl's cocPixel: NaN or negative depth takes the CoC of sky.
+HWY_INLINE V CocPixel(const CocParams& p, V z) {
+  const D d;
+  const V maxc = hn::Set(d, p.u_maxCocPx);
+  const V c = p.u_cocModel == 0
+                  ? CocThinLensPx(z, hn::Set(d, p.u_scalePx), hn::Set(d, p.u_focusM), maxc)
+                  : CocFocalRangePx(z, hn::Set(d, p.u_focusM), hn::Set(d, p.u_focalRangeM), maxc);
+  const V sky = hn::Set(
+      d, p.u_cocModel == 0 ? glsl::clamp(p.u_scalePx, -p.u_maxCocPx, p.u_maxCocPx) : p.u_maxCocPx);
+  return hn::IfThenElse(hn::Ge(z, hn::Zero(d)), c, sky);
+}
+
 void CocRows(const CocParams& p, ConstImageView depth, ImageView coc, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const V scale = hn::Set(d, p.u_scalePx), focus = hn::Set(d, p.u_focusM),
-          range = hn::Set(d, p.u_focalRangeM), maxc = hn::Set(d, p.u_maxCocPx);
-  // coc.glsl's CoC for NaN or negative depth, that of sky.
-  const V sky = hn::Set(
-      d, p.u_cocModel == 0 ? glsl::clamp(p.u_scalePx, -p.u_maxCocPx, p.u_maxCocPx) : p.u_maxCocPx);
   for (int y = y0; y < y1; ++y) {
     const float* in = depth.row(y);
     float* out = coc.row(y);
     int x = 0;
-    for (; x + n <= coc.width; x += n) {
-      const V z = hn::LoadU(d, in + x);
-      const V c = p.u_cocModel == 0 ? CocThinLensPx(z, scale, focus, maxc)
-                                    : CocFocalRangePx(z, focus, range, maxc);
-      hn::StoreU(hn::IfThenElse(hn::Ge(z, hn::Zero(d)), c, sky), d, out + x);
-    }
+    for (; x + n <= coc.width; x += n) hn::StoreU(CocPixel(p, hn::LoadU(d, in + x)), d, out + x);
     for (; x < coc.width; ++x) out[x] = ref::coc(p, in[x]);
   }
 }
 
-void DownsampleRows(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
-                    ImageView half_coc, int y0, int y1) {
+#if HWY_TARGET != HWY_SCALAR  // one lane: nothing to deinterleave, the reference runs
+// downsample.glsl's 2x2 box over rows ya and yb of one plane, n output pixels from x, each
+// full-res value through `value` (the colour sanitised, or the CoC from the depth).
+template <class Value>
+HWY_INLINE V Box(ConstImageView v, int ya, int yb, int x, const Value& value) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const V quarter = hn::Set(d, 0.25f);
-  for (int y = y0; y < y1; ++y) {
-    const int ya = 2 * y, yb = std::min(2 * y + 1, coc.height - 1);
-    int x = 0;
-#if HWY_TARGET != HWY_SCALAR  // one lane: nothing to deinterleave
-    for (; 2 * (x + n) <= coc.width; x += n) {
-      // downsample.glsl sanitises colour, not the CoC (finite from the CoC pass).
-      auto box = [&](ConstImageView v, bool colour) {
-        const float* ra = v.row(ya) + 2 * x;
-        const float* rb = v.row(yb) + 2 * x;
-        const auto load = [&](const float* at) {
-          const V raw = hn::LoadU(d, at);
-          return colour ? SanitizeColor(raw) : raw;
-        };
-        const V a0 = load(ra), a1 = load(ra + n);
-        const V b0 = load(rb), b1 = load(rb + n);
-        const V top = hn::Add(hn::ConcatEven(d, a1, a0), hn::ConcatOdd(d, a1, a0));
-        const V bottom = hn::Add(hn::ConcatEven(d, b1, b0), hn::ConcatOdd(d, b1, b0));
-        return hn::Mul(hn::Add(top, bottom), quarter);
-      };
-      for (int ch = 0; ch < 3; ++ch) hn::StoreU(box(color.c[ch], true), d, half.c[ch].row(y) + x);
-      hn::StoreU(box(coc, false), d, half_coc.row(y) + x);
-    }
-#else
-    (void)n;
-    (void)quarter;
-    (void)ya;
-    (void)yb;
+  const float* ra = v.row(ya) + 2 * x;
+  const float* rb = v.row(yb) + 2 * x;
+  const V a0 = value(hn::LoadU(d, ra)), a1 = value(hn::LoadU(d, ra + n));
+  const V b0 = value(hn::LoadU(d, rb)), b1 = value(hn::LoadU(d, rb + n));
+  const V top = hn::Add(hn::ConcatEven(d, a1, a0), hn::ConcatOdd(d, a1, a0));
+  const V bottom = hn::Add(hn::ConcatEven(d, b1, b0), hn::ConcatOdd(d, b1, b0));
+  return hn::Mul(hn::Add(top, bottom), hn::Set(d, 0.25f));
+}
 #endif
-    for (; x < half_coc.width; ++x) ref::downsample(color, coc, half, half_coc, x, y);
+
+void HalfCocRows(const CocParams& p, ConstImageView depth, ImageView half_coc, int y0, int y1) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  for (int y = y0; y < y1; ++y) {
+    int x = 0;
+#if HWY_TARGET != HWY_SCALAR
+    const int ya = 2 * y, yb = std::min(2 * y + 1, depth.height - 1);
+    for (; 2 * (x + n) <= depth.width; x += n)
+      hn::StoreU(Box(depth, ya, yb, x, [&](V z) { return CocPixel(p, z); }), d,
+                 half_coc.row(y) + x);
+#else
+    (void)d;
+    (void)n;
+#endif
+    for (; x < half_coc.width; ++x) half_coc.at(x, y) = ref::half_coc(p, depth, x, y);
+  }
+}
+
+void DownsampleRows(const ConstRgbView& color, const RgbView& half, int y0, int y1) {
+  const D d;
+  const int n = static_cast<int>(hn::Lanes(d));
+  for (int y = y0; y < y1; ++y) {
+    int x = 0;
+#if HWY_TARGET != HWY_SCALAR
+    const int ya = 2 * y, yb = std::min(2 * y + 1, color.height() - 1);
+    for (; 2 * (x + n) <= color.width(); x += n)
+      for (int ch = 0; ch < 3; ++ch)
+        hn::StoreU(Box(color.c[ch], ya, yb, x, [](V v) { return SanitizeColor(v); }), d,
+                   half.c[ch].row(y) + x);
+#else
+    (void)d;
+    (void)n;
+#endif
+    for (; x < half.width(); ++x) ref::downsample(color, half, x, y);
   }
 }
 
@@ -111,8 +130,8 @@ void UpsampleRow(const std::vector<float>& padded, int hw, float* full) {
   }
 }
 
-void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgbView& blurred,
-                   const RgbView& out, int y0, int y1) {
+void CompositeRows(const CocParams& p, const ConstRgbView& color, ConstImageView depth,
+                   const ConstRgbView& blurred, const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const int hw = blurred.c[0].width, hh = blurred.c[0].height;
@@ -130,8 +149,8 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
       UpsampleRow(padded, hw, up[ch].data());
     }
     int x = 0;
-    for (; x + n <= coc.width; x += n) {
-      const V a = DofBlendFactor(hn::LoadU(d, coc.row(y) + x));
+    for (; x + n <= out.width(); x += n) {
+      const V a = DofBlendFactor(CocPixel(p, hn::LoadU(d, depth.row(y) + x)));
       const V keep = hn::Sub(one, a);
       for (int ch = 0; ch < 3; ++ch) {
         const V sharp = SanitizeColor(hn::LoadU(d, color.c[ch].row(y) + x));
@@ -139,14 +158,14 @@ void CompositeRows(const ConstRgbView& color, ConstImageView coc, const ConstRgb
                    out.c[ch].row(y) + x);
       }
     }
-    for (; x < coc.width; ++x)
+    for (; x < out.width(); ++x)
       for (int ch = 0; ch < 3; ++ch)
         out.c[ch].at(x, y) = glsl::mix(glsl::sanitizeColor(color.c[ch].at(x, y)), up[ch][x],
-                                       glsl::dofBlendFactor(coc.at(x, y)));
+                                       glsl::dofBlendFactor(ref::coc(p, depth.at(x, y))));
   }
 }
 
-const SharedKernels kSharedTable{CocRows, DownsampleRows, CompositeRows};
+const SharedKernels kSharedTable{CocRows, HalfCocRows, DownsampleRows, CompositeRows};
 
 }  // namespace HWY_NAMESPACE
 }  // namespace postfx

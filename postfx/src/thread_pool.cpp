@@ -26,7 +26,7 @@ bool ThreadPool::run_band(std::unique_lock<std::mutex>& lock) {
   const int end = static_cast<int>(static_cast<long long>(count_) * (band + 1) / bands_);
   const auto* job = job_;
   lock.unlock();
-  (*job)(begin, end);
+  (*job)(band, begin, end);
   lock.lock();
   if (--pending_ == 0) done_.notify_all();
   return true;
@@ -45,14 +45,26 @@ void ThreadPool::worker_loop() {
 }
 
 void ThreadPool::parallel_for(int count, const std::function<void(int, int)>& fn) {
-  if (count <= 0) return;
   if (workers_.empty()) {
-    fn(0, count);
+    if (count > 0) fn(0, count);
+    return;
+  }
+  // A few bands per thread balance uneven rows without costing much.
+  parallel_bands(count, size() * 4, [&fn](int, int begin, int end) { fn(begin, end); });
+}
+
+void ThreadPool::parallel_bands(int count, int bands,
+                                const std::function<void(int, int, int)>& fn) {
+  if (count <= 0) return;
+  bands = std::clamp(bands, 1, count);
+  if (workers_.empty() || bands == 1) {
+    for (int b = 0; b < bands; ++b)
+      fn(b, static_cast<int>(static_cast<long long>(count) * b / bands),
+         static_cast<int>(static_cast<long long>(count) * (b + 1) / bands));
     return;
   }
   std::unique_lock lock(mutex_);
-  // A few bands per thread balance uneven rows without costing much.
-  bands_ = std::min(count, size() * 4);
+  bands_ = bands;
   count_ = count;
   next_band_ = 0;
   pending_ = bands_;

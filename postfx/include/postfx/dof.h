@@ -70,6 +70,11 @@ BOKEH_API float physical_max_coc(const ThinLens& lens, ConstImageView depth);
 // How many pixels of this depth image a clamp of max_coc_px cuts (their |CoC| exceeds it).
 BOKEH_API std::size_t clamped_pixels(const ThinLens& lens, ConstImageView depth, float max_coc_px);
 
+// The signed CoC (full-res px, near < 0 < far) of every pixel of depth into out (the same size),
+// as the chain's CoC pass computes it (the scalar reference). The chain keeps no full-res CoC
+// for most methods (DepthOfField::coc()); this makes one for a debug view or a test.
+BOKEH_API void coc_map(const CocSettings& coc, ConstImageView depth, ImageView out);
+
 // The settings with a preset's values applied over their parameters (the method is set too).
 BOKEH_API DofSettings with_preset(DofSettings settings, const MethodInfo& method,
                                   const Preset& preset);
@@ -117,7 +122,9 @@ class BOKEH_API DepthOfField {
              PassTimes* times = nullptr);
 
   // The passes one by one, for tests and benchmarks: "coc", "downsample", the method's own
-  // passes, "composite". Each uses the buffers of the last prepare().
+  // passes, "composite". Each uses the buffers of the last prepare(). The CoC pass makes the
+  // full-res CoC for a method that downsamples or composites itself, else the quarter-res
+  // CoC straight from the depth; the shared composite takes each pixel's CoC from the depth.
   struct FrameIo {
     ConstRgbView color;
     ConstImageView depth;
@@ -132,9 +139,11 @@ class BOKEH_API DepthOfField {
   void pass_coc(ConstImageView depth);
   void pass_downsample(const ConstRgbView& color);
   void pass_blur();
-  void pass_composite(const ConstRgbView& color, const RgbView& out);
+  void pass_composite(const ConstRgbView& color, ConstImageView depth, const RgbView& out);
 
-  // Intermediates, valid after the passes that fill them.
+  // Intermediates, valid after the passes that fill them. coc() is empty (0 x 0) for a method
+  // that reads no full-res CoC (all but those that downsample and composite themselves):
+  // coc_map() gives the same values.
   ConstImageView coc() const { return coc_.view(); }
   ConstImageView half_coc() const { return half_coc_.view(); }
   ConstRgbView half_color() const { return half_color_.view(); }
@@ -142,7 +151,8 @@ class BOKEH_API DepthOfField {
   // pass has finished with).
   ConstRgbView blurred() const;
 
-  // Bytes of the buffers this method allocated for the current size (full-res CoC included).
+  // Bytes of the buffers this method allocated for the current size and thread count (a
+  // full-res CoC included where the method keeps one). Rolling bands grow with the CoC clamp.
   std::size_t working_bytes() const;
 
  private:
@@ -155,6 +165,7 @@ class BOKEH_API DepthOfField {
   std::vector<std::string> pass_names_;
   bool downsamples_ = false;  // the method's first pass makes the quarter-res images
   bool composites_ = false;   // the method's last pass writes the output
+  bool full_coc_ = false;     // the method reads the full-res CoC (downsamples or composites)
   FrameIo frame_;             // the frame run_pass() is working on
   void run_method_pass(const MethodPass& p);
   int width_ = 0, height_ = 0;

@@ -1,9 +1,12 @@
 // The circular method's module: its registry entry, tables, reference rows and CPU chain.
 #include "circular.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <vector>
 
+#include "banded_blur.h"
 #include "method.h"
 #include "postfx/kernels.h"
 
@@ -11,15 +14,16 @@ namespace postfx {
 namespace {
 
 void blur_x_rows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const CircularTemp& out, int y0, int y1) {
+                 const CircularTemp& out, const RowRing& ring, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_x(p, in, coc, out.planes.data(), x, y);
+    for (int x = 0; x < coc.width; ++x) ref::circ_x(p, in, coc, out.planes.data(), ring, x, y);
 }
 
-void blur_y_rows(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1) {
+void blur_y_rows(const CircularParams& p, const CircularTemp& in, const RowRing& ring,
+                 ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_y(p, in.planes.data(), coc, out, x, y);
+    for (int x = 0; x < coc.width; ++x)
+      ref::circ_y(p, in.planes.data(), ring, coc, out, out_row0, x, y);
 }
 
 MethodInfo info() {
@@ -66,51 +70,53 @@ class CircularChain final : public MethodChain {
       p_.y_im[c] = t.y_im[c].data();
     }
   }
+  // One pass, the x and y halves in a rolling band per thread (banded_blur.h): the x half's
+  // 6C values a pixel are kept for a few rows, not for the whole image.
   void prepare(const HalfRes& half) override {
-    const int hw = half.color.width(), hh = half.color.height();
-    const int planes = 6 * p_.components;
-    if (hw != width_ || hh != height_) {
-      width_ = hw;
-      height_ = hh;
-      tmp_.clear();
-      if (blocked_) {
-        tmp_.emplace_back(planes * static_cast<int>(half.coc.stride), hh);
-      } else {
-        for (int i = 0; i < planes; ++i) tmp_.emplace_back(hw, hh);
-      }
-    }
-    temp_ = CircularTemp();
-    if (blocked_) {
-      temp_.blocked = tmp_.at(0).view();
-    } else {
-      for (Plane& p : tmp_) temp_.planes.push_back(p.view());
-    }
-    // The y pass writes over the quarter-res colour, which the x pass has finished with.
-    out_ = half.color;
-    passes_ = {{"blur x",
-                [this, half](int y0, int y1) {
-                  kernels_->blur_x(p_, half.color, half.coc, temp_, y0, y1);
-                }},
-               {"blur y", [this, half](int y0, int y1) {
-                  kernels_->blur_y(p_, temp_, half.coc, half.color, y0, y1);
-                }}};
+    out_ = half.color;  // the y half writes over the quarter-res colour
+    const int hw = half.color.width(), planes = 6 * p_.components;
+    const int blocked_width = planes * static_cast<int>(half.coc.stride);
+    passes_ = {band_.prepare(
+        half, "blur",
+        [this, hw, planes, blocked_width](int rows) {
+          Ring r;
+          if (blocked_) {
+            r.planes.emplace_back(blocked_width, rows);
+            r.temp.blocked = r.planes[0].view();
+          } else {
+            for (int i = 0; i < planes; ++i) r.planes.emplace_back(hw, rows);
+            for (Plane& p : r.planes) r.temp.planes.push_back(p.view());
+          }
+          return r;
+        },
+        [this, half](const Ring& r, const RowRing& where, int y0, int y1) {
+          kernels_->blur_x(p_, half.color, half.coc, r.temp, where, y0, y1);
+        },
+        [this, half](const Ring& r, const RowRing& where, const RgbView& out, int out_row0, int y0,
+                     int y1) {
+          kernels_->blur_y(p_, r.temp, where, half.coc, out, out_row0, y0, y1);
+        })};
   }
   const std::vector<MethodPass>& passes() const override { return passes_; }
   ConstRgbView blurred() const override { return out_; }
-  std::size_t working_bytes() const override {
-    std::size_t b = 0;
-    for (const Plane& p : tmp_) b += p.bytes();
-    return b;
-  }
+  std::size_t working_bytes() const override { return band_.bytes(); }
 
  private:
+  struct Ring {  // the x half's rows: (re, im) x component x channel
+    std::vector<Plane> planes;
+    CircularTemp temp;
+    std::size_t bytes() const {
+      std::size_t b = 0;
+      for (const Plane& p : planes) b += p.bytes();
+      return b;
+    }
+  };
+
   CircularTables tables_;
   const CircularKernels* kernels_;
   bool blocked_;  // which CircularTemp layout the kernels use: SIMD blocked, reference planar
   CircularParams p_{};
-  int width_ = 0, height_ = 0;
-  std::vector<Plane> tmp_;  // the x pass's output: (re, im) x component x channel
-  CircularTemp temp_;
+  BandedBlur<Ring> band_;
   RgbView out_;
   std::vector<MethodPass> passes_;
 };
@@ -143,8 +149,8 @@ const CircularKernels& circular_reference_kernels() {
 }
 
 const MethodModule& circular_module() {
-  static const MethodModule m{info(),   {"blur x", "blur y"},        false, false,
-                              validate, make_chain_of<CircularChain>};
+  static const MethodModule m{info(), {"blur"}, false,
+                              false,  validate, make_chain_of<CircularChain>};
   return m;
 }
 

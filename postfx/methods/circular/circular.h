@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "passes.h"
+#include "rolling_band.h"
 
 namespace postfx {
 
@@ -38,17 +39,20 @@ inline int circ_plane(int component, int channel, int part) {
 // The circular x pass's output, in the layout of the implementation that made it: the
 // reference keeps 6C planes (circ_plane order); the SIMD targets keep one plane whose rows
 // interleave, per block of one vector of pixels, the 6C values of those pixels, so the y
-// pass reads one stream per row instead of 6C.
+// pass reads one stream per row instead of 6C. Either holds the rows of a RowRing: a rolling
+// band's, not the whole image.
 struct CircularTemp {
   std::vector<ImageView> planes;  // reference
   ImageView blocked;              // SIMD: width 6C * (half-res stride)
 };
 
+// blur_x fills x rows [y0, y1) at their ring slots; blur_y writes output rows [y0, y1), row y
+// to out's row y - out_row0, from the x rows in the ring.
 struct CircularKernels {
   void (*blur_x)(const CircularParams&, const ConstRgbView& in, ConstImageView coc,
-                 const CircularTemp& out, int y0, int y1);
-  void (*blur_y)(const CircularParams&, const CircularTemp& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1);
+                 const CircularTemp& out, const RowRing& ring, int y0, int y1);
+  void (*blur_y)(const CircularParams&, const CircularTemp& in, const RowRing& ring,
+                 ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1);
 };
 const CircularKernels& circular_reference_kernels();
 const CircularKernels* circular_simd_kernels(std::int64_t hwy_target);
@@ -62,6 +66,7 @@ struct CircularXShader {
   ConstRgbView in;
   ConstImageView coc;
   const ImageView* out;
+  const RowRing& ring;
   int u_circComponents, u_circTaps;
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
@@ -69,8 +74,8 @@ struct CircularXShader {
   vec2 circXWeight(int c, int i) const { return vec2(params.x_re[c][i], params.x_im[c][i]); }
   void storeCircularX(ivec2 p, int c, vec3 re, vec3 im) const {
     for (int ch = 0; ch < 3; ++ch) {
-      out[circ_plane(c, ch, 0)].at(p.x, p.y) = re[ch];
-      out[circ_plane(c, ch, 1)].at(p.x, p.y) = im[ch];
+      out[circ_plane(c, ch, 0)].at(p.x, ring.slot(p.y)) = re[ch];
+      out[circ_plane(c, ch, 1)].at(p.x, ring.slot(p.y)) = im[ch];
     }
   }
 #include "circular_x.glsl"
@@ -78,13 +83,15 @@ struct CircularXShader {
 struct CircularYShader {
   const CircularParams& params;
   const ImageView* in;
+  const RowRing& ring;
   ConstImageView coc;
   int u_circComponents, u_circTaps;
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   float circCentreCoc(ivec2 p) const { return coc.at(p.x, p.y); }
   vec3 circXTexel(int c, int part, ivec2 p) const {
-    return vec3(in[circ_plane(c, 0, part)].at(p.x, p.y), in[circ_plane(c, 1, part)].at(p.x, p.y),
-                in[circ_plane(c, 2, part)].at(p.x, p.y));
+    const int y = ring.slot(p.y);
+    return vec3(in[circ_plane(c, 0, part)].at(p.x, y), in[circ_plane(c, 1, part)].at(p.x, y),
+                in[circ_plane(c, 2, part)].at(p.x, y));
   }
   float circTapOffset(int i) const { return params.offsets[i]; }
   vec2 circYWeight(int c, int i) const { return vec2(params.y_re[c][i], params.y_im[c][i]); }
@@ -96,15 +103,16 @@ struct CircularYShader {
 
 namespace ref {
 inline void circ_x(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                   const ImageView* out, int x, int y) {
-  glsl::CircularXShader s{p, in, coc, out, p.components, p.taps};
+                   const ImageView* out, const RowRing& ring, int x, int y) {
+  glsl::CircularXShader s{p, in, coc, out, ring, p.components, p.taps};
   s.circularXPixel(glm::ivec2(x, y));
 }
 
-inline void circ_y(const CircularParams& p, const ImageView* in, ConstImageView coc,
-                   const RgbView& out, int x, int y) {
-  glsl::CircularYShader s{p, in, coc, p.components, p.taps};
-  glsl::store_rgb(out, {x, y}, s.circularYPixel(glm::ivec2(x, y)));
+// Stores pixel (x, y) at row y - out_row0 of out.
+inline void circ_y(const CircularParams& p, const ImageView* in, const RowRing& ring,
+                   ConstImageView coc, const RgbView& out, int out_row0, int x, int y) {
+  glsl::CircularYShader s{p, in, ring, coc, p.components, p.taps};
+  glsl::store_rgb(out, {x, y - out_row0}, s.circularYPixel(glm::ivec2(x, y)));
 }
 }  // namespace ref
 

@@ -1,4 +1,4 @@
-// The circular kernel's GL passes: circular_x.comp into a layered texture (real and imaginary
+// The circular kernel's GL pass: circular_x.comp into a layered texture (real and imaginary
 // per component), then circular_y.comp; offsets and weights as SSBOs.
 #include <glm/vec4.hpp>
 
@@ -32,15 +32,13 @@ class CircularGl final : public GlMethodChain {
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, offsets_.get());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, weights_.get());
     };
-    passes_ = {{"blur x",
-                [this, bind_tables](const GlHalfRes& h) {
+    // One pass, as on the CPU (which runs the two halves in rolling bands of rows).
+    passes_ = {{"blur", [this, bind_tables](const GlHalfRes& h) {
                   glUseProgram(x_.get());
                   bind_tables();
                   glBindTextureUnit(0, h.half);
                   bind_output(circ_x_.get(), GL_RGBA32F, true);
                   dispatch(h.width, h.height);
-                }},
-               {"blur y", [this, bind_tables](const GlHalfRes& h) {
                   glUseProgram(y_.get());
                   bind_tables();
                   glBindTextureUnit(0, circ_x_.get());

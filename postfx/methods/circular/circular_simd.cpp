@@ -132,7 +132,7 @@ bool PaddedForVectors(ConstImageView v) {
 
 template <int C>
 void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                const CircularTemp& out, int y0, int y1) {
+                const CircularTemp& out, const RowRing& ring, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   HWY_ASSERT(PaddedForVectors(coc) && out.blocked.width >= 6 * C * coc.stride);
@@ -148,14 +148,14 @@ void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView 
     const float* r2 = in.c[2].row(y);
     for (int x = 0; x < coc.width; x += n) {
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
-      CircXVector<C>(p, w, r0, r1, r2, r, x, coc.width, out.blocked.row(y) + 6 * C * x);
+      CircXVector<C>(p, w, r0, r1, r2, r, x, coc.width, out.blocked.row(ring.slot(y)) + 6 * C * x);
     }
   }
 }
 
 template <int C>
-void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
-                const RgbView& out, int y0, int y1) {
+void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& ring,
+                ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   HWY_ASSERT(PaddedForVectors(coc) && PaddedForVectors(out.c[0]) && PaddedForVectors(out.c[1]) &&
@@ -185,8 +185,8 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
         const Spread o = SplitOffsets(offset, k, f);
         hn::Store(f, d, plan_f.get() + i * n);
         hn::Store(offset, d, plan_offset.get() + i * n);
-        plan_a[i] = std::clamp(y + o.kmin, 0, h - 1) * stride + block;
-        plan_b[i] = std::clamp(y + o.kmin + 1, 0, h - 1) * stride + block;
+        plan_a[i] = ring.slot(std::clamp(y + o.kmin, 0, h - 1)) * stride + block;
+        plan_b[i] = ring.slot(std::clamp(y + o.kmin + 1, 0, h - 1)) * stride + block;
         plan_fast[i] = o.spread == 0;
       }
       V o0 = hn::Zero(d), o1 = hn::Zero(d), o2 = hn::Zero(d);
@@ -204,7 +204,7 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
             VI k;
             V f;
             const ColFetch plan =
-                PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride, k, f);
+                PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride, ring, k, f);
             AccumulateYGeneral(re0, re1, re2, im0, im1, im2, wr, wi, pl, plan, k, f);
           }
         }
@@ -212,34 +212,34 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, ConstImageView 
         o1 = hn::Add(o1, hn::Add(re1, im1));
         o2 = hn::Add(o2, hn::Add(re2, im2));
       }
-      hn::StoreU(hn::Max(o0, hn::Zero(d)), d, out.c[0].row(y) + x);
-      hn::StoreU(hn::Max(o1, hn::Zero(d)), d, out.c[1].row(y) + x);
-      hn::StoreU(hn::Max(o2, hn::Zero(d)), d, out.c[2].row(y) + x);
+      hn::StoreU(hn::Max(o0, hn::Zero(d)), d, out.c[0].row(y - out_row0) + x);
+      hn::StoreU(hn::Max(o1, hn::Zero(d)), d, out.c[1].row(y - out_row0) + x);
+      hn::StoreU(hn::Max(o2, hn::Zero(d)), d, out.c[2].row(y - out_row0) + x);
     }
   }
 }
 
 void CircXRows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-               const CircularTemp& out, int y0, int y1) {
+               const CircularTemp& out, const RowRing& ring, int y0, int y1) {
   switch (p.components) {
-    case 1: return CircXRowsT<1>(p, in, coc, out, y0, y1);
-    case 2: return CircXRowsT<2>(p, in, coc, out, y0, y1);
-    case 3: return CircXRowsT<3>(p, in, coc, out, y0, y1);
-    case 4: return CircXRowsT<4>(p, in, coc, out, y0, y1);
-    case 5: return CircXRowsT<5>(p, in, coc, out, y0, y1);
-    default: return CircXRowsT<6>(p, in, coc, out, y0, y1);
+    case 1: return CircXRowsT<1>(p, in, coc, out, ring, y0, y1);
+    case 2: return CircXRowsT<2>(p, in, coc, out, ring, y0, y1);
+    case 3: return CircXRowsT<3>(p, in, coc, out, ring, y0, y1);
+    case 4: return CircXRowsT<4>(p, in, coc, out, ring, y0, y1);
+    case 5: return CircXRowsT<5>(p, in, coc, out, ring, y0, y1);
+    default: return CircXRowsT<6>(p, in, coc, out, ring, y0, y1);
   }
 }
 
-void CircYRows(const CircularParams& p, const CircularTemp& in, ConstImageView coc,
-               const RgbView& out, int y0, int y1) {
+void CircYRows(const CircularParams& p, const CircularTemp& in, const RowRing& ring,
+               ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
   switch (p.components) {
-    case 1: return CircYRowsT<1>(p, in, coc, out, y0, y1);
-    case 2: return CircYRowsT<2>(p, in, coc, out, y0, y1);
-    case 3: return CircYRowsT<3>(p, in, coc, out, y0, y1);
-    case 4: return CircYRowsT<4>(p, in, coc, out, y0, y1);
-    case 5: return CircYRowsT<5>(p, in, coc, out, y0, y1);
-    default: return CircYRowsT<6>(p, in, coc, out, y0, y1);
+    case 1: return CircYRowsT<1>(p, in, ring, coc, out, out_row0, y0, y1);
+    case 2: return CircYRowsT<2>(p, in, ring, coc, out, out_row0, y0, y1);
+    case 3: return CircYRowsT<3>(p, in, ring, coc, out, out_row0, y0, y1);
+    case 4: return CircYRowsT<4>(p, in, ring, coc, out, out_row0, y0, y1);
+    case 5: return CircYRowsT<5>(p, in, ring, coc, out, out_row0, y0, y1);
+    default: return CircYRowsT<6>(p, in, ring, coc, out, out_row0, y0, y1);
   }
 }
 

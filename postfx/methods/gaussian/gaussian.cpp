@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "banded_blur.h"
 #include "method.h"
 #include "postfx/kernels.h"
 
@@ -11,15 +12,18 @@ namespace postfx {
 namespace {
 
 void blur_x_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1) {
+                 const RgbView& out, const RowRing& ring, int y0, int y1) {
+  const RowRing whole{0, 0, coc.height};
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, true);
+    for (int x = 0; x < coc.width; ++x)
+      ref::gauss(p, in, whole, coc, out, ring.slot(y), x, y, true);
 }
 
-void blur_y_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1) {
+void blur_y_rows(const GaussParams& p, const ConstRgbView& in, const RowRing& ring,
+                 ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
+    for (int x = 0; x < coc.width; ++x)
+      ref::gauss(p, in, ring, coc, out, y - out_row0, x, y, false);
 }
 
 MethodInfo info() {
@@ -55,29 +59,30 @@ class GaussianChain final : public MethodChain {
         kernels_(target == 0 ? &gaussian_reference_kernels() : gaussian_simd_kernels(target)) {
     p_ = {static_cast<int>(tables_.offsets.size()), tables_.offsets.data(), tables_.weights.data()};
   }
+  // One pass, the x and y halves in a rolling band per thread (banded_blur.h): the x half's
+  // output is kept for a few rows, not for the whole image.
   void prepare(const HalfRes& half) override {
-    if (tmp_.width() != half.color.width() || tmp_.height() != half.color.height())
-      tmp_ = RgbImage(half.color.width(), half.color.height());
-    const RgbView tmp = tmp_.view();
-    // The y pass writes over the quarter-res colour, which the x pass has finished with.
-    out_ = half.color;
-    passes_ = {{"blur x",
-                [this, half, tmp](int y0, int y1) {
-                  kernels_->blur_x(p_, half.color, half.coc, tmp, y0, y1);
-                }},
-               {"blur y", [this, half, tmp](int y0, int y1) {
-                  kernels_->blur_y(p_, tmp, half.coc, half.color, y0, y1);
-                }}};
+    out_ = half.color;  // the y half writes over the quarter-res colour
+    const int hw = half.color.width();
+    passes_ = {band_.prepare(
+        half, "blur", [hw](int rows) { return RgbImage(hw, rows); },
+        [this, half](RgbImage& ring, const RowRing& where, int y0, int y1) {
+          kernels_->blur_x(p_, half.color, half.coc, ring.view(), where, y0, y1);
+        },
+        [this, half](const RgbImage& ring, const RowRing& where, const RgbView& out, int out_row0,
+                     int y0, int y1) {
+          kernels_->blur_y(p_, ring.view(), where, half.coc, out, out_row0, y0, y1);
+        })};
   }
   const std::vector<MethodPass>& passes() const override { return passes_; }
   ConstRgbView blurred() const override { return out_; }
-  std::size_t working_bytes() const override { return tmp_.bytes(); }
+  std::size_t working_bytes() const override { return band_.bytes(); }
 
  private:
   GaussianTables tables_;
   const GaussianKernels* kernels_;
   GaussParams p_{};
-  RgbImage tmp_;  // the x pass's output
+  BandedBlur<RgbImage> band_;  // the x half's rows
   RgbView out_;
   std::vector<MethodPass> passes_;
 };
@@ -101,8 +106,8 @@ const GaussianKernels& gaussian_reference_kernels() {
 }
 
 const MethodModule& gaussian_module() {
-  static const MethodModule m{info(),   {"blur x", "blur y"},        false, false,
-                              validate, make_chain_of<GaussianChain>};
+  static const MethodModule m{info(), {"blur"}, false,
+                              false,  validate, make_chain_of<GaussianChain>};
   return m;
 }
 

@@ -1,4 +1,4 @@
-// The Gaussian's GL passes: gaussian.comp along x into a temporary, then along y.
+// The Gaussian's GL pass: gaussian.comp along x into a temporary, then along y.
 #include <glm/vec2.hpp>
 
 #include "gaussian.comp.h"
@@ -29,7 +29,11 @@ class GaussianGl final : public GlMethodChain {
         dispatch(h.width, h.height);
       };
     };
-    passes_ = {{"blur x", pass(true)}, {"blur y", pass(false)}};
+    // One pass, as on the CPU (which runs the two halves in rolling bands of rows).
+    passes_ = {{"blur", [x = pass(true), y = pass(false)](const GlHalfRes& h) {
+                  x(h);
+                  y(h);
+                }}};
   }
   void resize(int w, int h) override { tmp_ = glpath::texture_2d(GL_RGBA32F, w, h); }
   const std::vector<GlPass>& passes() const override { return passes_; }

@@ -45,13 +45,13 @@ HWY_INLINE void GaussXTap(const GaussParams& p, int i, V r, int x, int w, const 
 
 // Tap i of the y pass, the same way down the columns.
 HWY_INLINE void GaussYTap(const GaussParams& p, int i, V r, int x, int y, int h,
-                          std::ptrdiff_t stride, const float* p0, const float* p1, const float* p2,
-                          V& c0, V& c1, V& c2) {
+                          std::ptrdiff_t stride, const RowRing& ring, const float* p0,
+                          const float* p1, const float* p2, V& c0, V& c1, V& c2) {
   const D d;
   const V wt = hn::Set(d, p.weights[i]);
   VI k;
   V f;
-  const ColFetch plan = PlanCol(hn::Mul(hn::Set(d, p.offsets[i]), r), x, y, h, stride, k, f);
+  const ColFetch plan = PlanCol(hn::Mul(hn::Set(d, p.offsets[i]), r), x, y, h, stride, ring, k, f);
   if (HWY_LIKELY(plan.fast)) {
     AccumulateSplit(c0, c1, c2, wt, f, p0, p1, p2, plan.rows[0], plan.rows[1]);
   } else {
@@ -62,7 +62,8 @@ HWY_INLINE void GaussYTap(const GaussParams& p, int i, V r, int x, int y, int h,
 }
 
 void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                const RgbView& out, int y0, int y1) {
+                const RgbView& out, const RowRing& ring, int y0, int y1) {
+  const RowRing whole{0, 0, coc.height};
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = coc.width;
@@ -80,16 +81,17 @@ void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
         GaussXTap(p, i + 1, r, x, w, r0, r1, r2, o0, o1, o2);
       }
       if (i < p.taps) GaussXTap(p, i, r, x, w, r0, r1, r2, e0, e1, e2);
-      hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(y) + x);
-      hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(y) + x);
-      hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(y) + x);
+      const int s = ring.slot(y);
+      hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(s) + x);
+      hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(s) + x);
+      hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(s) + x);
     }
-    for (; x < w; ++x) ref::gauss(p, in, coc, out, x, y, true);
+    for (; x < w; ++x) ref::gauss(p, in, whole, coc, out, ring.slot(y), x, y, true);
   }
 }
 
-void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                const RgbView& out, int y0, int y1) {
+void GaussYRows(const GaussParams& p, const ConstRgbView& in, const RowRing& ring,
+                ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const bool simd = SameLayout(in.c[0], in.c[1]) && SameLayout(in.c[0], in.c[2]);
@@ -105,17 +107,18 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
       V e0 = hn::Zero(d), e1 = e0, e2 = e0, o0 = e0, o1 = e0, o2 = e0;  // even and odd taps
       int i = 0;
       for (; i + 1 < p.taps; i += 2) {
-        GaussYTap(p, i, r, x, y, h, stride, p0, p1, p2, e0, e1, e2);
-        GaussYTap(p, i + 1, r, x, y, h, stride, p0, p1, p2, o0, o1, o2);
+        GaussYTap(p, i, r, x, y, h, stride, ring, p0, p1, p2, e0, e1, e2);
+        GaussYTap(p, i + 1, r, x, y, h, stride, ring, p0, p1, p2, o0, o1, o2);
       }
-      if (i < p.taps) GaussYTap(p, i, r, x, y, h, stride, p0, p1, p2, e0, e1, e2);
-      hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(y) + x);
-      hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(y) + x);
-      hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(y) + x);
+      if (i < p.taps) GaussYTap(p, i, r, x, y, h, stride, ring, p0, p1, p2, e0, e1, e2);
+      hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(y - out_row0) + x);
+      hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(y - out_row0) + x);
+      hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(y - out_row0) + x);
     }
   }
   for (int y = y0; y < y1; ++y) {
-    for (int x = vec_end; x < coc.width; ++x) ref::gauss(p, in, coc, out, x, y, false);
+    for (int x = vec_end; x < coc.width; ++x)
+      ref::gauss(p, in, ring, coc, out, y - out_row0, x, y, false);
   }
 }
 

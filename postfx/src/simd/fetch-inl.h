@@ -19,6 +19,7 @@
 #include <cstddef>
 
 #include "postfx/image.h"
+#include "rolling_band.h"
 #include "simd/common-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -114,27 +115,38 @@ HWY_INLINE V FetchRow(const float* row, const RowFetch& r, VI k, V f) {
   return SelectAndLerp(r.o, k, f, [&](int j) { return hn::LoadU(d, p + j); });
 }
 
+// A column's rows are clamped to the image (height rows), then found in the plane through
+// `ring` (a whole image, or the rows a rolling band keeps).
 struct ColFetch {  // lane l reads plane(x + l, y + k_l) and the row after it
   Spread o;
   bool loads, fast;
   std::ptrdiff_t rows[kMaxSpread + 2];  // flat index of (x, clamped y + kmin + j), when loading
   int x, y, height;
   std::ptrdiff_t stride;
+  RowRing ring;
 };
-HWY_INLINE ColFetch PlanCol(V offset, int x, int y, int height, std::ptrdiff_t stride, VI& k,
-                            V& f) {
+HWY_INLINE ColFetch PlanCol(V offset, int x, int y, int height, std::ptrdiff_t stride,
+                            const RowRing& ring, VI& k, V& f) {
   ColFetch c;
   c.o = SplitOffsets(offset, k, f);
   c.loads = c.o.spread <= kMaxSpread;
   c.fast = c.o.spread == 0;
   if (c.loads)
     for (int j = 0; j <= c.o.spread + 1; ++j)
-      c.rows[j] = std::clamp(y + c.o.kmin + j, 0, height - 1) * stride + x;
+      c.rows[j] = ring.slot(std::clamp(y + c.o.kmin + j, 0, height - 1)) * stride + x;
   c.x = x;
   c.y = y;
   c.height = height;
   c.stride = stride;
+  c.ring = ring;
   return c;
+}
+// RowRing::slot for a vector of rows (each within the ring's rows).
+HWY_INLINE VI RingSlot(const RowRing& ring, VI r) {
+  const DI di;
+  const VI s = hn::Add(r, hn::Set(di, ring.first_slot - ring.first_row));
+  const VI rows = hn::Set(di, ring.rows);
+  return hn::IfThenElse(hn::Lt(s, rows), s, hn::Sub(s, rows));
 }
 HWY_INLINE V FetchCol(const float* plane, const ColFetch& c, VI k, V f) {
   const D d;
@@ -146,9 +158,10 @@ HWY_INLINE V FetchCol(const float* plane, const ColFetch& c, VI k, V f) {
     const DI di;
     const VI r = hn::Add(hn::Set(di, c.y), k);
     const VI s = hn::Set(di, static_cast<int>(c.stride)), col = hn::Iota(di, c.x);
-    const V a = hn::GatherIndex(d, plane, hn::Add(hn::Mul(ClampIndex(r, c.height), s), col));
-    const V b = hn::GatherIndex(
-        d, plane, hn::Add(hn::Mul(ClampIndex(hn::Add(r, hn::Set(di, 1)), c.height), s), col));
+    const VI ra = RingSlot(c.ring, ClampIndex(r, c.height));
+    const VI rb = RingSlot(c.ring, ClampIndex(hn::Add(r, hn::Set(di, 1)), c.height));
+    const V a = hn::GatherIndex(d, plane, hn::Add(hn::Mul(ra, s), col));
+    const V b = hn::GatherIndex(d, plane, hn::Add(hn::Mul(rb, s), col));
     return hn::MulAdd(f, hn::Sub(b, a), a);
   }
   return SelectAndLerp(c.o, k, f, [&](int j) { return hn::LoadU(d, plane + c.rows[j]); });
