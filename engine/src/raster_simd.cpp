@@ -63,6 +63,34 @@ struct Rgba {
   VF r, g, b, a;
 };
 
+// A per-level value for each lane: a broadcast where every lane reads the same level (the
+// usual case; a gather costs as much from a tiny table as from anywhere).
+HWY_INLINE VI LevelValue(const std::int32_t* table, VI level, bool uniform, int first) {
+  const DI di;
+  return uniform ? hn::Set(di, table[first]) : hn::GatherIndex(di, table, level);
+}
+
+// Each lane's texel at index i as its two words: R | G << 16 and B | A << 16. One 64-bit
+// gather per half vector reads both words of a texel, half as many elements as two 32-bit
+// gathers, and the words are then separated by lane parity.
+HWY_INLINE void TexelWords(const std::int32_t* words, VI texel, VI& rg, VI& ba) {
+  const DI di;
+#if HWY_TARGET == HWY_SCALAR
+  const VI i = hn::ShiftLeft<1>(texel);
+  rg = hn::GatherIndex(di, words, i);
+  ba = hn::GatherIndex(di, words, hn::Add(i, hn::Set(di, 1)));
+#else
+  const hn::Half<DI> dh;
+  const hn::Repartition<std::int64_t, DI> d64;
+  const auto* texels = reinterpret_cast<const std::int64_t*>(words);
+  const auto lo = hn::GatherIndex(d64, texels, hn::PromoteTo(d64, hn::LowerHalf(dh, texel)));
+  const auto hi = hn::GatherIndex(d64, texels, hn::PromoteTo(d64, hn::UpperHalf(dh, texel)));
+  const VI lo32 = hn::BitCast(di, lo), hi32 = hn::BitCast(di, hi);
+  rg = hn::ConcatEven(di, hi32, lo32);
+  ba = hn::ConcatOdd(di, hi32, lo32);
+#endif
+}
+
 // One level's bilinear lookup, per lane its own level; repeat wrap on power-of-two sizes,
 // so masking keeps every index inside its level whatever the coordinates.
 HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u, VF v,
@@ -70,9 +98,11 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
   const DF df;
   const DI di;
   const DU du;
-  const VI w = hn::GatherIndex(di, tv.level_width, level);
-  const VI h = hn::GatherIndex(di, tv.level_height, level);
-  const VI offset = hn::GatherIndex(di, tv.level_offset, level);
+  const int first = hn::GetLane(level);
+  const bool uniform = hn::AllTrue(di, hn::Eq(level, hn::Set(di, first)));
+  const VI w = LevelValue(tv.level_width, level, uniform, first);
+  const VI h = LevelValue(tv.level_height, level, uniform, first);
+  const VI offset = LevelValue(tv.level_offset, level, uniform, first);
   const VF fx = hn::Sub(hn::Mul(u, hn::ConvertTo(df, w)), hn::Set(df, 0.5f));
   const VF fy = hn::Sub(hn::Mul(v, hn::ConvertTo(df, h)), hn::Set(df, 0.5f));
   const VF flx = hn::Floor(fx), fly = hn::Floor(fy);
@@ -84,8 +114,8 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
   const VI row0 = hn::Add(offset, hn::Mul(hn::And(iy, my), w));
   const VI row1 = hn::Add(offset, hn::Mul(hn::And(hn::Add(iy, one), my), w));
   // Two words a texel: R | G << 16 at 2i, B | A << 16 at 2i + 1 (16-bit unorm).
-  const VI i00 = hn::ShiftLeft<1>(hn::Add(row0, x0)), i01 = hn::ShiftLeft<1>(hn::Add(row0, x1));
-  const VI i10 = hn::ShiftLeft<1>(hn::Add(row1, x0)), i11 = hn::ShiftLeft<1>(hn::Add(row1, x1));
+  const VI t00 = hn::Add(row0, x0), t01 = hn::Add(row0, x1);
+  const VI t10 = hn::Add(row1, x0), t11 = hn::Add(row1, x1);
   const VF scale = hn::Set(df, 1.0f / 65535.0f);
   const VI low_mask = hn::Set(di, 0xFFFF);
   const auto low = [&](VI word) {
@@ -100,22 +130,25 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
     const VF bottom = hn::MulAdd(tx, hn::Sub(a11, a10), a10);
     return hn::MulAdd(ty, hn::Sub(bottom, top), top);
   };
-  const auto words = [&](int which, VI(&w)[4]) {
-    const VI k = hn::Set(di, which);
-    w[0] = hn::GatherIndex(di, tv.words, hn::Add(i00, k));
-    w[1] = hn::GatherIndex(di, tv.words, hn::Add(i01, k));
-    w[2] = hn::GatherIndex(di, tv.words, hn::Add(i10, k));
-    w[3] = hn::GatherIndex(di, tv.words, hn::Add(i11, k));
-  };
   VI ba[4];
-  words(1, ba);
-  const VF alpha = lerp2(high(ba[0]), high(ba[1]), high(ba[2]), high(ba[3]));
-  if (alpha_only) return {hn::Zero(df), hn::Zero(df), hn::Zero(df), alpha};
+  if (alpha_only) {
+    // The cut-out test needs alpha only: one 32-bit gather of the second word a tap.
+    const VI k = hn::Set(di, 1);
+    const VI taps[4] = {t00, t01, t10, t11};
+    for (int j = 0; j < 4; ++j)
+      ba[j] = hn::GatherIndex(di, tv.words, hn::Add(hn::ShiftLeft<1>(taps[j]), k));
+    return {hn::Zero(df), hn::Zero(df), hn::Zero(df),
+            lerp2(high(ba[0]), high(ba[1]), high(ba[2]), high(ba[3]))};
+  }
   VI rg[4];
-  words(0, rg);
+  TexelWords(tv.words, t00, rg[0], ba[0]);
+  TexelWords(tv.words, t01, rg[1], ba[1]);
+  TexelWords(tv.words, t10, rg[2], ba[2]);
+  TexelWords(tv.words, t11, rg[3], ba[3]);
   return {lerp2(low(rg[0]), low(rg[1]), low(rg[2]), low(rg[3])),
           lerp2(high(rg[0]), high(rg[1]), high(rg[2]), high(rg[3])),
-          lerp2(low(ba[0]), low(ba[1]), low(ba[2]), low(ba[3])), alpha};
+          lerp2(low(ba[0]), low(ba[1]), low(ba[2]), low(ba[3])),
+          lerp2(high(ba[0]), high(ba[1]), high(ba[2]), high(ba[3]))};
 }
 
 // Trilinear, as MipTexture::sample for a gather-ready texture.
