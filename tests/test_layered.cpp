@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
+#include <utility>
 #include <string>
 
 #include "postfx/dof.h"
@@ -206,4 +208,42 @@ TEST(Layered, OutputDoesNotDependOnTheThreadCountAndTargetsAgree) {
         EXPECT_LE(testutil::max_abs_diff(out.c[ch].view(), reference.c[ch].view()), 1e-4)
             << to_string(t) << " " << threads;
     }
+}
+
+// Frames whose sizes leave a tail on every vector width and an odd full-res column (whose
+// 2x2 block the downsample clamps), with non-finite colour: every target against the
+// reference, and thread counts alike.
+TEST(Layered, OddSizedFramesMatchTheReferenceOnEveryTarget) {
+  for (const auto& [w, h] : {std::pair{83, 51}, std::pair{97, 34}}) {
+    RgbImage color = testutil::random_color(w, h, static_cast<std::uint32_t>(w));
+    // NaN in each corner of a 2x2 block (four blocks), and in every channel.
+    for (int k = 0; k < 4; ++k)
+      color.c[k % 3].at(4 * k + (k & 1) + 2, 10 + (k >> 1)) = std::numeric_limits<float>::quiet_NaN();
+    color.c[0].at(w - 1, h - 1) = std::numeric_limits<float>::infinity();
+    color.c[2].at(w / 3, h / 2) = 200.0f;  // a highlight
+    Plane depth(w, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        depth.at(x, y) = ((x / 7 + y / 5) % 4 == 0) ? 0.7f : 1.5f + 0.2f * ((x * 13 + y * 7) % 29);
+    auto run = [&](Target t, int threads) {
+      DofSettings settings;
+      settings.method = "layered";
+      settings.coc.lens = ThinLens{50, 1.4f, 2.0f, 36};
+      settings.coc.max_coc_px = 24;
+      settings.target = t;
+      settings.threads = threads;
+      DepthOfField dof(settings);
+      RgbImage out(w, h);
+      dof.apply(color.view(), depth.view(), out.view());
+      return out;
+    };
+    const RgbImage reference = run(Target::Scalar, 1);
+    for (Target t : available_targets())
+      for (int threads : {1, 3}) {
+        const RgbImage out = run(t, threads);
+        for (int ch = 0; ch < 3; ++ch)
+          EXPECT_LE(testutil::max_abs_diff(out.c[ch].view(), reference.c[ch].view()), 4e-4)
+              << to_string(t) << " " << threads << " threads, " << w << "x" << h;
+      }
+  }
 }

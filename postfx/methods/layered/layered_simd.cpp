@@ -382,8 +382,98 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
   }
 }
 
-const LayeredKernels kLayeredTable{layered_reference_kernels().downsample,
-                                   layered_reference_kernels().tiles,
+// layered_downsample.glsl's block foreground, a vector of quarter-res pixels at a time: the
+// block's even and odd full-res columns deinterleaved from two rows, summed in the shader's
+// order a, b, c, d (adding 0 for a pixel left out changes no sum). The last quarter-res column
+// of an odd-width frame clamps its block, so it and the row's tail use the reference.
+void DownsampleRows(const ConstRgbView& color, ConstImageView coc, const RgbView& half,
+                    ImageView half_coc, ImageView share, int y0, int y1) {
+  const hn::ScalableTag<float> d;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int hw = half_coc.width, full_w = coc.width, full_h = coc.height;
+  const int simd_end = (full_w / 2) / n * n;  // blocks wholly inside the frame, whole vectors
+  const V two = hn::Set(d, 2.0f), halve = hn::Set(d, 0.5f), quarter = hn::Set(d, 0.25f);
+  const V one = hn::Set(d, 1.0f);
+  for (int y = y0; y < y1; ++y) {
+    const int lo_y = 2 * y, hi_y = std::min(lo_y + 1, full_h - 1);
+    for (int x = 0; x < simd_end; x += n) {
+      // Plane row r's even (a or c) and odd (b or d) full-res pixels of the vector's blocks.
+      auto pair = [&](ConstImageView plane, int row, V& even, V& odd) {
+        hn::LoadInterleaved2(d, plane.row(row) + 2 * x, even, odd);
+      };
+      V ca, cb, cc, cd;
+      pair(coc, lo_y, ca, cb);
+      pair(coc, hi_y, cc, cd);
+      const V front = hn::Min(hn::Min(ca, cb), hn::Min(cc, cd));
+      const V limit = hn::Add(front, hn::Max(two, hn::Mul(halve, hn::Abs(front))));
+      const auto ma = hn::Le(ca, limit), mb = hn::Le(cb, limit), mc = hn::Le(cc, limit),
+                 md = hn::Le(cd, limit);
+      auto sum4 = [&](V a, V b, V c, V e) {
+        V sum = hn::Add(hn::Zero(d), hn::IfThenElseZero(ma, a));
+        sum = hn::Add(sum, hn::IfThenElseZero(mb, b));
+        sum = hn::Add(sum, hn::IfThenElseZero(mc, c));
+        return hn::Add(sum, hn::IfThenElseZero(md, e));
+      };
+      const V count = sum4(one, one, one, one);
+      for (int ch = 0; ch < 3; ++ch) {
+        V a, b, c, e;
+        pair(color.c[ch], lo_y, a, b);
+        pair(color.c[ch], hi_y, c, e);
+        const V sum = sum4(SanitizeColor(d, a), SanitizeColor(d, b), SanitizeColor(d, c),
+                           SanitizeColor(d, e));
+        hn::StoreU(hn::Div(sum, count), d, half.c[ch].row(y) + x);
+      }
+      hn::StoreU(hn::Div(sum4(ca, cb, cc, cd), count), d, half_coc.row(y) + x);
+      hn::StoreU(hn::Mul(quarter, count), d, share.row(y) + x);
+    }
+    for (int x = simd_end; x < hw; ++x)
+      ref::layered_downsample(color, coc, half, half_coc, share, x, y);
+  }
+}
+
+// layered_tiles.glsl's min and max CoC per tile: each column's over the tile's rows a vector at
+// a time, then across the tile's columns. Min and max are exact, so the order is free.
+void TilesRows(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y0, int y1) {
+  const hn::ScalableTag<float> d;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = coc.width, h = coc.height, tile = glsl::kLayeredTile;
+  std::vector<float> col_min(static_cast<std::size_t>(w)), col_max(col_min.size());
+  for (int ty = y0; ty < y1; ++ty) {
+    const int row0 = ty * tile, row1 = std::min(row0 + tile, h);
+    int x = 0;
+    for (; x + n <= w; x += n) {
+      V lo = hn::Zero(d), hi = lo;  // the shader starts both at 0
+      for (int y = row0; y < row1; ++y) {
+        const V c = hn::LoadU(d, coc.row(y) + x);
+        lo = hn::Min(lo, c);
+        hi = hn::Max(hi, c);
+      }
+      hn::StoreU(lo, d, col_min.data() + x);
+      hn::StoreU(hi, d, col_max.data() + x);
+    }
+    for (; x < w; ++x) {
+      float lo = 0.0f, hi = 0.0f;
+      for (int y = row0; y < row1; ++y) {
+        lo = std::min(lo, coc.row(y)[x]);
+        hi = std::max(hi, coc.row(y)[x]);
+      }
+      col_min[static_cast<std::size_t>(x)] = lo;
+      col_max[static_cast<std::size_t>(x)] = hi;
+    }
+    for (int tx = 0; tx < tile_min.width; ++tx) {
+      const auto first = col_min.begin() + tx * tile;
+      const auto last = col_min.begin() + std::min((tx + 1) * tile, w);
+      tile_min.at(tx, ty) = *std::min_element(first, last);
+      tile_max.at(tx, ty) = *std::max_element(col_max.begin() + (first - col_min.begin()),
+                                              col_max.begin() + (last - col_min.begin()));
+    }
+  }
+}
+
+const LayeredKernels kLayeredTable{DownsampleRows,
+                                   TilesRows,
                                    layered_reference_kernels().dilate,
                                    GatherRows,
                                    layered_reference_kernels().highlights,
