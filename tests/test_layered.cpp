@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "postfx/dof.h"
 #include "test_util.h"
@@ -218,7 +218,8 @@ TEST(Layered, OddSizedFramesMatchTheReferenceOnEveryTarget) {
     RgbImage color = testutil::random_color(w, h, static_cast<std::uint32_t>(w));
     // NaN in each corner of a 2x2 block (four blocks), and in every channel.
     for (int k = 0; k < 4; ++k)
-      color.c[k % 3].at(4 * k + (k & 1) + 2, 10 + (k >> 1)) = std::numeric_limits<float>::quiet_NaN();
+      color.c[k % 3].at(4 * k + (k & 1) + 2, 10 + (k >> 1)) =
+          std::numeric_limits<float>::quiet_NaN();
     color.c[0].at(w - 1, h - 1) = std::numeric_limits<float>::infinity();
     color.c[2].at(w / 3, h / 2) = 200.0f;  // a highlight
     Plane depth(w, h);

@@ -37,20 +37,19 @@ HWY_INLINE V Lerp(V a, V b, V t) {
   return hn::Add(a, hn::Mul(t, hn::Sub(b, a)));
 }
 
-// Mirrors layered_common.glsl's layeredReachRadius and layeredSampleWeight.
+// Mirrors layered_common.glsl's layeredReachRadius and layeredSampleWeight; inv_spacing is
+// 1 / max(spacing, 1), hoisted out of the loops.
 template <class D>
 HWY_INLINE hn::Vec<D> SampleWeight(D d, hn::Vec<D> sample_coc, hn::Vec<D> centre_coc,
                                    hn::Vec<D> centre_radius, float scale, hn::Vec<D> distance,
-                                   float area, float spacing, float unit_area) {
+                                   float area, hn::Vec<D> inv_spacing, float unit_area) {
   const hn::Vec<D> r = hn::Mul(hn::Abs(sample_coc), hn::Set(d, scale));
   const hn::Vec<D> radius =
       hn::IfThenElse(hn::Gt(sample_coc, centre_coc), hn::Min(r, centre_radius), r);
-  const hn::Vec<D> cover = hn::Min(
-      hn::Max(
-          hn::Add(hn::Mul(hn::Sub(radius, distance), hn::Set(d, 1.0f / std::max(spacing, 1.0f))),
-                  hn::Set(d, 0.5f)),
-          hn::Zero(d)),
-      hn::Set(d, 1.0f));
+  const hn::Vec<D> cover =
+      hn::Min(hn::Max(hn::Add(hn::Mul(hn::Sub(radius, distance), inv_spacing), hn::Set(d, 0.5f)),
+                      hn::Zero(d)),
+              hn::Set(d, 1.0f));
   const hn::Vec<D> rr = hn::Max(radius, hn::Set(d, 0.5f));
   return hn::Div(hn::Mul(cover, hn::Set(d, area)), hn::Mul(hn::Mul(hn::Set(d, unit_area), rr), rr));
 }
@@ -78,6 +77,7 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
   V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
   V hr = nr, hg = nr, hb = nr, hw = nr;
   const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
+  const V inv_spacing = hn::Set(d, 1.0f / std::max(spacing, 1.0f));
   for (const SampleOffset& o : offsets) {
     const int ox = o.x, oy = o.y;
     const int qx = x + ox, qy = y + oy;
@@ -103,7 +103,7 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
                 : far_dist;
     const V wt = hn::IfThenElseZero(
         on_image, hn::Mul(load(share), SampleWeight(d, sc, centre, centre_radius, 0.25f, dist, area,
-                                                    spacing, unit_area)));
+                                                    inv_spacing, unit_area)));
     const V r = load(half.c[0]);
     const V g = load(half.c[1]);
     const V b = load(half.c[2]);
@@ -305,14 +305,24 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       if (slight_needed) {
         V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
         const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
+        // No sample reaches a slight lane's pixel from farther than max(|CoC|, the near
+        // layer's least CoC) / 2 + half a pixel: one behind it is clamped to the pixel's radius,
+        // one before it and not near is no blurrier than kLayeredNearMinCoc or the pixel. Taps
+        // beyond every lane's bound weigh exactly 0, so leaving them out changes no sum.
+        const V slight_radius = hn::IfThenElseZero(
+            hn::Lt(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightTo)),
+            hn::Mul(hn::Max(hn::Abs(c), hn::Set(d, glsl::kLayeredNearMinCoc)), hn::Set(d, 0.5f)));
+        const float tap_limit = hn::GetLane(hn::MaxOfLanes(d, slight_radius)) + 0.5f + 0.01f;
         for (int dy = -dense; dy <= dense; ++dy)
           for (int dx = -dense; dx <= dense; ++dx) {
+            const float tap_dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
+            if (tap_dist >= tap_limit) continue;
             const int qx = x + dx, qy = y + dy;
             const V qc = hn::LoadU(d, coc.row(qy) + qx);
-            const V dist = hn::Set(d, std::sqrt(static_cast<float>(dx * dx + dy * dy)));
+            const V dist = hn::Set(d, tap_dist);
             const V wt = hn::IfThenZeroElse(
                 hn::Le(qc, near_min),
-                SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, 1.0f, 3.14159265f));
+                SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, hn::Set(d, 1.0f), 3.14159265f));
             sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx))));
             sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx))));
             sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx))));
