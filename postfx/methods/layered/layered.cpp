@@ -2,6 +2,7 @@
 #include "layered.h"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "method.h"
@@ -61,32 +62,9 @@ void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRg
 void splat_rows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
                 ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
                 int y1) {
-  glsl::LayeredHighlightShader s{lens, {}, half_coc, t.lens_inversion, t.cat_eye};
-  const int tiles_x = (half_coc.width + kLayeredTileHalf - 1) / kLayeredTileHalf;
+  glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc);
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < half_coc.width; ++x) {
-      const int tile = (y / kLayeredTileHalf) * tiles_x + x / kLayeredTileHalf;
-      const int first = h.tile_first[static_cast<std::size_t>(tile)];
-      const int last = h.tile_first[static_cast<std::size_t>(tile) + 1];
-      if (first == last || 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf) < 0.25f)
-        continue;
-      const float centre = half_coc.at(x, y);
-      glm::vec3 near_add(0.0f), far_add(0.0f);
-      for (int k = first; k < last; ++k) {
-        const LayeredHighlight& l =
-            h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
-        const float w = s.layeredSplatWeight(glm::ivec2(x, y), centre, glm::ivec2(l.x, l.y), l.coc,
-                                             l.share, l.total);
-        if (l.coc <= -glsl::kLayeredNearMinCoc)
-          near_add += w * glm::vec3(l.r, l.g, l.b);
-        else
-          far_add += w * glm::vec3(l.r, l.g, l.b);
-      }
-      for (int ch = 0; ch < 3; ++ch) {
-        out.near_rgb.c[ch].at(x, y) += near_add[ch];
-        out.far_rgb.c[ch].at(x, y) += far_add[ch];
-      }
-    }
+    for (int x = 0; x < half_coc.width; ++x) ref::layered_splat(s, half_coc, reach, h, out, x, y);
 }
 
 void composite_rows(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
@@ -196,6 +174,7 @@ class LayeredChain final : public MethodChain {
         {"bin",
          [this, half, tw, th](int, int) {
            bin_layered_highlights(highlights_, half.color, tw, th);
+           build_splat_distances(highlights_, tables_, *half.coc_params);
          },
          1},
         {"gather",
@@ -282,6 +261,31 @@ void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles
     for_tiles(h.all[i], [&](std::size_t t) {
       h.items[static_cast<std::size_t>(next[t]++)] = static_cast<int>(i);
     });
+}
+
+void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens) {
+  h.extent = 0;
+  h.stride = 0;
+  if (t.cat_eye != 0.0f) {
+    h.distance[0].clear();
+    h.distance[1].clear();
+    return;
+  }
+  for (const LayeredHighlight& l : h.all)  // the splat's cover is 0 beyond this (as binning)
+    h.extent = std::max(h.extent, static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 0.5f)));
+  const int e = h.extent, side = 2 * e + 1;
+  h.stride = side + 2 * kSplatTablePad;
+  glsl::LayeredHighlightShader s{lens, {}, {}, t.lens_inversion, t.cat_eye};
+  for (int turned = 0; turned < 2; ++turned) {
+    std::vector<float>& table = h.distance[turned];
+    table.assign(static_cast<std::size_t>(side) * h.stride, std::numeric_limits<float>::infinity());
+    if (turned == 1 && t.lens_inversion == 0) continue;  // no disc is turned
+    for (int dy = -e; dy <= e; ++dy)
+      for (int dx = -e; dx <= e; ++dx)
+        table[static_cast<std::size_t>(dy + e) * h.stride + kSplatTablePad + e - dx] =
+            s.apertureDistance(glm::vec2(static_cast<float>(dx), static_cast<float>(dy)),
+                               turned == 1, glm::vec2(0.0f));
+  }
 }
 
 int layered_tile_radius(float max_coc_px) {

@@ -40,7 +40,18 @@ struct LayeredHighlights {
   std::vector<std::vector<LayeredHighlight>> rows;
   std::vector<LayeredHighlight> all;
   std::vector<int> tile_first, items;
+  // apertureDistance(d, turned, no cut) at every integer d = highlight - pixel a disc of `all`
+  // reaches, for the SIMD splat, which loads it a row of pixels at a time: distance[turned]
+  // row dy + extent, column kSplatTablePad + extent - dx (so pixels left to right read it
+  // forwards); +inf in the padding. Empty when the cat-eye cuts discs (distances then depend
+  // on the highlight's place).
+  int extent = 0;
+  int stride = 0;
+  std::vector<float> distance[2];
 };
+inline constexpr int kSplatTablePad = 2 * kLayeredTileHalf;
+// Fills h.distance for the discs of h.all (after bin_layered_highlights).
+void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens);
 // Gathers the rows' highlights into `all`, takes their excess out of the quarter-res colour and
 // bins them by tile (tiles_x x tiles_y tiles of kLayeredTileHalf texels). Serial and cheap:
 // highlights are few.
@@ -212,6 +223,40 @@ inline void layered_gather(const LayeredTables& t, const CocParams& lens, const 
   glsl::store_rgb(out.near_rgb, {x, y}, glm::vec3(l.nearLayer));
   out.near_alpha.at(x, y) = l.nearLayer.w;
   glsl::store_rgb(out.far_rgb, {x, y}, glm::vec3(l.farLayer));
+}
+
+inline glsl::LayeredHighlightShader layered_splat_shader(const LayeredTables& t,
+                                                         const CocParams& lens,
+                                                         ConstImageView half_coc) {
+  return {lens, {}, half_coc, t.lens_inversion, t.cat_eye};
+}
+
+// One quarter-res pixel's highlights, added to the near or the far layer. Pixels of in-focus
+// tiles (reach under a quarter pixel) take none, as the gather gives them their own colour.
+inline void layered_splat(glsl::LayeredHighlightShader& s, ConstImageView half_coc,
+                          ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out,
+                          int x, int y) {
+  const int tiles_x = (half_coc.width + kLayeredTileHalf - 1) / kLayeredTileHalf;
+  const int tile = (y / kLayeredTileHalf) * tiles_x + x / kLayeredTileHalf;
+  const int first = h.tile_first[static_cast<std::size_t>(tile)];
+  const int last = h.tile_first[static_cast<std::size_t>(tile) + 1];
+  if (first == last || 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf) < 0.25f) return;
+  const float centre = half_coc.at(x, y);
+  glm::vec3 near_add(0.0f), far_add(0.0f);
+  for (int k = first; k < last; ++k) {
+    const LayeredHighlight& l =
+        h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
+    const float w = s.layeredSplatWeight(glm::ivec2(x, y), centre, glm::ivec2(l.x, l.y), l.coc,
+                                         l.share, l.total);
+    if (l.coc <= -glsl::kLayeredNearMinCoc)
+      near_add += w * glm::vec3(l.r, l.g, l.b);
+    else
+      far_add += w * glm::vec3(l.r, l.g, l.b);
+  }
+  for (int ch = 0; ch < 3; ++ch) {
+    out.near_rgb.c[ch].at(x, y) += near_add[ch];
+    out.far_rgb.c[ch].at(x, y) += far_add[ch];
+  }
 }
 
 inline void layered_composite(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,

@@ -482,12 +482,82 @@ void TilesRows(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y
   }
 }
 
+// layered.cpp's splat_rows, the pixels of one tile row a vector at a time: they share the
+// tile's list of highlights, and each highlight's aperture distance to them is a row of
+// h.distance (the same apertureDistance values the reference computes per pixel). Per lane
+// the reference's arithmetic in its order, so the result is the same to the bit.
+void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
+               ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
+               int y1) {
+  if (h.stride == 0) {  // the cat-eye's discs: the reference rows
+    layered_reference_kernels().splat(t, lens, half_coc, reach, h, out, y0, y1);
+    return;
+  }
+  const hn::CappedTag<float, kLayeredTileHalf> d;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = half_coc.width, tiles_x = (w + kLayeredTileHalf - 1) / kLayeredTileHalf;
+  const int e = h.extent;
+  const V quarter = hn::Set(d, 0.25f), half = hn::Set(d, 0.5f), zero = hn::Zero(d),
+          one = hn::Set(d, 1.0f);
+  for (int y = y0; y < y1; ++y) {
+    const int ty = y / kLayeredTileHalf;
+    for (int x = 0; x < w; x += n) {
+      const int tile = ty * tiles_x + x / kLayeredTileHalf;
+      const int first = h.tile_first[static_cast<std::size_t>(tile)];
+      const int last = h.tile_first[static_cast<std::size_t>(tile) + 1];
+      if (first == last || 0.5f * reach.at(x / kLayeredTileHalf, ty) < 0.25f) continue;
+      if (x + n > w) {  // the row's part tile: the reference's pixels
+        glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc);
+        for (int i = x; i < w; ++i) ref::layered_splat(s, half_coc, reach, h, out, i, y);
+        break;
+      }
+      const V centre = hn::LoadU(d, half_coc.row(y) + x);
+      const V centre_radius = hn::Mul(hn::Abs(centre), quarter);
+      V nr = zero, ng = zero, nb = zero, fr = zero, fg = zero, fb = zero;
+      for (int k = first; k < last; ++k) {
+        const LayeredHighlight& l =
+            h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
+        const int dy = l.y - y;
+        if (dy < -e || dy > e) continue;  // beyond every disc: weight 0 in every lane
+        const bool turned = t.lens_inversion != 0 && l.coc < 0.0f;
+        const float* row = h.distance[turned ? 1 : 0].data() +
+                           static_cast<std::ptrdiff_t>(dy + e) * h.stride + kSplatTablePad + e -
+                           (l.x - x);
+        const V dist = hn::LoadU(d, row);
+        // layeredReachRadius(l.coc, centre, 0.25) and layeredSplatCover, per lane.
+        const V r = hn::Set(d, std::abs(l.coc) * 0.25f);
+        const V radius =
+            hn::IfThenElse(hn::Lt(centre, hn::Set(d, l.coc)), hn::Min(r, centre_radius), r);
+        const V cover = hn::Min(hn::Max(hn::Add(hn::Sub(radius, dist), half), zero), one);
+        const V wt = hn::Div(hn::Mul(hn::Set(d, l.share), cover), hn::Set(d, l.total));
+        if (l.coc <= -glsl::kLayeredNearMinCoc) {
+          nr = hn::Add(nr, hn::Mul(wt, hn::Set(d, l.r)));
+          ng = hn::Add(ng, hn::Mul(wt, hn::Set(d, l.g)));
+          nb = hn::Add(nb, hn::Mul(wt, hn::Set(d, l.b)));
+        } else {
+          fr = hn::Add(fr, hn::Mul(wt, hn::Set(d, l.r)));
+          fg = hn::Add(fg, hn::Mul(wt, hn::Set(d, l.g)));
+          fb = hn::Add(fb, hn::Mul(wt, hn::Set(d, l.b)));
+        }
+      }
+      const V near_add[3] = {nr, ng, nb}, far_add[3] = {fr, fg, fb};
+      for (int ch = 0; ch < 3; ++ch) {
+        float* np = out.near_rgb.c[ch].row(y) + x;
+        float* fp = out.far_rgb.c[ch].row(y) + x;
+        hn::StoreU(hn::Add(hn::LoadU(d, np), near_add[ch]), d, np);
+        hn::StoreU(hn::Add(hn::LoadU(d, fp), far_add[ch]), d, fp);
+      }
+    }
+  }
+}
+
 const LayeredKernels kLayeredTable{DownsampleRows,
                                    TilesRows,
                                    layered_reference_kernels().dilate,
                                    GatherRows,
                                    layered_reference_kernels().highlights,
-                                   layered_reference_kernels().splat,
+                                   SplatRows,
                                    CompositeRows};
 
 }  // namespace HWY_NAMESPACE
