@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "methods/layered/layered.h"
@@ -232,7 +233,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
   const std::array<ConstImageView, kSpreadPlanes> planes = {
       layers.near_rgb.c[0], layers.near_rgb.c[1], layers.near_rgb.c[2], layers.near_alpha,
       layers.far_rgb.c[0],  layers.far_rgb.c[1],  layers.far_rgb.c[2],  layers.half_coc};
-  std::vector<int> spread_lo(static_cast<std::size_t>(w)), spread_hi(spread_lo.size());
+  std::vector<std::int32_t> spread_lo(static_cast<std::size_t>(w)), spread_hi(spread_lo.size());
   std::vector<float> spread_fx(spread_lo.size());
   for (int x = 0; x < w; ++x) {
     const int i = x / 2 + ((x & 1) != 0 ? 0 : -1);
@@ -261,11 +262,18 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
     char& done = r->filled[static_cast<std::size_t>(x / n)];
     if (!done) {
       done = 1;
+      const bool whole = x + n <= w;
+      const hn::RebindToSigned<decltype(d)> di;
       for (int k = 0; k < kSpreadPlanes; ++k) {
         const float* src = planes[static_cast<std::size_t>(k)].row(q);
         float* lo = r->values.data() + static_cast<std::ptrdiff_t>(2 * k) * w;
         float* hi = lo + w;
-        for (int i = x; i < std::min(x + n, w); ++i) {
+        if (whole) {  // a gather per plane and side instead of 2 n scalar copies
+          hn::StoreU(hn::GatherIndex(d, src, hn::LoadU(di, spread_lo.data() + x)), d, lo + x);
+          hn::StoreU(hn::GatherIndex(d, src, hn::LoadU(di, spread_hi.data() + x)), d, hi + x);
+          continue;
+        }
+        for (int i = x; i < w; ++i) {
           lo[i] = src[spread_lo[static_cast<std::size_t>(i)]];
           hi[i] = src[spread_hi[static_cast<std::size_t>(i)]];
         }
