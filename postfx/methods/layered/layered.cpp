@@ -45,17 +45,11 @@ void gather_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbVi
 void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
                     ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
                     int y1) {
-  glsl::LayeredHighlightShader s{lens, half, half_coc, t.lens_inversion, t.cat_eye};
+  glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, half, half_coc);
   for (int y = y0; y < y1; ++y) {
     std::vector<LayeredHighlight>& row = h.rows[static_cast<std::size_t>(y)];
     row.clear();
-    for (int x = 0; x < half_coc.width; ++x) {
-      const glm::vec3 e = s.layeredHighlightExcess(glm::ivec2(x, y));
-      if (e == glm::vec3(0.0f)) continue;
-      const float coc = half_coc.at(x, y);
-      row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y),
-                     s.layeredHighlightTotal(glm::ivec2(x, y), coc)});
-    }
+    for (int x = 0; x < half_coc.width; ++x) ref::layered_highlight(s, half_coc, share, row, x, y);
   }
 }
 

@@ -225,6 +225,24 @@ inline void layered_gather(const LayeredTables& t, const CocParams& lens, const 
   glsl::store_rgb(out.far_rgb, {x, y}, glm::vec3(l.farLayer));
 }
 
+inline glsl::LayeredHighlightShader layered_highlight_shader(const LayeredTables& t,
+                                                             const CocParams& lens,
+                                                             const ConstRgbView& half,
+                                                             ConstImageView half_coc) {
+  return {lens, half, half_coc, t.lens_inversion, t.cat_eye};
+}
+
+// Texel (x, y) onto `row` when it is a highlight (layered_highlights.glsl).
+inline void layered_highlight(glsl::LayeredHighlightShader& s, ConstImageView half_coc,
+                              ConstImageView share, std::vector<LayeredHighlight>& row, int x,
+                              int y) {
+  const glm::vec3 e = s.layeredHighlightExcess(glm::ivec2(x, y));
+  if (e == glm::vec3(0.0f)) return;
+  const float coc = half_coc.at(x, y);
+  row.push_back(
+      {x, y, e.x, e.y, e.z, coc, share.at(x, y), s.layeredHighlightTotal(glm::ivec2(x, y), coc)});
+}
+
 inline glsl::LayeredHighlightShader layered_splat_shader(const LayeredTables& t,
                                                          const CocParams& lens,
                                                          ConstImageView half_coc) {

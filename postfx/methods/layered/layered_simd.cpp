@@ -560,13 +560,46 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
   }
 }
 
-const LayeredKernels kLayeredTable{DownsampleRows,
-                                   TilesRows,
-                                   layered_reference_kernels().dilate,
-                                   GatherRows,
-                                   layered_reference_kernels().highlights,
-                                   SplatRows,
-                                   CompositeRows};
+// layered.cpp's highlight_rows with a vector test first: a texel can be a highlight only when
+// its CoC is the near layer's least or more and its luminance, a weighted mean of its channels
+// (so no more than the largest), above kLayeredHighlightMin. The test is looser than the
+// shader's by a margin, so rounding never drops a texel, and the lanes it passes go through
+// the reference's own function: the same highlights, to the bit.
+void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
+                   ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
+                   int y1) {
+  const hn::ScalableTag<float> d;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = half_coc.width;
+  glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, half, half_coc);
+  const V min_coc = hn::Set(d, glsl::kLayeredNearMinCoc * (1.0f - 1e-4f));
+  const V min_lum = hn::Set(d, s.kLayeredHighlightMin * (1.0f - 1e-4f));
+  for (int y = y0; y < y1; ++y) {
+    std::vector<LayeredHighlight>& row = h.rows[static_cast<std::size_t>(y)];
+    row.clear();
+    int x = 0;
+    for (; x + n <= w; x += n) {
+      const V brightest =
+          hn::Max(hn::Max(hn::LoadU(d, half.c[0].row(y) + x), hn::LoadU(d, half.c[1].row(y) + x)),
+                  hn::LoadU(d, half.c[2].row(y) + x));
+      const auto maybe = hn::And(hn::Ge(hn::Abs(hn::LoadU(d, half_coc.row(y) + x)), min_coc),
+                                 hn::Gt(brightest, min_lum));
+      if (hn::AllFalse(d, maybe)) continue;
+      HWY_ALIGN std::int32_t lanes[2 * kLayeredTileHalf * 4];
+      hn::Store(hn::VecFromMask(hn::RebindToSigned<decltype(d)>(),
+                                hn::RebindMask(hn::RebindToSigned<decltype(d)>(), maybe)),
+                hn::RebindToSigned<decltype(d)>(), lanes);
+      for (int i = 0; i < n; ++i)
+        if (lanes[i] != 0) ref::layered_highlight(s, half_coc, share, row, x + i, y);
+    }
+    for (; x < w; ++x) ref::layered_highlight(s, half_coc, share, row, x, y);
+  }
+}
+
+const LayeredKernels kLayeredTable{
+    DownsampleRows, TilesRows,    layered_reference_kernels().dilate, GatherRows, HighlightRows,
+    SplatRows,      CompositeRows};
 
 }  // namespace HWY_NAMESPACE
 }  // namespace postfx
