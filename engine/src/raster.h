@@ -68,13 +68,12 @@ struct alignas(64) TileBuffers {
 };
 
 // The G-buffer's geometry from the visibility buffer: depth, normal, material, uv and its
-// derivatives. Vectors whose drawn pixels share one triangle are evaluated at once from its
-// planes; the rest go through resolve_pixel.
+// derivatives. Vectors whose drawn pixels come from up to four triangles are evaluated at
+// once from their planes; vectors of more, triangle by triangle with per-pixel rounding.
 struct ResolveJob {
   int tile_x0, tile_y0, tile_w, tile_h;
   const SetupTriangle* const* chunk_triangles;  // visibility id = chunk << 20 | index
   bool want_normal;
-  void (*resolve_pixel)(const ResolveJob& job, TileBuffers& tile, int index, int px, int row);
 };
 void resolve_tile(const ResolveJob& job, TileBuffers& tile);
 

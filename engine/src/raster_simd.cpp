@@ -293,8 +293,71 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
 }
 
 // Up to this many triangles in one vector are evaluated vector-wide, each under its mask;
-// more (tiny triangles) go pixel by pixel.
+// more (tiny triangles) by ResolveAsPerPixel.
 constexpr int kMaxTrianglesPerVector = 4;
+
+// The G-buffer's geometry for a vector of many triangles, each triangle's lanes at once but
+// rounded as the per-pixel path that this replaced (its frames to the bit): products and
+// sums one by one, no fused multiply-add, true division and square root.
+HWY_INLINE void ResolveAsPerPixel(const ResolveJob& job, TileBuffers& tile, int i, int valid, VF xf,
+                                  VF rowf) {
+  const DF df;
+  const DI di;
+  const DU du;
+  const VF zero = hn::Zero(df), one = hn::Set(df, 1.0f);
+  const auto lane_ids = hn::Load(du, tile.triangle + i);
+  auto remaining = hn::AndNot(hn::Eq(lane_ids, hn::Set(du, kNoTriangle)),
+                              hn::FirstN(du, static_cast<std::size_t>(valid)));
+  VF depth = hn::Set(df, std::numeric_limits<float>::infinity());
+  VF normal[3] = {zero, zero, zero}, uv[2] = {zero, zero}, dx[2] = {zero, zero},
+     dy[2] = {zero, zero};
+  VI material = hn::Set(di, -1);
+  while (!hn::AllFalse(du, remaining)) {
+    const std::uint32_t id = tile.triangle[i + hn::FindFirstTrue(du, remaining)];
+    const auto mine_u = hn::And(remaining, hn::Eq(lane_ids, hn::Set(du, id)));
+    remaining = hn::AndNot(mine_u, remaining);
+    const auto mine = hn::RebindMask(df, mine_u);
+    const SetupTriangle& t = job.chunk_triangles[id >> 20][id & ((1u << 20) - 1)];
+    const auto eval = [&](const glm::vec3& p) {
+      return hn::Add(hn::Add(hn::Mul(hn::Set(df, p.x), xf), hn::Mul(hn::Set(df, p.y), rowf)),
+                     hn::Set(df, p.z));
+    };
+    const VF q = eval(t.q_plane);
+    const VF inv_q = hn::Div(one, q);
+    depth = hn::IfThenElse(mine, inv_q, depth);
+    if (job.want_normal) {
+      const VF n[3] = {eval(t.nx_plane), eval(t.ny_plane), eval(t.nz_plane)};
+      const VF len2 =
+          hn::Add(hn::Add(hn::Mul(n[0], n[0]), hn::Mul(n[1], n[1])), hn::Mul(n[2], n[2]));
+      const auto lit = hn::Gt(len2, zero);
+      const VF len = hn::Sqrt(hn::IfThenElse(lit, len2, one));
+      for (int c = 0; c < 3; ++c)
+        normal[c] = hn::IfThenElse(
+            mine, hn::IfThenElse(lit, hn::Div(n[c], len), c == 1 ? one : zero), normal[c]);
+    }
+    material = hn::IfThenElse(hn::RebindMask(di, mine), hn::Set(di, t.material), material);
+    const glm::vec3* planes[2] = {&t.u_plane, &t.v_plane};
+    for (int c = 0; c < 2; ++c) {
+      const glm::vec3& p = *planes[c];
+      const VF value = hn::Mul(eval(p), inv_q);
+      uv[c] = hn::IfThenElse(mine, value, uv[c]);
+      dx[c] = hn::IfThenElse(
+          mine, hn::Mul(hn::Sub(hn::Set(df, p.x), hn::Mul(value, hn::Set(df, t.q_plane.x))), inv_q),
+          dx[c]);
+      dy[c] = hn::IfThenElse(
+          mine, hn::Mul(hn::Sub(hn::Set(df, p.y), hn::Mul(value, hn::Set(df, t.q_plane.y))), inv_q),
+          dy[c]);
+    }
+  }
+  hn::Store(depth, df, tile.depth + i);
+  for (int c = 0; c < 3; ++c) hn::Store(normal[c], df, tile.normal[c] + i);
+  hn::Store(material, di, tile.material + i);
+  for (int c = 0; c < 2; ++c) {
+    hn::Store(uv[c], df, tile.uv[c] + i);
+    hn::Store(dx[c], df, tile.duv_dx[c] + i);
+    hn::Store(dy[c], df, tile.duv_dy[c] + i);
+  }
+}
 
 void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
   const DF df;
@@ -320,9 +383,9 @@ void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
         if (distinct < kMaxTrianglesPerVector) ids[distinct] = id;
         ++distinct;
       }
+      const VF xf = hn::Add(hn::Set(df, static_cast<float>(job.tile_x0 + lx)), iota_f);
       if (distinct > kMaxTrianglesPerVector) {
-        for (int l = 0; l < valid; ++l)
-          job.resolve_pixel(job, tile, i + l, job.tile_x0 + lx + l, row);
+        ResolveAsPerPixel(job, tile, i, valid, xf, rowf);
         continue;
       }
       const auto lane_ids = hn::Load(du, tile.triangle + i);
@@ -330,7 +393,6 @@ void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
       VF u_out = zero, v_out = zero, dudx_out = zero, dvdx_out = zero, dudy_out = zero,
          dvdy_out = zero;
       VI material_out = hn::Set(di, -1);
-      const VF xf = hn::Add(hn::Set(df, static_cast<float>(job.tile_x0 + lx)), iota_f);
       for (int k = 0; k < distinct; ++k) {
         const SetupTriangle& t = job.chunk_triangles[ids[k] >> 20][ids[k] & ((1u << 20) - 1)];
         const auto mine = hn::RebindMask(df, hn::Eq(lane_ids, hn::Set(du, ids[k])));

@@ -546,28 +546,6 @@ struct Renderer::Impl {
     return std::isfinite(f) ? f : 1.0f;
   }
 
-  // One pixel's geometry for the G-buffer, where the resolve pass does not vectorise.
-  static void resolve_pixel(const ResolveJob& job, TileBuffers& tile, int i, int px, int row) {
-    const std::uint32_t id = tile.triangle[i];
-    if (id == kNoTriangle) {
-      tile.depth[i] = std::numeric_limits<float>::infinity();
-      tile.material[i] = -1;
-      for (int c = 0; c < 3; ++c) tile.normal[c][i] = 0.0f;
-      return;
-    }
-    const SetupTriangle& t = job.chunk_triangles[id >> kChunkShift][id & ((1u << kChunkShift) - 1)];
-    const Surface s = surface_at(t, px, row, job.want_normal);
-    tile.depth[i] = s.depth;
-    for (int c = 0; c < 3; ++c) tile.normal[c][i] = s.normal[c];
-    tile.material[i] = t.material;
-    tile.uv[0][i] = s.uv.x;
-    tile.uv[1][i] = s.uv.y;
-    tile.duv_dx[0][i] = s.duv_dx.x;
-    tile.duv_dx[1][i] = s.duv_dx.y;
-    tile.duv_dy[0][i] = s.duv_dy.x;
-    tile.duv_dy[1][i] = s.duv_dy.y;
-  }
-
   // One pixel's albedo and emissive, for the material pass's pixels that are not gathered.
   static void shade_pixel(const MaterialData& mat, TileBuffers& tile, int i) {
     Surface s;
@@ -684,8 +662,7 @@ struct Renderer::Impl {
     const Shading shading = light_in.shading;
     const bool want_normal = shading == Shading::Lit || shading == Shading::Normal;
     const bool want_material = shading == Shading::Lit || shading == Shading::Unlit;
-    const ResolveJob resolve{
-        x0, y0, w, h, chunk_triangles.data(), want_normal, &Impl::resolve_pixel};
+    const ResolveJob resolve{x0, y0, w, h, chunk_triangles.data(), want_normal};
     resolve_tile(resolve, tile);
     if (want_material) {
       shade_tile(ShadeJob{materials.data(), w, h, &Impl::shade_pixel}, tile);
