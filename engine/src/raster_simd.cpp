@@ -373,15 +373,20 @@ void ResolveTile(const ResolveJob& job, TileBuffers& tile) {
     for (int lx = 0; lx < job.tile_w; lx += lanes) {
       const int i = ly * kTileSize + lx;
       const int valid = std::min(lanes, job.tile_w - lx);
+      // The vector's distinct triangles in the order the lanes first name them (five means
+      // more than four).
       std::uint32_t ids[kMaxTrianglesPerVector];
       int distinct = 0;
-      for (int l = 0; l < valid && distinct <= kMaxTrianglesPerVector; ++l) {
-        const std::uint32_t id = tile.triangle[i + l];
-        if (id == kNoTriangle || std::find(ids, ids + std::min(distinct, kMaxTrianglesPerVector),
-                                           id) != ids + std::min(distinct, kMaxTrianglesPerVector))
-          continue;
-        if (distinct < kMaxTrianglesPerVector) ids[distinct] = id;
-        ++distinct;
+      {
+        const auto lane_ids = hn::Load(du, tile.triangle + i);
+        auto todo = hn::AndNot(hn::Eq(lane_ids, hn::Set(du, kNoTriangle)),
+                               hn::FirstN(du, static_cast<std::size_t>(valid)));
+        while (!hn::AllFalse(du, todo) && distinct <= kMaxTrianglesPerVector) {
+          const std::uint32_t id = tile.triangle[i + hn::FindFirstTrue(du, todo)];
+          todo = hn::AndNot(hn::Eq(lane_ids, hn::Set(du, id)), todo);
+          if (distinct < kMaxTrianglesPerVector) ids[distinct] = id;
+          ++distinct;
+        }
       }
       const VF xf = hn::Add(hn::Set(df, static_cast<float>(job.tile_x0 + lx)), iota_f);
       if (distinct > kMaxTrianglesPerVector) {
@@ -482,20 +487,16 @@ void ShadeTile(const ShadeJob& job, TileBuffers& tile) {
       VF albedo[3] = {hn::Zero(df), hn::Zero(df), hn::Zero(df)};
       VF emissive[3] = {hn::Zero(df), hn::Zero(df), hn::Zero(df)};
       // Each distinct gather-ready material of the vector once, over all lanes, kept where
-      // the lane has it (two at most, usually); the others one pixel at a time.
-      std::uint32_t done = 0;  // lanes already shaded or sky
-      for (int l = 0; l < valid; ++l)
-        if (tile.material[i + l] < 0) done |= 1u << l;
+      // the lane has it (two at most, usually), in the order the lanes first name them; the
+      // others one pixel at a time.
       bool scalar_lanes = false;
       const VI lane_material = hn::Load(di, tile.material + i);
-      for (int l = 0; l < valid; ++l) {
-        if (done & (1u << l)) continue;
-        const int m = tile.material[i + l];
+      auto todo = hn::And(hn::FirstN(di, static_cast<std::size_t>(valid)),
+                          hn::Gt(lane_material, hn::Set(di, -1)));  // not sky
+      while (!hn::AllFalse(di, todo)) {
+        const int m = tile.material[i + hn::FindFirstTrue(di, todo)];
+        todo = hn::AndNot(hn::Eq(lane_material, hn::Set(di, m)), todo);
         const MaterialData& mat = job.materials[m];
-        std::uint32_t these = 0;
-        for (int k = l; k < valid; ++k)
-          if (!(done & (1u << k)) && tile.material[i + k] == m) these |= 1u << k;
-        done |= these;
         if (!gatherable(mat)) {
           scalar_lanes = true;
           continue;
