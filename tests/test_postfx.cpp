@@ -198,14 +198,15 @@ TEST(Dof, OutputDoesNotDependOnThreadCount) {
 
 // Issue 13: working memory at 1280x720 (the benchmarks' settings: best target, 2 threads, a
 // 32 px clamp). circular2 is within the seed's 6 MB; the others are held to what they use now
-// (the seed's: 1.5 MB Gaussian and Poisson, 3.75 MB circular1), so the memory cannot grow back.
+// (the seed's: 1.5 MB Gaussian and Poisson, 3.75 MB circular1, would need the quarter-res
+// colour in half floats or streamed too), so the memory cannot grow back.
 TEST(Dof, WorkingMemoryAt720pStaysWithinItsBound) {
   struct Bound {
     const char* method;
     int components;
     double mb;
   };
-  for (const Bound& b : {Bound{"gaussian", 2, 4.3}, Bound{"poisson", 2, 6.5},
+  for (const Bound& b : {Bound{"gaussian", 2, 4.3}, Bound{"poisson", 2, 4.1},
                          Bound{"circular", 1, 4.6}, Bound{"circular", 2, 6.0}}) {
     DofSettings s = settings_for(b.method, best_target(), b.components);
     ASSERT_EQ(s.coc.max_coc_px, 32.0f);

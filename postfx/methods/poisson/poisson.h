@@ -24,9 +24,10 @@ struct PoissonTables {
 };
 PoissonTables make_poisson_tables(const MethodParams& params);
 
+// Gathers rows [y0, y1), row y into out's row y - out_row0.
 struct PoissonKernels {
   void (*gather)(const PoissonParams&, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1);
+                 const RgbView& out, int out_row0, int y0, int y1);
 };
 const PoissonKernels& poisson_reference_kernels();
 const PoissonKernels* poisson_simd_kernels(std::int64_t hwy_target);
@@ -51,10 +52,11 @@ struct PoissonShader {
 }  // namespace glsl
 
 namespace ref {
+// Stores pixel (x, y) at row y - out_row0 of out.
 inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
-                    const RgbView& out, int x, int y) {
+                    const RgbView& out, int out_row0, int x, int y) {
   glsl::PoissonShader s{p, in, coc, p.count, p.depth_aware ? 1 : 0};
-  glsl::store_rgb(out, {x, y}, s.poissonPixel(glm::ivec2(x, y)));
+  glsl::store_rgb(out, {x, y - out_row0}, s.poissonPixel(glm::ivec2(x, y)));
 }
 }  // namespace ref
 

@@ -73,7 +73,7 @@ HWY_INLINE V SampleBilinear(const float* plane, const Bilinear& b, const Bilinea
 }
 
 void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int y0, int y1) {
+                 const RgbView& out, int out_row0, int y0, int y1) {
   const D d;
   const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -111,13 +111,13 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
         sum2 = hn::MulAdd(w, SampleBilinear(in.c[2].data, b, v), sum2);
         wsum = hn::Add(wsum, w);
       }
-      hn::StoreU(hn::Div(sum0, wsum), d, out.c[0].row(y) + x);
-      hn::StoreU(hn::Div(sum1, wsum), d, out.c[1].row(y) + x);
-      hn::StoreU(hn::Div(sum2, wsum), d, out.c[2].row(y) + x);
+      hn::StoreU(hn::Div(sum0, wsum), d, out.c[0].row(y - out_row0) + x);
+      hn::StoreU(hn::Div(sum1, wsum), d, out.c[1].row(y - out_row0) + x);
+      hn::StoreU(hn::Div(sum2, wsum), d, out.c[2].row(y - out_row0) + x);
     }
   }
   for (int y = y0; y < y1; ++y) {
-    for (int x = vec_end; x < coc.width; ++x) ref::poisson(p, in, coc, out, x, y);
+    for (int x = vec_end; x < coc.width; ++x) ref::poisson(p, in, coc, out, out_row0, x, y);
   }
 }
 
