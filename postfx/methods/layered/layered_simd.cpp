@@ -222,6 +222,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
                    int y1) {
   const hn::CappedTag<float, 2 * kLayeredTileHalf> d;
   using V = hn::Vec<decltype(d)>;
+  const hn::RebindToSigned<decltype(d)> di;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = coc.width, h = coc.height;
   const int hw = layers.near_alpha.width, hh = layers.near_alpha.height;
@@ -291,9 +292,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       const float r_full = reach.at(x / (2 * kLayeredTileHalf), y / (2 * kLayeredTileHalf));
       const int dense =
           static_cast<int>(std::floor(std::min(r_full, glsl::kLayeredSlightMaxRadius) + 0.5f));
-      const bool inside =
-          x + n <= w && x - dense >= 0 && x + n - 1 + dense < w && y - dense >= 0 && y + dense < h;
-      if (!inside) {
+      if (x + n > w) {  // the row's part vector
         for (int i = x; i < std::min(x + n, w); ++i)
           ref::layered_composite(t, color, coc, reach, layers, out, i, y);
         continue;
@@ -324,16 +323,32 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
         for (int dy = -dense; dy <= dense; ++dy)
           for (int dx = -dense; dx <= dense; ++dx) {
             const float tap_dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
-            if (tap_dist >= tap_limit) continue;
             const int qx = x + dx, qy = y + dy;
-            const V qc = hn::LoadU(d, coc.row(qy) + qx);
+            // Taps off the image are skipped, as the reference skips them: a row wholly, lanes
+            // of a tap that straddles the left or right edge by loading 0 with weight 0 (a CoC
+            // of 0 at a pixel's distance would weigh 0 too; the mask does not rely on it).
+            if (tap_dist >= tap_limit || qy < 0 || qy >= h) continue;
+            const bool straddles = qx < 0 || qx + n > w;
+            auto load = [&](ConstImageView plane) {
+              if (!straddles) return hn::LoadU(d, plane.row(qy) + qx);
+              HWY_ALIGN float lane[2 * kLayeredTileHalf];
+              for (int k = 0; k < n; ++k)
+                lane[k] = qx + k >= 0 && qx + k < w ? plane.row(qy)[qx + k] : 0.0f;
+              return hn::Load(d, lane);
+            };
+            const V qc = load(coc);
             const V dist = hn::Set(d, tap_dist);
-            const V wt = hn::IfThenZeroElse(
+            V wt = hn::IfThenZeroElse(
                 hn::Le(qc, near_min),
                 SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, hn::Set(d, 1.0f), 3.14159265f));
-            sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[0].row(qy) + qx))));
-            sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[1].row(qy) + qx))));
-            sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, hn::LoadU(d, color.c[2].row(qy) + qx))));
+            if (straddles)
+              wt = hn::IfThenElseZero(
+                  hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
+                                            hn::Gt(hn::Set(di, w), hn::Iota(di, qx)))),
+                  wt);
+            sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, load(color.c[0]))));
+            sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, load(color.c[1]))));
+            sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, load(color.c[2]))));
             sw = hn::Add(sw, wt);
             if (dx != 0 || dy != 0) others = hn::Add(others, wt);
           }
