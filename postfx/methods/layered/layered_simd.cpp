@@ -171,6 +171,16 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
     for (int x = 0; x < w;) {
       const int tx = x / kLayeredTileHalf, ty = y / kLayeredTileHalf;
       const float r_half = 0.5f * reach.at(tx, ty);
+      if (r_half < 0.25f && x + n <= w) {  // an in-focus tile: no near layer, its own colour
+        const auto zero = hn::Zero(d);
+        hn::StoreU(zero, d, out.near_alpha.row(y) + x);
+        for (int ch = 0; ch < 3; ++ch) {
+          hn::StoreU(zero, d, out.near_rgb.c[ch].row(y) + x);
+          hn::StoreU(hn::LoadU(d, half.c[ch].row(y) + x), d, out.far_rgb.c[ch].row(y) + x);
+        }
+        x += n;
+        continue;
+      }
       if (r_half < 0.25f || x + n > w) {
         for (int i = x; i < std::min(x + n, w); ++i)
           ref::layered_gather(t, lens, half, half_coc, share, reach, out, i, y);
