@@ -87,6 +87,9 @@ struct ShadeJob {
 };
 void shade_tile(const ShadeJob& job, TileBuffers& tile);
 
+// The nearest and farthest finite depth of a tile's G-buffer (near > far: nothing drawn).
+void depth_range(const TileBuffers& tile, int tile_w, int tile_h, float& near, float& far);
+
 // Decides a masked triangle's alpha test at one pixel: true when the fragment is kept.
 using AlphaTest = bool (*)(const void* context, const SetupTriangle& tri, int px, int row);
 

@@ -522,6 +522,23 @@ void ShadeTile(const ShadeJob& job, TileBuffers& tile) {
     }
 }
 
+void DepthRange(const TileBuffers& tile, int tile_w, int tile_h, float& near, float& far) {
+  const DF df;
+  const int lanes = static_cast<int>(hn::Lanes(df));
+  const VF inf = hn::Set(df, std::numeric_limits<float>::infinity());
+  VF lo = inf, hi = hn::Zero(df);
+  for (int ly = 0; ly < tile_h; ++ly)
+    for (int lx = 0; lx < tile_w; lx += lanes) {
+      const VF d = hn::Load(df, tile.depth + ly * kTileSize + lx);
+      const auto keep = hn::And(hn::FirstN(df, static_cast<std::size_t>(tile_w - lx)),
+                                hn::Lt(hn::Abs(d), inf));  // finite
+      lo = hn::IfThenElse(keep, hn::Min(lo, d), lo);
+      hi = hn::IfThenElse(keep, hn::Max(hi, d), hi);
+    }
+  near = hn::GetLane(hn::MinOfLanes(df, lo));
+  far = hn::GetLane(hn::MaxOfLanes(df, hi));
+}
+
 // A light's per-frame constants, computed once per tile rather than per vector.
 struct LightConstants {
   LightType type;
@@ -729,6 +746,11 @@ HWY_EXPORT(RasterTile);
 HWY_EXPORT(LightTile);
 HWY_EXPORT(ShadeTile);
 HWY_EXPORT(ResolveTile);
+HWY_EXPORT(DepthRange);
+
+void depth_range(const TileBuffers& tile, int tile_w, int tile_h, float& near, float& far) {
+  HWY_DYNAMIC_DISPATCH(DepthRange)(tile, tile_w, tile_h, near, far);
+}
 
 void resolve_tile(const ResolveJob& job, TileBuffers& tile) {
   HWY_DYNAMIC_DISPATCH(ResolveTile)(job, tile);

@@ -591,15 +591,8 @@ struct Renderer::Impl {
                                             const LightPassInput& in, int worker) {
     std::vector<Light>& out = tile_light_lists[static_cast<std::size_t>(worker)];
     out.clear();
-    float near = std::numeric_limits<float>::infinity(), far = 0.0f;
-    for (int ly = 0; ly < h; ++ly)
-      for (int lx = 0; lx < w; ++lx) {
-        const float d = tile.depth[ly * kTileSize + lx];
-        if (std::isfinite(d)) {
-          near = std::min(near, d);
-          far = std::max(far, d);
-        }
-      }
+    float near, far;
+    depth_range(tile, w, h, near, far);
     if (!(near <= far)) return out;  // only sky: no light is needed
     glm::vec3 lo(std::numeric_limits<float>::infinity()),
         hi(-std::numeric_limits<float>::infinity());
