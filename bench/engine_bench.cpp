@@ -1,6 +1,7 @@
 // Benchmarks of the software renderer: each project scene at 1280x720 and 1920x1080, lit,
 // with 1 and 2 threads. Per frame: the time of each stage (set-up and binning, raster and
-// G-buffer, light), triangles/s and pixels/s. Names: frame/<scene>/<W>x<H>/threads:<n>.
+// G-buffer, light), triangles/s and pixels/s, and the triangles culled with their mesh's or
+// cluster's box. Names: frame/<scene>/<W>x<H>/threads:<n>.
 // Scenes are read from BOKEH_SCENE_DIR (the build's assets folder) or --scene-dir=DIR.
 #include <benchmark/benchmark.h>
 
@@ -47,6 +48,7 @@ void frame_benchmark(benchmark::State& state, const LoadedScene* s, int width, i
   state.counters["light_ms"] = light / n;
   state.counters["triangles"] = static_cast<double>(renderer.stats().triangles_in);
   state.counters["drawn_triangles"] = static_cast<double>(renderer.stats().triangles_setup);
+  state.counters["box_culled"] = static_cast<double>(renderer.stats().triangles_box_culled);
   state.counters["Mtriangles/s"] = benchmark::Counter(
       static_cast<double>(renderer.stats().triangles_in) * n * 1e-6, benchmark::Counter::kIsRate);
   state.counters["MP/s"] = benchmark::Counter(static_cast<double>(width) * height * n * 1e-6,
