@@ -622,9 +622,58 @@ void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgb
   }
 }
 
-const LayeredKernels kLayeredTable{
-    DownsampleRows, TilesRows,    layered_reference_kernels().dilate, GatherRows, HighlightRows,
-    SplatRows,      CompositeRows};
+// layered_dilate.glsl a vector of tiles at a time: every neighbour's radius and gap as the
+// shader computes them, lanes whose neighbour is off the tile grid left out; max is exact, so
+// the result is the shader's to the bit.
+void DilateRows(ConstImageView tile_min, ConstImageView tile_max, int tile_radius, ImageView reach,
+                int y0, int y1) {
+  const hn::CappedTag<float, 2 * kLayeredTileHalf> d;
+  const hn::RebindToSigned<decltype(d)> di;
+  using V = hn::Vec<decltype(d)>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int tw = tile_min.width, th = tile_min.height;
+  const V half = hn::Set(d, 0.5f);
+  for (int ty = y0; ty < y1; ++ty)
+    for (int tx = 0; tx < tw; tx += n) {
+      V best = hn::Zero(d);
+      for (int dy = -tile_radius; dy <= tile_radius; ++dy) {
+        const int qy = ty + dy;
+        if (qy < 0 || qy >= th) continue;
+        for (int dx = -tile_radius; dx <= tile_radius; ++dx) {
+          const int qx = tx + dx;
+          const auto on = hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
+                                                    hn::Gt(hn::Set(di, tw), hn::Iota(di, qx))));
+          V lo_v, hi_v;
+          if (qx >= 0 && qx + n <= tw) {
+            lo_v = hn::LoadU(d, tile_min.row(qy) + qx);
+            hi_v = hn::LoadU(d, tile_max.row(qy) + qx);
+          } else {
+            HWY_ALIGN float lo[2 * kLayeredTileHalf], hi[2 * kLayeredTileHalf];
+            for (int k = 0; k < n; ++k) {
+              const bool inside = qx + k >= 0 && qx + k < tw;
+              lo[k] = inside ? tile_min.row(qy)[qx + k] : 0.0f;
+              hi[k] = inside ? tile_max.row(qy)[qx + k] : 0.0f;
+            }
+            lo_v = hn::Load(d, lo);
+            hi_v = hn::Load(d, hi);
+          }
+          const V r = hn::Mul(half, hn::Max(hn::Neg(lo_v), hi_v));
+          const float gx = std::max(static_cast<float>(std::abs(dx)) - 1.0f, 0.0f) *
+                           static_cast<float>(glsl::kLayeredTile);
+          const float gy = std::max(static_cast<float>(std::abs(dy)) - 1.0f, 0.0f) *
+                           static_cast<float>(glsl::kLayeredTile);
+          const auto reaches = hn::And(on, hn::Le(hn::Set(d, gx * gx + gy * gy), hn::Mul(r, r)));
+          best = hn::IfThenElse(reaches, hn::Max(best, r), best);
+        }
+      }
+      HWY_ALIGN float out[2 * kLayeredTileHalf];
+      hn::Store(best, d, out);
+      for (int k = 0; k < n && tx + k < tw; ++k) reach.row(ty)[tx + k] = out[k];
+    }
+}
+
+const LayeredKernels kLayeredTable{DownsampleRows, TilesRows, DilateRows,   GatherRows,
+                                   HighlightRows,  SplatRows, CompositeRows};
 
 }  // namespace HWY_NAMESPACE
 }  // namespace postfx
