@@ -1,14 +1,15 @@
-// Rolling bands of rows for a separable blur (issue 13's working memory). Its y half reads,
-// for output row y, the x half's rows y - reach .. y + reach + 1 only, so one band of a pass
+// Rolling bands of rows (issue 13's working memory). A separable blur's y half reads, for
+// output row y, the x half's rows y - reach .. y + reach + 1 only, so one band of a pass
 // (rows [y0, y1), one per thread) keeps a ring of the x half's rows in place of a whole
 // intermediate image: it runs the x half a few rows ahead of the y half, overwriting rows no
 // output row still reads. Every row is the same function of the inputs whatever the split,
 // so the output stays independent of the thread count.
 //
-// The y half writes over the quarter-res colour, which the x half reads: a band's own rows
-// are read by its own x half before it writes them, but the rows at a band's edges are also
-// read by its neighbours' x halves. A band writes those (deferred_rows) into a side buffer,
-// and the pass copies them into place once every band is done.
+// The y half (and the Poisson gather, which reads the same rows of its input) writes over the
+// quarter-res colour that it reads: a band's own rows are read by the band before it writes
+// them, but the rows at a band's edges are also read by its neighbours. A band writes those
+// (deferred_rows) into a side buffer, and the pass copies them into place once every band is
+// done.
 #pragma once
 
 #include <algorithm>
