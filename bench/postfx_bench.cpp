@@ -739,6 +739,31 @@ void print_header() {
   std::fprintf(stderr, "\n");
 }
 
+// The whole chain against the blurred area: the bench frame through a lens stopped down to
+// f_number, so fewer pixels are out of focus, at 2 threads on the best target. blurred_share
+// is the share of pixels whose CoC is half a pixel or more (the layered method copies a tile
+// whose pixels are all below that); a method whose in-focus pixels cost nothing has a time
+// proportional to it (README, "Cost against work").
+void bm_area(benchmark::State& st, const MethodSpec& m, float f_number, int w, int h) {
+  Frame& f = frame(w, h);
+  DofSettings s = settings_for(m, postfx::best_target(), 2);
+  s.coc.lens.f_number = f_number;
+  DepthOfField dof(s);
+  dof.apply(f.color.view(), f.depth.view(), f.out.view());
+  postfx::Plane coc(w, h);
+  postfx::coc_map(s.coc, f.depth.view(), coc.view());
+  std::size_t blurred = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) blurred += std::abs(coc.at(x, y)) >= 0.5f ? 1 : 0;
+  const LoopClock clock;
+  for (auto _ : st) {
+    dof.apply(f.color.view(), f.depth.view(), f.out.view());
+    benchmark::ClobberMemory();
+  }
+  st.counters["blurred_share"] = static_cast<double>(blurred) / (static_cast<double>(w) * h);
+  st.counters["ms_per_frame"] = clock.seconds() * 1e3 / static_cast<double>(st.iterations());
+}
+
 // ---------------------------------------------------------------------------------------
 // Registration.
 
@@ -767,6 +792,14 @@ void register_all() {
     add("mem/triad/threads:" + std::to_string(n),
         [n](benchmark::State& st) { bm_stream(st, true, n); });
   }
+
+  // Cost against the blurred area: each method's representative preset, 1920x1080.
+  for (const postfx::MethodInfo* m : postfx::methods())
+    for (const float fn : {2.4f, 8.0f, 32.0f, 64.0f, 128.0f, 256.0f}) {
+      const MethodSpec spec = representative(*m);
+      add("area/" + spec.name + "/1920x1080/f:" + fixed(fn, 1),
+          [spec, fn](benchmark::State& st) { bm_area(st, spec, fn, 1920, 1080); });
+    }
 
   // Passes of each method's representative preset, grouped so consecutive benchmarks share
   // one prepared DepthOfField; the shared passes once per target, size and thread count.
