@@ -489,6 +489,26 @@ TEST(Raster, SimdTargetsAgreeWithScalar) {
   const std::int64_t compiled = HWY_SCALAR | HWY_SSE4 | HWY_AVX2 | HWY_AVX3;
   const std::int64_t supported = hwy::SupportedTargets() & compiled;
   Scene scene = textured_scene(engine::Wrap::Repeat, -1.5f, 2.5f, 1.5f);
+  // And a fine grid behind it, tilted, of triangles a pixel or two across: vectors of many
+  // triangles, which the G-buffer resolves triangle by triangle with per-pixel rounding.
+  Mesh fine;
+  const int n = 90;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const float s = static_cast<float>(i) / n, t = static_cast<float>(j) / n;
+      fine.positions.emplace_back(-2.0f + 4.0f * s, -2.0f + 4.0f * t, -2.5f - 1.5f * s);
+      fine.normals.push_back(
+          glm::normalize(glm::vec3(std::sin(9.0f * s), std::cos(7.0f * t), 2.0f)));
+      fine.uvs.emplace_back(5.0f * s, 3.0f * t);
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const auto at = [&](int a, int b) { return static_cast<std::uint32_t>(b * (n + 1) + a); };
+      fine.indices.insert(fine.indices.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j),
+                                               at(i + 1, j + 1), at(i, j + 1)});
+    }
+  fine.material = 0;
+  scene.meshes.push_back(fine);
   const auto render_with = [&](std::int64_t target) {
     hwy::SetSupportedTargetsForTest(target);
     Renderer r(scene, 2);
