@@ -55,6 +55,24 @@ HWY_INLINE hn::Vec<D> SampleWeight(D d, hn::Vec<D> sample_coc, hn::Vec<D> centre
   return hn::Div(hn::Mul(cover, hn::Set(d, area)), hn::Mul(hn::Mul(hn::Set(d, unit_area), rr), rr));
 }
 
+// Row qy of a plane from column qx, Lanes(d) values, 0 in the lanes off the image's left or
+// right edge; and which lanes are on it. Vectors that straddle an edge stay SIMD this way.
+template <class D>
+HWY_INLINE hn::Vec<D> LoadClipped(D d, ConstImageView plane, int qx, int qy) {
+  const int n = static_cast<int>(hn::Lanes(d));
+  if (qx >= 0 && qx + n <= plane.width) return hn::LoadU(d, plane.row(qy) + qx);
+  HWY_ALIGN float lane[2 * kLayeredTileHalf];
+  for (int k = 0; k < n; ++k)
+    lane[k] = qx + k >= 0 && qx + k < plane.width ? plane.row(qy)[qx + k] : 0.0f;
+  return hn::Load(d, lane);
+}
+template <class D>
+HWY_INLINE hn::Mask<D> LanesOnImage(D d, int qx, int width) {
+  const hn::RebindToSigned<D> di;
+  return hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
+                                   hn::Gt(hn::Set(di, width), hn::Iota(di, qx))));
+}
+
 // A sample's offset from the pixel and its aperture distances (far: upright, near: turned
 // when the lens inverts near discs), the same for every pixel of a reach.
 struct SampleOffset {
@@ -69,7 +87,6 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
                              ConstImageView share, const LayeredHalf& out,
                              const std::vector<SampleOffset>& offsets, float area, float spacing,
                              float unit_area, bool inverts, int x, int y) {
-  const hn::RebindToSigned<D> di;
   using V = hn::Vec<D>;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = half_coc.width, h = half_coc.height;
@@ -86,17 +103,9 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
     // A sample whose lanes straddle the image's left or right edge: the lanes off it load 0
     // and weigh nothing (the reference skips them), so the border needs no scalar pixels.
     const bool straddles = qx < 0 || qx + n > w;
-    const auto on_image = straddles
-                              ? hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
-                                                          hn::Gt(hn::Set(di, w), hn::Iota(di, qx))))
-                              : hn::FirstN(d, static_cast<std::size_t>(n));
-    auto load = [&](ConstImageView plane) {
-      if (!straddles) return hn::LoadU(d, plane.row(qy) + qx);
-      HWY_ALIGN float lane[2 * kLayeredTileHalf];
-      for (int k = 0; k < n; ++k)
-        lane[k] = qx + k >= 0 && qx + k < w ? plane.row(qy)[qx + k] : 0.0f;
-      return hn::Load(d, lane);
-    };
+    const auto on_image =
+        straddles ? LanesOnImage(d, qx, w) : hn::FirstN(d, static_cast<std::size_t>(n));
+    auto load = [&](ConstImageView plane) { return LoadClipped(d, plane, qx, qy); };
     const V far_dist = hn::Set(d, o.far_distance);
     const V sc = load(half_coc);
     const V dist =
@@ -232,7 +241,6 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
                    int y1) {
   const hn::CappedTag<float, 2 * kLayeredTileHalf> d;
   using V = hn::Vec<decltype(d)>;
-  const hn::RebindToSigned<decltype(d)> di;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = coc.width, h = coc.height;
   const int hw = layers.near_alpha.width, hh = layers.near_alpha.height;
@@ -339,23 +347,13 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
             // of 0 at a pixel's distance would weigh 0 too; the mask does not rely on it).
             if (tap_dist >= tap_limit || qy < 0 || qy >= h) continue;
             const bool straddles = qx < 0 || qx + n > w;
-            auto load = [&](ConstImageView plane) {
-              if (!straddles) return hn::LoadU(d, plane.row(qy) + qx);
-              HWY_ALIGN float lane[2 * kLayeredTileHalf];
-              for (int k = 0; k < n; ++k)
-                lane[k] = qx + k >= 0 && qx + k < w ? plane.row(qy)[qx + k] : 0.0f;
-              return hn::Load(d, lane);
-            };
+            auto load = [&](ConstImageView plane) { return LoadClipped(d, plane, qx, qy); };
             const V qc = load(coc);
             const V dist = hn::Set(d, tap_dist);
             V wt = hn::IfThenZeroElse(
                 hn::Le(qc, near_min),
                 SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, hn::Set(d, 1.0f), 3.14159265f));
-            if (straddles)
-              wt = hn::IfThenElseZero(
-                  hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
-                                            hn::Gt(hn::Set(di, w), hn::Iota(di, qx)))),
-                  wt);
+            if (straddles) wt = hn::IfThenElseZero(LanesOnImage(d, qx, w), wt);
             sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, load(color.c[0]))));
             sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, load(color.c[1]))));
             sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, load(color.c[2]))));
@@ -628,7 +626,6 @@ void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgb
 void DilateRows(ConstImageView tile_min, ConstImageView tile_max, int tile_radius, ImageView reach,
                 int y0, int y1) {
   const hn::CappedTag<float, 2 * kLayeredTileHalf> d;
-  const hn::RebindToSigned<decltype(d)> di;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
   const int tw = tile_min.width, th = tile_min.height;
@@ -641,22 +638,8 @@ void DilateRows(ConstImageView tile_min, ConstImageView tile_max, int tile_radiu
         if (qy < 0 || qy >= th) continue;
         for (int dx = -tile_radius; dx <= tile_radius; ++dx) {
           const int qx = tx + dx;
-          const auto on = hn::RebindMask(d, hn::And(hn::Gt(hn::Iota(di, qx), hn::Set(di, -1)),
-                                                    hn::Gt(hn::Set(di, tw), hn::Iota(di, qx))));
-          V lo_v, hi_v;
-          if (qx >= 0 && qx + n <= tw) {
-            lo_v = hn::LoadU(d, tile_min.row(qy) + qx);
-            hi_v = hn::LoadU(d, tile_max.row(qy) + qx);
-          } else {
-            HWY_ALIGN float lo[2 * kLayeredTileHalf], hi[2 * kLayeredTileHalf];
-            for (int k = 0; k < n; ++k) {
-              const bool inside = qx + k >= 0 && qx + k < tw;
-              lo[k] = inside ? tile_min.row(qy)[qx + k] : 0.0f;
-              hi[k] = inside ? tile_max.row(qy)[qx + k] : 0.0f;
-            }
-            lo_v = hn::Load(d, lo);
-            hi_v = hn::Load(d, hi);
-          }
+          const auto on = LanesOnImage(d, qx, tw);
+          const V lo_v = LoadClipped(d, tile_min, qx, qy), hi_v = LoadClipped(d, tile_max, qx, qy);
           const V r = hn::Mul(half, hn::Max(hn::Neg(lo_v), hi_v));
           const float gx = std::max(static_cast<float>(std::abs(dx)) - 1.0f, 0.0f) *
                            static_cast<float>(glsl::kLayeredTile);
