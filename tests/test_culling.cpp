@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <tuple>
 #include <vector>
@@ -105,19 +106,20 @@ Scene culling_scene(bool scatter, const glm::vec3& offset) {
 
 struct View {
   glm::vec3 position, target;
+  float zfar = std::numeric_limits<float>::infinity();
 };
 
 TEST(Culling, ClusterAndMeshBoxesChangeNoPixel) {
   // Looking along the floor, turned so the frustum's sides cut it at an angle; from inside
   // the room's box; from outside it, looking past its corner; looking down at the floor's
-  // edge; straight up (the floor wholly below the view); 0.4 m before a wall (clusters
-  // between the eye and the near plane); and low over the floor, looking across its rows
-  // (culled and drawn clusters alternate along the triangle order).
+  // edge; straight up (the floor wholly below the view); 0.4 m before a wall (all of it
+  // near the near plane); low over the floor, looking across its rows
+  // (culled and drawn clusters alternate along the triangle order); with a far plane 12 m out.
   const View views[] = {
       {{0, 0, 0}, {0.6f, -0.2f, -1}},       {{0.5f, 1.6f, -3.6f}, {0.5f, 1.6f, -5}},
       {{-29, -1.2f, -25}, {0, -1.5f, -26}}, {{0.5f, 1.4f, -1.2f}, {-1, 0.8f, 0.4f}},
       {{6, 1, 5}, {0.5f, 0.5f, -1}},        {{29, 3, -20}, {31, -1.5f, -22}},
-      {{0, 0, 0}, {0.001f, 1, 0}}};
+      {{0, 0, 0}, {0.001f, 1, 0}},          {{0, 0, 0}, {0.3f, -0.2f, -1}, 12.0f}};
   for (const glm::vec3 offset : {glm::vec3(0.0f), glm::vec3(3000.0f, 200.0f, -4000.0f)}) {
     const Scene culled = culling_scene(false, offset);
     const Scene reference = culling_scene(true, offset);
@@ -126,6 +128,7 @@ TEST(Culling, ClusterAndMeshBoxesChangeNoPixel) {
     for (const View& view : views) {
       Camera cam = engine::look_at(offset + view.position, offset + view.target, {0, 1, 0}, 1.0f);
       cam.znear = 0.05f;
+      cam.zfar = view.zfar;
       engine::RenderSettings rs;
       rs.width = 211;  // not a multiple of the tile size
       rs.height = 130;
