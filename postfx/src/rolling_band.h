@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "postfx/image.h"
@@ -29,6 +30,26 @@ struct RowRing {
     const int s = r - first_row + first_slot;
     return s < rows ? s : s - rows;
   }
+};
+
+// The flat offsets (slot x stride) of the rows a y half reads, by row before clamping to
+// the image: the clamp and the ring's wrap looked up once per call instead of per tap. It
+// covers rows first_row - rows .. first_row + 2 rows - 1, which holds every row a tap of an
+// output row in the ring reads (at most reach + 1 from it, reach < rows).
+class RowOffsets {
+ public:
+  RowOffsets(const RowRing& ring, int height, std::ptrdiff_t stride)
+      : base_(ring.first_row - ring.rows), count_(3 * ring.rows) {
+    if (count_ > kMax) throw std::length_error("RowOffsets: ring too tall");
+    for (int i = 0; i < count_; ++i)
+      offsets_[i] = ring.slot(std::clamp(base_ + i, 0, height - 1)) * stride;
+  }
+  std::ptrdiff_t operator()(int row) const { return offsets_[row - base_]; }
+
+ private:
+  static constexpr int kMax = 3 * 160;  // a ring is at most 4 + 2 x 64 + 1 rows
+  int base_, count_;
+  std::ptrdiff_t offsets_[kMax];
 };
 
 // Rows either side of an output row that a y half reads (linearTaps at offsets of at most the

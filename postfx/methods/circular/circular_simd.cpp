@@ -174,6 +174,7 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& 
   const auto plan_offset = hwy::AllocateAligned<float>(static_cast<std::size_t>(p.taps) * n);
   std::ptrdiff_t plan_a[kMaxTaps], plan_b[kMaxTaps];
   bool plan_fast[kMaxTaps];
+  const RowOffsets row_at(ring, h, stride);
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < coc.width; x += n) {
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
@@ -185,8 +186,8 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& 
         const Spread o = SplitOffsets(offset, k, f);
         hn::Store(f, d, plan_f.get() + i * n);
         hn::Store(offset, d, plan_offset.get() + i * n);
-        plan_a[i] = ring.slot(std::clamp(y + o.kmin, 0, h - 1)) * stride + block;
-        plan_b[i] = ring.slot(std::clamp(y + o.kmin + 1, 0, h - 1)) * stride + block;
+        plan_a[i] = row_at(y + o.kmin) + block;
+        plan_b[i] = row_at(y + o.kmin + 1) + block;
         plan_fast[i] = o.spread == 0;
       }
       V o0 = hn::Zero(d), o1 = hn::Zero(d), o2 = hn::Zero(d);
@@ -203,8 +204,8 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& 
           } else {
             VI k;
             V f;
-            const ColFetch plan =
-                PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h, stride, ring, k, f);
+            const ColFetch plan = PlanCol(hn::Load(d, plan_offset.get() + i * n), block, y, h,
+                                          stride, ring, row_at, k, f);
             AccumulateYGeneral(re0, re1, re2, im0, im1, im2, wr, wi, pl, plan, k, f);
           }
         }

@@ -45,13 +45,14 @@ HWY_INLINE void GaussXTap(const GaussParams& p, int i, V r, int x, int w, const 
 
 // Tap i of the y pass, the same way down the columns.
 HWY_INLINE void GaussYTap(const GaussParams& p, int i, V r, int x, int y, int h,
-                          std::ptrdiff_t stride, const RowRing& ring, const float* p0,
-                          const float* p1, const float* p2, V& c0, V& c1, V& c2) {
+                          std::ptrdiff_t stride, const RowRing& ring, const RowOffsets& row_at,
+                          const float* p0, const float* p1, const float* p2, V& c0, V& c1, V& c2) {
   const D d;
   const V wt = hn::Set(d, p.weights[i]);
   VI k;
   V f;
-  const ColFetch plan = PlanCol(hn::Mul(hn::Set(d, p.offsets[i]), r), x, y, h, stride, ring, k, f);
+  const ColFetch plan =
+      PlanCol(hn::Mul(hn::Set(d, p.offsets[i]), r), x, y, h, stride, ring, row_at, k, f);
   if (HWY_LIKELY(plan.fast)) {
     AccumulateSplit(c0, c1, c2, wt, f, p0, p1, p2, plan.rows[0], plan.rows[1]);
   } else {
@@ -101,16 +102,17 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, const RowRing& rin
   const float* p1 = in.c[1].data;
   const float* p2 = in.c[2].data;
   const int vec_end = simd ? coc.width / n * n : 0;
+  const RowOffsets row_at(ring, h, stride);
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < vec_end; x += n) {
       const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
       V e0 = hn::Zero(d), e1 = e0, e2 = e0, o0 = e0, o1 = e0, o2 = e0;  // even and odd taps
       int i = 0;
       for (; i + 1 < p.taps; i += 2) {
-        GaussYTap(p, i, r, x, y, h, stride, ring, p0, p1, p2, e0, e1, e2);
-        GaussYTap(p, i + 1, r, x, y, h, stride, ring, p0, p1, p2, o0, o1, o2);
+        GaussYTap(p, i, r, x, y, h, stride, ring, row_at, p0, p1, p2, e0, e1, e2);
+        GaussYTap(p, i + 1, r, x, y, h, stride, ring, row_at, p0, p1, p2, o0, o1, o2);
       }
-      if (i < p.taps) GaussYTap(p, i, r, x, y, h, stride, ring, p0, p1, p2, e0, e1, e2);
+      if (i < p.taps) GaussYTap(p, i, r, x, y, h, stride, ring, row_at, p0, p1, p2, e0, e1, e2);
       hn::StoreU(hn::Add(e0, o0), d, out.c[0].row(y - out_row0) + x);
       hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(y - out_row0) + x);
       hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(y - out_row0) + x);

@@ -126,14 +126,13 @@ struct ColFetch {  // lane l reads plane(x + l, y + k_l) and the row after it
   RowRing ring;
 };
 HWY_INLINE ColFetch PlanCol(V offset, int x, int y, int height, std::ptrdiff_t stride,
-                            const RowRing& ring, VI& k, V& f) {
+                            const RowRing& ring, const RowOffsets& row_at, VI& k, V& f) {
   ColFetch c;
   c.o = SplitOffsets(offset, k, f);
   c.loads = c.o.spread <= kMaxSpread;
   c.fast = c.o.spread == 0;
   if (c.loads)
-    for (int j = 0; j <= c.o.spread + 1; ++j)
-      c.rows[j] = ring.slot(std::clamp(y + c.o.kmin + j, 0, height - 1)) * stride + x;
+    for (int j = 0; j <= c.o.spread + 1; ++j) c.rows[j] = row_at(y + c.o.kmin + j) + x;
   c.x = x;
   c.y = y;
   c.height = height;
