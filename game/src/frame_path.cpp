@@ -67,10 +67,16 @@ void SimdPostFx::configure(const DofChoice& choice_in, const postfx::CocSettings
 void SimdPostFx::apply(const postfx::ConstRgbView& color, postfx::ConstImageView depth,
                        const postfx::RgbView& out, postfx::PassTimes* times) {
   dof_->apply(color, depth, out, times);
+  depth_ = depth;
 }
 
 void SimdPostFx::read_coc(const postfx::ImageView& out) {
   const postfx::ConstImageView c = dof_->coc();
+  if (c.width != out.width || c.height != out.height) {
+    // The chain keeps a full-res CoC only for a method that reads one: the same CoC pass.
+    postfx::coc_map(dof_->settings().coc, depth_, out);
+    return;
+  }
   for (int y = 0; y < out.height; ++y) std::copy_n(c.row(y), out.width, out.row(y));
 }
 

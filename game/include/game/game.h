@@ -172,6 +172,7 @@ class SimdPostFx : public PostFxStage {
   std::unique_ptr<postfx::DepthOfField> dof_;
   DofChoice choice_;
   int threads_;
+  postfx::ConstImageView depth_;  // of the last apply: most methods keep no full-res CoC
 };
 
 // One worker thread kept for the frame's own small jobs (half the tone map), so nothing is
