@@ -36,8 +36,8 @@ void BM_Display(benchmark::State& state, std::int64_t target, int width, int hei
     benchmark::ClobberMemory();
   }
   hwy::SetSupportedTargetsForTest(0);
-  state.counters["MP/s"] = benchmark::Counter(static_cast<double>(n) * state.iterations(),
-                                              benchmark::Counter::kIsRate);
+  state.counters["MP/s"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
 }
 
 const bool registered = [] {
