@@ -572,12 +572,14 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
           fb = hn::Add(fb, hn::Mul(wt, hn::Set(d, l.b)));
         }
       }
-      const V near_add[3] = {nr, ng, nb}, far_add[3] = {fr, fg, fb};
+      // Pointers, not an array of vectors: SVE's sizeless vectors cannot be array elements.
+      const V* near_add[3] = {&nr, &ng, &nb};
+      const V* far_add[3] = {&fr, &fg, &fb};
       for (int ch = 0; ch < 3; ++ch) {
         float* np = out.near_rgb.c[ch].row(y) + x;
         float* fp = out.far_rgb.c[ch].row(y) + x;
-        hn::StoreU(hn::Add(hn::LoadU(d, np), near_add[ch]), d, np);
-        hn::StoreU(hn::Add(hn::LoadU(d, fp), far_add[ch]), d, fp);
+        hn::StoreU(hn::Add(hn::LoadU(d, np), *near_add[ch]), d, np);
+        hn::StoreU(hn::Add(hn::LoadU(d, fp), *far_add[ch]), d, fp);
       }
     }
   }
