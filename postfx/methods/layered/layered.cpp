@@ -220,6 +220,14 @@ LayeredTables make_layered_tables(const MethodParams& params) {
   return t;
 }
 
+namespace {
+// Texels a highlight's disc reaches either side of it: its splat's cover is 0 beyond
+// ceil(radius + 0.5), as layeredHighlightTotal's loop bound.
+int splat_extent(const LayeredHighlight& l) {
+  return static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 0.5f));
+}
+}  // namespace
+
 void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles_x, int tiles_y) {
   h.all.clear();
   for (const std::vector<LayeredHighlight>& row : h.rows)
@@ -238,7 +246,7 @@ void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles
   const std::size_t tiles = static_cast<std::size_t>(tiles_x) * tiles_y;
   h.tile_first.assign(tiles + 1, 0);
   auto for_tiles = [&](const LayeredHighlight& l, auto&& f) {
-    const int extent = static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 0.5f));
+    const int extent = splat_extent(l);
     const int tx0 = std::max(l.x - extent, 0) / kLayeredTileHalf;
     const int tx1 = std::min((l.x + extent) / kLayeredTileHalf, tiles_x - 1);
     const int ty0 = std::max(l.y - extent, 0) / kLayeredTileHalf;
@@ -265,8 +273,7 @@ void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const C
     h.distance[1].clear();
     return;
   }
-  for (const LayeredHighlight& l : h.all)  // the splat's cover is 0 beyond this (as binning)
-    h.extent = std::max(h.extent, static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 0.5f)));
+  for (const LayeredHighlight& l : h.all) h.extent = std::max(h.extent, splat_extent(l));
   const int e = h.extent, side = 2 * e + 1;
   h.stride = side + 2 * kSplatTablePad;
   glsl::LayeredHighlightShader s{lens, {}, {}, t.lens_inversion, t.cat_eye};
