@@ -64,10 +64,19 @@ struct Rgba {
 };
 
 // A per-level value for each lane: a broadcast where every lane reads the same level (the
-// usual case; a gather costs as much from a tiny table as from anywhere).
-HWY_INLINE VI LevelValue(const std::int32_t* table, VI level, bool uniform, int first) {
+// usual case), else a permute of the table's entries a vector at a time (a gather would cost
+// as much from this tiny table as from anywhere). Tables hold kLevelTableSize entries.
+HWY_INLINE VI LevelValue(const std::int32_t* table, int levels, VI level, bool uniform, int first) {
   const DI di;
-  return uniform ? hn::Set(di, table[first]) : hn::GatherIndex(di, table, level);
+  if (uniform) return hn::Set(di, table[first]);
+  const int lanes = static_cast<int>(hn::Lanes(di));
+  if (lanes > MipTexture::kLevelTableSize) return hn::GatherIndex(di, table, level);
+  const auto within = hn::IndicesFromVec(di, hn::And(level, hn::Set(di, lanes - 1)));
+  VI out = hn::TableLookupLanes(hn::LoadU(di, table), within);
+  for (int c = lanes; c < levels; c += lanes)
+    out = hn::IfThenElse(hn::Gt(level, hn::Set(di, c - 1)),
+                         hn::TableLookupLanes(hn::LoadU(di, table + c), within), out);
+  return out;
 }
 
 // Each lane's texel at index i as its two words: R | G << 16 and B | A << 16. One 64-bit
@@ -100,19 +109,27 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
   const DU du;
   const int first = hn::GetLane(level);
   const bool uniform = hn::AllTrue(di, hn::Eq(level, hn::Set(di, first)));
-  const VI w = LevelValue(tv.level_width, level, uniform, first);
-  const VI h = LevelValue(tv.level_height, level, uniform, first);
-  const VI offset = LevelValue(tv.level_offset, level, uniform, first);
+  const VI w = LevelValue(tv.level_width, tv.levels, level, uniform, first);
+  const VI h = LevelValue(tv.level_height, tv.levels, level, uniform, first);
+  const VI offset = LevelValue(tv.level_offset, tv.levels, level, uniform, first);
   const VF fx = hn::Sub(hn::Mul(u, hn::ConvertTo(df, w)), hn::Set(df, 0.5f));
   const VF fy = hn::Sub(hn::Mul(v, hn::ConvertTo(df, h)), hn::Set(df, 0.5f));
   const VF flx = hn::Floor(fx), fly = hn::Floor(fy);
   const VF tx = hn::Sub(fx, flx), ty = hn::Sub(fy, fly);
   const VI ix = hn::ConvertTo(di, flx), iy = hn::ConvertTo(di, fly);
-  const VI one = hn::Set(di, 1);
+  const VI block_row = LevelValue(tv.level_block_row, tv.levels, level, uniform, first);
+  const VI one = hn::Set(di, 1), three = hn::Set(di, 3);
   const VI mx = hn::Sub(w, one), my = hn::Sub(h, one);
-  const VI x0 = hn::And(ix, mx), x1 = hn::And(hn::Add(ix, one), mx);
-  const VI row0 = hn::Add(offset, hn::Mul(hn::And(iy, my), w));
-  const VI row1 = hn::Add(offset, hn::Mul(hn::And(hn::Add(iy, one), my), w));
+  // texture.h's blocked_index, split into its row and column parts.
+  const auto column = [&](VI x) {
+    return hn::Or(hn::ShiftLeft<4>(hn::ShiftRight<2>(x)), hn::And(x, three));
+  };
+  const auto row = [&](VI y) {
+    return hn::Add(offset, hn::Add(hn::Mul(hn::ShiftRight<2>(y), block_row),
+                                   hn::ShiftLeft<2>(hn::And(y, three))));
+  };
+  const VI x0 = column(hn::And(ix, mx)), x1 = column(hn::And(hn::Add(ix, one), mx));
+  const VI row0 = row(hn::And(iy, my)), row1 = row(hn::And(hn::Add(iy, one), my));
   // Two words a texel: R | G << 16 at 2i, B | A << 16 at 2i + 1 (16-bit unorm).
   const VI t00 = hn::Add(row0, x0), t01 = hn::Add(row0, x1);
   const VI t10 = hn::Add(row1, x0), t11 = hn::Add(row1, x1);

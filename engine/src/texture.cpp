@@ -20,12 +20,17 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
   std::vector<std::pair<int, int>> sizes = {{image.width, image.height}};
   while (sampler_.mipmaps && (sizes.back().first > 1 || sizes.back().second > 1))
     sizes.emplace_back(std::max(1, sizes.back().first / 2), std::max(1, sizes.back().second / 2));
-  std::size_t total = 0;
+  // The float levels row-major (for filtering), the stored ones in 4x4 blocks.
+  std::size_t total = 0, blocked_total = 0;
+  std::vector<std::size_t> float_offset;
   for (const auto& [w, h] : sizes) {
-    level_offset_.push_back(static_cast<std::int32_t>(total));
+    float_offset.push_back(total);
+    level_offset_.push_back(static_cast<std::int32_t>(blocked_total));
     level_width_.push_back(w);
     level_height_.push_back(h);
+    level_block_row_.push_back(texture_detail::block_row_texels(w));
     total += static_cast<std::size_t>(w) * h;
+    blocked_total += static_cast<std::size_t>(level_block_row_.back()) * ((h + 3) / 4);
   }
   // Filter in float, then store 16-bit unorm.
   std::vector<glm::vec4> texels(total);
@@ -35,7 +40,7 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
   };
   std::vector<FloatLevel> float_levels;
   for (std::size_t l = 0; l < sizes.size(); ++l)
-    float_levels.push_back({sizes[l].first, sizes[l].second, texels.data() + level_offset_[l]});
+    float_levels.push_back({sizes[l].first, sizes[l].second, texels.data() + float_offset[l]});
 
   glm::vec4* base = texels.data();
   for (std::size_t i = 0; i < static_cast<std::size_t>(image.width) * image.height; ++i) {
@@ -46,7 +51,7 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
   for (std::size_t l = 1; l < float_levels.size(); ++l) {
     const FloatLevel& src = float_levels[l - 1];
     const FloatLevel& dst = float_levels[l];
-    glm::vec4* out = texels.data() + level_offset_[l];
+    glm::vec4* out = texels.data() + float_offset[l];
     for (int y = 0; y < dst.height; ++y) {
       const int y0 = std::min(2 * y, src.height - 1);
       const int y1 = std::min(2 * y + 1, src.height - 1);
@@ -61,21 +66,31 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
       }
     }
   }
-  words_.resize(2 * total);
+  // Block padding (levels narrower or shorter than 4) stays zero and is never read.
+  words_.assign(2 * blocked_total, 0u);
   const auto unorm = [](float v) {
     return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));
   };
-  for (std::size_t i = 0; i < total; ++i) {
-    words_[2 * i] = unorm(texels[i].r) | unorm(texels[i].g) << 16;
-    words_[2 * i + 1] = unorm(texels[i].b) | unorm(texels[i].a) << 16;
-  }
-  for (std::size_t l = 0; l < sizes.size(); ++l)
-    levels_.push_back({sizes[l].first, sizes[l].second,
+  for (std::size_t l = 0; l < sizes.size(); ++l) {
+    const auto [w, h] = sizes[l];
+    std::uint32_t* level = words_.data() + 2 * static_cast<std::size_t>(level_offset_[l]);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const glm::vec4& t = float_levels[l].texels[static_cast<std::ptrdiff_t>(y) * w + x];
+        std::uint32_t* out = level + 2 * texture_detail::blocked_index(x, y, level_block_row_[l]);
+        out[0] = unorm(t.r) | unorm(t.g) << 16;
+        out[1] = unorm(t.b) | unorm(t.a) << 16;
+      }
+    levels_.push_back({w, h, level_block_row_[l],
                        words_.data() + 2 * static_cast<std::size_t>(level_offset_[l])});
+  }
+  for (auto* table : {&level_offset_, &level_width_, &level_height_, &level_block_row_})
+    table->resize(std::max<std::size_t>(table->size(), kLevelTableSize), table->back());
   const auto power_of_two = [](int n) { return (n & (n - 1)) == 0; };
   gather_ready_ = sampler_.wrap_s == Wrap::Repeat && sampler_.wrap_t == Wrap::Repeat &&
                   sampler_.mag_linear && sampler_.min_linear && power_of_two(image.width) &&
-                  power_of_two(image.height) && total < (std::size_t{1} << 29);
+                  power_of_two(image.height) && blocked_total < (std::size_t{1} << 29) &&
+                  sizes.size() <= static_cast<std::size_t>(kLevelTableSize);
 }
 
 }  // namespace engine

@@ -1,6 +1,8 @@
 // Textures as the renderer samples them: decoded to linear RGBA with a full mip chain, kept
 // as 16-bit unorm per channel (8 bytes a texel: half the gathers and cache of float RGBA,
-// precision 1.5e-5, a twentieth of the smallest 8-bit sRGB step),
+// precision 1.5e-5, a twentieth of the smallest 8-bit sRGB step), each level stored in 4x4
+// blocks of texels (blocked_index) so a bilinear footprint touches one or two cache lines
+// whichever way the surface runs across the texture, and
 // sampled with the glTF sampler's wrap and filter modes (trilinear where it asks for mipmaps).
 #pragma once
 
@@ -32,8 +34,9 @@ class MipTexture {
   [[gnu::always_inline]] glm::vec4 sample(glm::vec2 uv, float texels_per_pixel) const;
 
   // What the SIMD G-buffer pass needs to sample with gathers: every level's texels in one
-  // array (level after level; two 32-bit words a texel, R | G << 16 and B | A << 16, 16-bit
-  // unorm), and per level its first texel and size. Only
+  // array (level after level, each in 4x4 blocks; two 32-bit words a texel, R | G << 16 and
+  // B | A << 16, 16-bit unorm), and per level its first texel, size and texels per row of
+  // blocks. Only
   // textures the gather path handles exactly (repeat wrap, power-of-two sizes, linear
   // filters) offer it; others are sampled one pixel at a time.
   struct GatherView {
@@ -41,24 +44,33 @@ class MipTexture {
     const std::int32_t* level_offset = nullptr;  // in texels
     const std::int32_t* level_width = nullptr;
     const std::int32_t* level_height = nullptr;
+    const std::int32_t* level_block_row = nullptr;
     int levels = 0;
   };
+  // The per-level tables' length (padded with the last level's values), so a vector can load
+  // them whole; gather-ready textures have at most this many levels.
+  static constexpr int kLevelTableSize = 16;
   bool gather_ready() const { return gather_ready_; }
   GatherView gather_view() const {
-    return {reinterpret_cast<const std::int32_t*>(words_.data()), level_offset_.data(),
-            level_width_.data(), level_height_.data(), static_cast<int>(levels_.size())};
+    return {reinterpret_cast<const std::int32_t*>(words_.data()),
+            level_offset_.data(),
+            level_width_.data(),
+            level_height_.data(),
+            level_block_row_.data(),
+            static_cast<int>(levels_.size())};
   }
 
  private:
   struct Level {
     int width = 0, height = 0;
+    int block_row = 0;                     // texels per row of 4x4 blocks
     const std::uint32_t* words = nullptr;  // into words_, 2 per texel
   };
   [[gnu::always_inline]] glm::vec4 bilinear(const Level& level, glm::vec2 uv) const;
   [[gnu::always_inline]] glm::vec4 nearest(const Level& level, glm::vec2 uv) const;
   std::vector<Level> levels_;
   std::vector<std::uint32_t> words_;
-  std::vector<std::int32_t> level_offset_, level_width_, level_height_;
+  std::vector<std::int32_t> level_offset_, level_width_, level_height_, level_block_row_;
   bool gather_ready_ = false;
   Sampler sampler_;
 };
@@ -102,6 +114,17 @@ inline float fast_log2(float v) {
   return exponent + (-0.34267148f * m + 2.02801444f) * m - 1.68534296f;
 }
 
+// Where texel (x, y) of a level lives: 4x4 blocks of 16 texels in row-major order, the
+// texels of a block row-major too. block_row: texels per row of blocks (16 x blocks across).
+// raster_simd.cpp's BilinearGather computes it for vectors.
+inline std::ptrdiff_t blocked_index(int x, int y, int block_row) {
+  return static_cast<std::ptrdiff_t>(y >> 2) * block_row + ((x >> 2) << 4) + ((y & 3) << 2) +
+         (x & 3);
+}
+inline int block_row_texels(int width) {
+  return 16 * ((width + 3) / 4);
+}
+
 inline constexpr float kUnorm16 = 1.0f / 65535.0f;
 inline glm::vec4 unpack(const std::uint32_t* w) {
   return {static_cast<float>(w[0] & 0xFFFFu) * kUnorm16, static_cast<float>(w[0] >> 16) * kUnorm16,
@@ -115,7 +138,7 @@ inline glm::vec4 unpack(const std::uint32_t* w) {
                                                 l.width, sampler_.wrap_s);
   const int y = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.y * l.height)),
                                                 l.height, sampler_.wrap_t);
-  return texture_detail::unpack(l.words + 2 * (static_cast<std::ptrdiff_t>(y) * l.width + x));
+  return texture_detail::unpack(l.words + 2 * texture_detail::blocked_index(x, y, l.block_row));
 }
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::bilinear(const Level& l, glm::vec2 uv) const {
@@ -139,12 +162,11 @@ inline glm::vec4 unpack(const std::uint32_t* w) {
     y0 = texture_detail::wrap_coordinate(y0i, l.height, sampler_.wrap_t);
     y1 = texture_detail::wrap_coordinate(y0i + 1, l.height, sampler_.wrap_t);
   }
-  const std::uint32_t* r0 = l.words + 2 * static_cast<std::ptrdiff_t>(y0) * l.width;
-  const std::uint32_t* r1 = l.words + 2 * static_cast<std::ptrdiff_t>(y1) * l.width;
-  const glm::vec4 a00 = texture_detail::unpack(r0 + 2 * x0),
-                  a01 = texture_detail::unpack(r0 + 2 * x1);
-  const glm::vec4 a10 = texture_detail::unpack(r1 + 2 * x0),
-                  a11 = texture_detail::unpack(r1 + 2 * x1);
+  const auto at = [&](int x, int y) {
+    return texture_detail::unpack(l.words + 2 * texture_detail::blocked_index(x, y, l.block_row));
+  };
+  const glm::vec4 a00 = at(x0, y0), a01 = at(x1, y0);
+  const glm::vec4 a10 = at(x0, y1), a11 = at(x1, y1);
   const glm::vec4 top = a00 + tx * (a01 - a00);
   const glm::vec4 bottom = a10 + tx * (a11 - a10);
   return top + ty * (bottom - top);
