@@ -21,6 +21,8 @@ gtest_discover_tests(test_cli TEST_PREFIX "cli." DISCOVERY_TIMEOUT 60 PROPERTIES
 # engine: glTF loading and the software renderer.
 add_executable(engine_tests test_gltf.cpp test_raster.cpp test_culling.cpp test_thin_lens.cpp)
 target_link_libraries(engine_tests PRIVATE engine hwy::hwy GTest::gtest_main)
+# The texel format's test reads engine/src/texture.h, a private header.
+target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The evaluation metrics, on known cases and against the ground truth.

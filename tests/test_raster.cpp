@@ -8,11 +8,14 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <hwy/targets.h>
 
+#include "base/srgb.h"
 #include "engine/renderer.h"
+#include "texture.h"  // engine/src: the texel format
 
 namespace {
 
@@ -430,6 +433,41 @@ Scene textured_scene(engine::Wrap wrap, float uv_lo, float uv_hi, float depth,
   sun.intensity = 2.0f;
   scene.lights.push_back(sun);
   return scene;
+}
+
+// The texel format keeps what the 8-bit sRGB source holds: every code of every channel comes
+// back from its colour word as the same code, off by at most half of texture.h's stated step
+// (0.18 of the source's step for red and green, 0.36 for blue; measured 0.080 and 0.157).
+TEST(Texture, ColourWordsKeepEverySrgbCode) {
+  using engine::texture_detail::decode_colour;
+  using engine::texture_detail::encode_colour;
+  const auto linear = [](int code) {
+    return base::srgb_to_linear(static_cast<float>(code) / 255.0f);
+  };
+  double worst[3] = {0, 0, 0};
+  for (int code = 0; code < 256; ++code) {
+    const float v = linear(code);
+    const float step = code < 255 ? linear(code + 1) - v : v - linear(254);
+    for (int c = 0; c < 3; ++c) {
+      glm::vec3 colour(0.0f);
+      colour[c] = v;
+      const glm::vec3 back = decode_colour(encode_colour(colour));
+      for (int other = 0; other < 3; ++other) {
+        if (other != c) {
+          ASSERT_EQ(back[other], 0.0f);
+        }
+      }
+      ASSERT_EQ(static_cast<int>(std::lround(base::linear_to_srgb(back[c]) * 255.0f)), code)
+          << "channel " << c;
+      worst[c] = std::max(worst[c], std::abs(static_cast<double>(back[c]) - v) / step);
+    }
+  }
+  RecordProperty("worst_red", std::to_string(worst[0]));
+  RecordProperty("worst_blue", std::to_string(worst[2]));
+  EXPECT_LE(worst[0], 0.09);
+  EXPECT_LE(worst[1], 0.09);
+  EXPECT_LE(worst[2], 0.18);
+  EXPECT_GT(worst[2], worst[0]);  // blue's 10 bits really are coarser: the bits are where stated
 }
 
 // The material pass gathers texels for runs of pixels that share a gather-ready texture

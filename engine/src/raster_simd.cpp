@@ -59,6 +59,7 @@ HWY_INLINE VF FastLog2(VF v) {
   return hn::Add(exponent, poly);
 }
 
+// A texture lookup: colour, or (for the cut-out test) alpha only, the rest zero.
 struct Rgba {
   VF r, g, b, a;
 };
@@ -79,25 +80,20 @@ HWY_INLINE VI LevelValue(const std::int32_t* table, int levels, VI level, bool u
   return out;
 }
 
-// Each lane's texel at index i as its two words: R | G << 16 and B | A << 16. One 64-bit
-// gather per half vector reads both words of a texel, half as many elements as two 32-bit
-// gathers, and the words are then separated by lane parity.
-HWY_INLINE void TexelWords(const std::int32_t* words, VI texel, VI& rg, VI& ba) {
+// texture.h's decode_colour for vectors: one colour word a lane to linear red, green, blue.
+HWY_INLINE void ColourWord(VI word, VF& r, VF& g, VF& b) {
+  const DF df;
   const DI di;
-#if HWY_TARGET == HWY_SCALAR
-  const VI i = hn::ShiftLeft<1>(texel);
-  rg = hn::GatherIndex(di, words, i);
-  ba = hn::GatherIndex(di, words, hn::Add(i, hn::Set(di, 1)));
-#else
-  const hn::Half<DI> dh;
-  const hn::Repartition<std::int64_t, DI> d64;
-  const auto* texels = reinterpret_cast<const std::int64_t*>(words);
-  const auto lo = hn::GatherIndex(d64, texels, hn::PromoteTo(d64, hn::LowerHalf(dh, texel)));
-  const auto hi = hn::GatherIndex(d64, texels, hn::PromoteTo(d64, hn::UpperHalf(dh, texel)));
-  const VI lo32 = hn::BitCast(di, lo), hi32 = hn::BitCast(di, hi);
-  rg = hn::ConcatEven(di, hi32, lo32);
-  ba = hn::ConcatOdd(di, hi32, lo32);
-#endif
+  const DU du;
+  const VI mask11 = hn::Set(di, 2047);
+  const VF to11 = hn::Set(df, 1.0f / texture_detail::kColour11);
+  const VF to10 = hn::Set(df, 1.0f / texture_detail::kColour10);
+  r = hn::Mul(hn::ConvertTo(df, hn::And(word, mask11)), to11);
+  g = hn::Mul(hn::ConvertTo(df, hn::And(hn::ShiftRight<11>(word), mask11)), to11);
+  b = hn::Mul(hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<22>(hn::BitCast(du, word)))), to10);
+  r = hn::Mul(r, r);
+  g = hn::Mul(g, g);
+  b = hn::Mul(b, b);
 }
 
 // One level's bilinear lookup, per lane its own level; repeat wrap on power-of-two sizes,
@@ -106,7 +102,6 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
                                bool alpha_only) {
   const DF df;
   const DI di;
-  const DU du;
   const int first = hn::GetLane(level);
   const bool uniform = hn::AllTrue(di, hn::Eq(level, hn::Set(di, first)));
   const VI w = LevelValue(tv.level_width, tv.levels, level, uniform, first);
@@ -130,42 +125,26 @@ HWY_INLINE Rgba BilinearGather(const MipTexture::GatherView& tv, VI level, VF u,
   };
   const VI x0 = column(hn::And(ix, mx)), x1 = column(hn::And(hn::Add(ix, one), mx));
   const VI row0 = row(hn::And(iy, my)), row1 = row(hn::And(hn::Add(iy, one), my));
-  // Two words a texel: R | G << 16 at 2i, B | A << 16 at 2i + 1 (16-bit unorm).
   const VI t00 = hn::Add(row0, x0), t01 = hn::Add(row0, x1);
   const VI t10 = hn::Add(row1, x0), t11 = hn::Add(row1, x1);
-  const VF scale = hn::Set(df, 1.0f / 65535.0f);
-  const VI low_mask = hn::Set(di, 0xFFFF);
-  const auto low = [&](VI word) {
-    return hn::Mul(hn::ConvertTo(df, hn::And(word, low_mask)), scale);
-  };
-  const auto high = [&](VI word) {
-    return hn::Mul(hn::ConvertTo(df, hn::BitCast(di, hn::ShiftRight<16>(hn::BitCast(du, word)))),
-                   scale);
-  };
   const auto lerp2 = [&](VF a00, VF a01, VF a10, VF a11) {
     const VF top = hn::MulAdd(tx, hn::Sub(a01, a00), a00);
     const VF bottom = hn::MulAdd(tx, hn::Sub(a11, a10), a10);
     return hn::MulAdd(ty, hn::Sub(bottom, top), top);
   };
-  VI ba[4];
+  const VI taps[4] = {t00, t01, t10, t11};
   if (alpha_only) {
-    // The cut-out test needs alpha only: one 32-bit gather of the second word a tap.
-    const VI k = hn::Set(di, 1);
-    const VI taps[4] = {t00, t01, t10, t11};
+    // The cut-out test needs alpha only, from its own array.
+    const VF scale = hn::Set(df, texture_detail::kUnorm16);
+    VF a[4];
     for (int j = 0; j < 4; ++j)
-      ba[j] = hn::GatherIndex(di, tv.words, hn::Add(hn::ShiftLeft<1>(taps[j]), k));
-    return {hn::Zero(df), hn::Zero(df), hn::Zero(df),
-            lerp2(high(ba[0]), high(ba[1]), high(ba[2]), high(ba[3]))};
+      a[j] = hn::Mul(hn::ConvertTo(df, hn::GatherIndex(di, tv.alpha, taps[j])), scale);
+    return {hn::Zero(df), hn::Zero(df), hn::Zero(df), lerp2(a[0], a[1], a[2], a[3])};
   }
-  VI rg[4];
-  TexelWords(tv.words, t00, rg[0], ba[0]);
-  TexelWords(tv.words, t01, rg[1], ba[1]);
-  TexelWords(tv.words, t10, rg[2], ba[2]);
-  TexelWords(tv.words, t11, rg[3], ba[3]);
-  return {lerp2(low(rg[0]), low(rg[1]), low(rg[2]), low(rg[3])),
-          lerp2(high(rg[0]), high(rg[1]), high(rg[2]), high(rg[3])),
-          lerp2(low(ba[0]), low(ba[1]), low(ba[2]), low(ba[3])),
-          lerp2(high(ba[0]), high(ba[1]), high(ba[2]), high(ba[3]))};
+  VF r[4], g[4], b[4];
+  for (int j = 0; j < 4; ++j) ColourWord(hn::GatherIndex(di, tv.colour, taps[j]), r[j], g[j], b[j]);
+  return {lerp2(r[0], r[1], r[2], r[3]), lerp2(g[0], g[1], g[2], g[3]),
+          lerp2(b[0], b[1], b[2], b[3]), hn::Zero(df)};
 }
 
 // Trilinear, as MipTexture::sample for a gather-ready texture.

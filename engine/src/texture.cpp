@@ -67,22 +67,20 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
     }
   }
   // Block padding (levels narrower or shorter than 4) stays zero and is never read.
-  words_.assign(2 * blocked_total, 0u);
-  const auto unorm = [](float v) {
-    return static_cast<std::uint32_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));
-  };
+  colour_.assign(blocked_total, 0u);
+  alpha_.assign(blocked_total, 0u);
   for (std::size_t l = 0; l < sizes.size(); ++l) {
     const auto [w, h] = sizes[l];
-    std::uint32_t* level = words_.data() + 2 * static_cast<std::size_t>(level_offset_[l]);
+    const std::size_t first = static_cast<std::size_t>(level_offset_[l]);
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) {
         const glm::vec4& t = float_levels[l].texels[static_cast<std::ptrdiff_t>(y) * w + x];
-        std::uint32_t* out = level + 2 * texture_detail::blocked_index(x, y, level_block_row_[l]);
-        out[0] = unorm(t.r) | unorm(t.g) << 16;
-        out[1] = unorm(t.b) | unorm(t.a) << 16;
+        const std::size_t i = first + static_cast<std::size_t>(
+                                          texture_detail::blocked_index(x, y, level_block_row_[l]));
+        colour_[i] = texture_detail::encode_colour(glm::vec3(t));
+        alpha_[i] = static_cast<std::uint32_t>(std::lround(std::clamp(t.a, 0.0f, 1.0f) * 65535.0f));
       }
-    levels_.push_back({w, h, level_block_row_[l],
-                       words_.data() + 2 * static_cast<std::size_t>(level_offset_[l])});
+    levels_.push_back({w, h, level_block_row_[l], colour_.data() + first, alpha_.data() + first});
   }
   for (auto* table : {&level_offset_, &level_width_, &level_height_, &level_block_row_})
     table->resize(std::max<std::size_t>(table->size(), kLevelTableSize), table->back());

@@ -1,9 +1,11 @@
-// Textures as the renderer samples them: decoded to linear RGBA with a full mip chain, kept
-// as 16-bit unorm per channel (8 bytes a texel: half the gathers and cache of float RGBA,
-// precision 1.5e-5, a twentieth of the smallest 8-bit sRGB step), each level stored in 4x4
-// blocks of texels (blocked_index) so a bilinear footprint touches one or two cache lines
-// whichever way the surface runs across the texture, and
+// Textures as the renderer samples them: decoded to linear RGBA with a full mip chain,
 // sampled with the glTF sampler's wrap and filter modes (trilinear where it asks for mipmaps).
+// Colour is one 32-bit word a texel (encode_colour: the square root of each linear channel,
+// red and green in 11 bits, blue in 10), so the material pass's gathers read 4 bytes a
+// texel; its steps are at most 0.18 (red, green) and 0.36 (blue) of the 8-bit sRGB source's
+// own step anywhere in [0, 1]. Alpha (16-bit unorm) is a second array that only the cut-out
+// test reads. Each level is stored in 4x4 blocks of texels (blocked_index) so a bilinear
+// footprint touches one or two cache lines whichever way the surface runs across the texture.
 #pragma once
 
 #include <algorithm>
@@ -34,13 +36,13 @@ class MipTexture {
   [[gnu::always_inline]] glm::vec4 sample(glm::vec2 uv, float texels_per_pixel) const;
 
   // What the SIMD G-buffer pass needs to sample with gathers: every level's texels in one
-  // array (level after level, each in 4x4 blocks; two 32-bit words a texel, R | G << 16 and
-  // B | A << 16, 16-bit unorm), and per level its first texel, size and texels per row of
-  // blocks. Only
-  // textures the gather path handles exactly (repeat wrap, power-of-two sizes, linear
-  // filters) offer it; others are sampled one pixel at a time.
+  // colour and one alpha array (level after level, each in 4x4 blocks; a word a texel), and
+  // per level its first texel, size and texels per row of blocks. Only textures the gather
+  // path handles exactly (repeat wrap, power-of-two sizes, linear filters) offer it; others
+  // are sampled one pixel at a time.
   struct GatherView {
-    const std::int32_t* words = nullptr;         // 2 per texel
+    const std::int32_t* colour = nullptr;        // encode_colour's words
+    const std::int32_t* alpha = nullptr;         // 16-bit unorm
     const std::int32_t* level_offset = nullptr;  // in texels
     const std::int32_t* level_width = nullptr;
     const std::int32_t* level_height = nullptr;
@@ -52,7 +54,8 @@ class MipTexture {
   static constexpr int kLevelTableSize = 16;
   bool gather_ready() const { return gather_ready_; }
   GatherView gather_view() const {
-    return {reinterpret_cast<const std::int32_t*>(words_.data()),
+    return {reinterpret_cast<const std::int32_t*>(colour_.data()),
+            reinterpret_cast<const std::int32_t*>(alpha_.data()),
             level_offset_.data(),
             level_width_.data(),
             level_height_.data(),
@@ -63,13 +66,15 @@ class MipTexture {
  private:
   struct Level {
     int width = 0, height = 0;
-    int block_row = 0;                     // texels per row of 4x4 blocks
-    const std::uint32_t* words = nullptr;  // into words_, 2 per texel
+    int block_row = 0;                      // texels per row of 4x4 blocks
+    const std::uint32_t* colour = nullptr;  // into colour_
+    const std::uint32_t* alpha = nullptr;   // into alpha_
   };
+  [[gnu::always_inline]] glm::vec4 texel(const Level& level, int x, int y) const;
   [[gnu::always_inline]] glm::vec4 bilinear(const Level& level, glm::vec2 uv) const;
   [[gnu::always_inline]] glm::vec4 nearest(const Level& level, glm::vec2 uv) const;
   std::vector<Level> levels_;
-  std::vector<std::uint32_t> words_;
+  std::vector<std::uint32_t> colour_, alpha_;
   std::vector<std::int32_t> level_offset_, level_width_, level_height_, level_block_row_;
   bool gather_ready_ = false;
   Sampler sampler_;
@@ -126,9 +131,22 @@ inline int block_row_texels(int width) {
 }
 
 inline constexpr float kUnorm16 = 1.0f / 65535.0f;
-inline glm::vec4 unpack(const std::uint32_t* w) {
-  return {static_cast<float>(w[0] & 0xFFFFu) * kUnorm16, static_cast<float>(w[0] >> 16) * kUnorm16,
-          static_cast<float>(w[1] & 0xFFFFu) * kUnorm16, static_cast<float>(w[1] >> 16) * kUnorm16};
+// A linear colour as one word: sqrt(channel) quantised, red in bits 0-10, green 11-21 and
+// blue 22-31; the square root spends the codes where the eye (and sRGB) does, near black.
+// decode_colour squares them back; raster_simd.cpp's ColourWord does the same for vectors.
+inline constexpr float kColour11 = 2047.0f, kColour10 = 1023.0f;
+inline std::uint32_t encode_colour(glm::vec3 linear) {
+  const auto code = [](float v, float scale) {
+    return static_cast<std::uint32_t>(std::lround(std::sqrt(std::clamp(v, 0.0f, 1.0f)) * scale));
+  };
+  return code(linear.r, kColour11) | code(linear.g, kColour11) << 11 |
+         code(linear.b, kColour10) << 22;
+}
+inline glm::vec3 decode_colour(std::uint32_t w) {
+  const float r = static_cast<float>(w & 2047u) * (1.0f / kColour11);
+  const float g = static_cast<float>((w >> 11) & 2047u) * (1.0f / kColour11);
+  const float b = static_cast<float>(w >> 22) * (1.0f / kColour10);
+  return {r * r, g * g, b * b};
 }
 
 }  // namespace texture_detail
@@ -138,7 +156,13 @@ inline glm::vec4 unpack(const std::uint32_t* w) {
                                                 l.width, sampler_.wrap_s);
   const int y = texture_detail::wrap_coordinate(static_cast<int>(std::floor(uv.y * l.height)),
                                                 l.height, sampler_.wrap_t);
-  return texture_detail::unpack(l.words + 2 * texture_detail::blocked_index(x, y, l.block_row));
+  return texel(l, x, y);
+}
+
+[[gnu::always_inline]] inline glm::vec4 MipTexture::texel(const Level& l, int x, int y) const {
+  const std::ptrdiff_t i = texture_detail::blocked_index(x, y, l.block_row);
+  return {texture_detail::decode_colour(l.colour[i]),
+          static_cast<float>(l.alpha[i]) * texture_detail::kUnorm16};
 }
 
 [[gnu::always_inline]] inline glm::vec4 MipTexture::bilinear(const Level& l, glm::vec2 uv) const {
@@ -162,11 +186,8 @@ inline glm::vec4 unpack(const std::uint32_t* w) {
     y0 = texture_detail::wrap_coordinate(y0i, l.height, sampler_.wrap_t);
     y1 = texture_detail::wrap_coordinate(y0i + 1, l.height, sampler_.wrap_t);
   }
-  const auto at = [&](int x, int y) {
-    return texture_detail::unpack(l.words + 2 * texture_detail::blocked_index(x, y, l.block_row));
-  };
-  const glm::vec4 a00 = at(x0, y0), a01 = at(x1, y0);
-  const glm::vec4 a10 = at(x0, y1), a11 = at(x1, y1);
+  const glm::vec4 a00 = texel(l, x0, y0), a01 = texel(l, x1, y0);
+  const glm::vec4 a10 = texel(l, x0, y1), a11 = texel(l, x1, y1);
   const glm::vec4 top = a00 + tx * (a01 - a00);
   const glm::vec4 bottom = a10 + tx * (a11 - a10);
   return top + ty * (bottom - top);
