@@ -636,7 +636,11 @@ void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, i
           const VF inv_ray = InvSqrt(Dot3(rx, ry, rz, rx, ry, rz));
           const VF vx = hn::Neg(hn::Mul(rx, inv_ray)), vy2 = hn::Neg(hn::Mul(ry, inv_ray)),
                    vz = hn::Neg(hn::Mul(rz, inv_ray));
+          // Sky lanes take the sky's colour below: lights on a vector of sky alone would be
+          // thrown away, and a vector without sky needs no sky.
+          const bool all_sky = hn::AllTrue(df, sky), any_sky = !hn::AllFalse(df, sky);
           for (const LightConstants& light : lights) {
+            if (all_sky) break;
             VF lx, lyv, lz, irradiance;
             if (light.type == LightType::Directional) {
               lx = hn::Set(df, light.to_light.x);
@@ -686,6 +690,7 @@ void LightTile(const LightPassInput& in, const TileBuffers& tile, int tile_x0, i
             cg = hn::MulAdd(hn::Set(df, light.color.g), hn::MulAdd(ag, diffuse, spec), cg);
             cb = hn::MulAdd(hn::Set(df, light.color.b), hn::MulAdd(ab, diffuse, spec), cb);
           }
+          if (!any_sky) break;
           // The sky gradient behind everything, by the ray's elevation.
           const VF elevation = hn::Mul(ry, inv_ray);
           const VF t_up = hn::Sqrt(hn::Max(zero, elevation));
