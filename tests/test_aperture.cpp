@@ -47,11 +47,11 @@ struct PointFrame {
   RgbImage color{kW, kH};
   Plane depth{kW, kH};
 };
-PointFrame point_frame(int lx, int ly, float depth) {
+PointFrame point_frame(int lx, int ly, float depth, int size = 2) {
   PointFrame f;
   for (int y = 0; y < kH; ++y)
     for (int x = 0; x < kW; ++x) {
-      const bool on = (x == lx || x == lx + 1) && (y == ly || y == ly + 1);
+      const bool on = x >= lx && x < lx + size && y >= ly && y < ly + size;
       for (int c = 0; c < 3; ++c) f.color.c[c].at(x, y) = on ? kPoint : 0.0f;
       f.depth.at(x, y) = depth;
     }
@@ -216,6 +216,38 @@ TEST(Aperture, LargeDiscOfABrightPointIsFlatAndKeepsItsEnergy) {
       EXPECT_NEAR(d.energy, 1.0, 0.02) << a.blades << " blades, CoC " << coc;
       EXPECT_LE(d.flatness, 0.05) << a.blades << " blades, CoC " << coc;
     }
+}
+
+// A light five quarter-res texels wide (10 px) whose disc is large (48 px): the texels at its
+// edge, whose highlight test's ring runs through the light itself, give up their excess as the
+// centre's do, so the whole light is splatted: a flat disc at the light's energy, not a plateau
+// with the gather's rings of sparse samples through it.
+TEST(Aperture, WideLightsDiscIsFlatAndKeepsItsEnergy) {
+  const ThinLens lens = shaped_lens(80.0f, base::Aperture{0, 0, 1});
+  const float scale = thin_lens_scale_px(lens, kW);
+  const int size = 10, lx = 92, ly = 60;
+  for (float coc : {48.0f, -48.0f}) {
+    const float depth = lens.focus_m / (1.0f - coc / scale);
+    const RgbImage out = apply_layered(layered(lens), point_frame(lx, ly, depth, size));
+    const double cx = lx + 0.5 * size, cy = ly + 0.5 * size, r = 0.5 * std::abs(coc);
+    double total = 0, sum = 0, sum2 = 0, n = 0;
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x) {
+        const double v = out.c[1].at(x, y);
+        total += v;
+        if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) < 0.5 * r) {
+          sum += v;
+          sum2 += v * v;
+          n += 1;
+        }
+      }
+    const double mean = sum / n;
+    const double flatness = std::sqrt(std::max(sum2 / n - mean * mean, 0.0)) / mean;
+    const double energy = total / (size * size * kPoint);
+    std::printf("CoC %+.0f px: energy %.4f, flatness %.4f\n", coc, energy, flatness);
+    EXPECT_NEAR(energy, 1.0, 0.02) << "CoC " << coc;
+    EXPECT_LE(flatness, 0.05) << "CoC " << coc;
+  }
 }
 
 // A sharp bar in front of a far light just beside it: the light's disc (40 px) is cut by the

@@ -1,6 +1,7 @@
 // The layered method's module: its registry entry, tables, reference rows and CPU chain.
 #include "layered.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -286,6 +287,36 @@ void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const C
         table[static_cast<std::size_t>(dy + e) * h.stride + kSplatTablePad + e - dx] =
             s.apertureDistance(glm::vec2(static_cast<float>(dx), static_cast<float>(dy)),
                                turned == 1, glm::vec2(0.0f));
+  }
+  // layeredHighlightTotal(radius) sums clamp(radius - d + 0.5, 0, 1) over the offsets of its
+  // disc's square: 1 for every d <= radius - 0.5, radius + 0.5 - d up to radius + 0.5. Offsets
+  // beyond the square have d > radius + 0.5 (the aperture lies inside its circle), so over the
+  // whole table, sorted with prefix sums, it is two binary searches a highlight instead of a
+  // sum over (2 radius + 2)^2 offsets (the same terms, added in another order).
+  for (int turned = 0; turned < 2; ++turned) {
+    if (turned == 1 && t.lens_inversion == 0) continue;
+    std::vector<float>& sorted = h.sorted_distance;
+    sorted.clear();
+    for (const float d : h.distance[turned])
+      if (std::isfinite(d)) sorted.push_back(d);
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<double>& prefix = h.distance_prefix;
+    prefix.assign(sorted.size() + 1, 0.0);
+    for (std::size_t i = 0; i < sorted.size(); ++i) prefix[i + 1] = prefix[i] + sorted[i];
+    for (LayeredHighlight& l : h.all) {
+      if ((t.lens_inversion != 0 && l.coc < 0.0f) != (turned == 1)) continue;
+      const float radius = std::abs(l.coc) * 0.25f;
+      // Full cover where radius - d + 0.5 >= 1, none where it is <= 0, as the shader rounds.
+      const auto full = std::partition_point(sorted.begin(), sorted.end(),
+                                             [&](float d) { return radius - d + 0.5f >= 1.0f; });
+      const auto none = std::partition_point(full, sorted.end(),
+                                             [&](float d) { return radius - d + 0.5f > 0.0f; });
+      const auto i0 = static_cast<std::size_t>(full - sorted.begin());
+      const auto i1 = static_cast<std::size_t>(none - sorted.begin());
+      const double partial = static_cast<double>(i1 - i0) * (static_cast<double>(radius) + 0.5) -
+                             (prefix[i1] - prefix[i0]);
+      l.total = static_cast<float>(static_cast<double>(i0) + partial);
+    }
   }
 }
 

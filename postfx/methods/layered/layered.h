@@ -48,9 +48,13 @@ struct LayeredHighlights {
   int extent = 0;
   int stride = 0;
   std::vector<float> distance[2];
+  // build_splat_distances's scratch for the totals, kept from frame to frame.
+  std::vector<float> sorted_distance;
+  std::vector<double> distance_prefix;
 };
 inline constexpr int kSplatTablePad = 2 * kLayeredTileHalf;
-// Fills h.distance for the discs of h.all (after bin_layered_highlights).
+// Fills h.distance for the discs of h.all (after bin_layered_highlights), and without the
+// cat-eye each highlight's total (layeredHighlightTotal's sum, from the distances sorted).
 void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens);
 // Gathers the rows' highlights into `all`, takes their excess out of the quarter-res colour and
 // bins them by tile (tiles_x x tiles_y tiles of kLayeredTileHalf texels). Serial and cheap:
@@ -239,8 +243,10 @@ inline void layered_highlight(glsl::LayeredHighlightShader& s, ConstImageView ha
   const glm::vec3 e = s.layeredHighlightExcess(glm::ivec2(x, y));
   if (e == glm::vec3(0.0f)) return;
   const float coc = half_coc.at(x, y);
-  row.push_back(
-      {x, y, e.x, e.y, e.z, coc, share.at(x, y), s.layeredHighlightTotal(glm::ivec2(x, y), coc)});
+  // Without the cat-eye a disc's total depends on its radius alone: build_splat_distances then
+  // finds it in its sorted distances, far cheaper than this sum over the disc's square.
+  const float total = s.u_catEye != 0.0f ? s.layeredHighlightTotal(glm::ivec2(x, y), coc) : 0.0f;
+  row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y), total});
 }
 
 inline glsl::LayeredHighlightShader layered_splat_shader(const LayeredTables& t,

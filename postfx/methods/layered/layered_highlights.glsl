@@ -9,10 +9,13 @@
 // pixel's own CoC, so a far light is cut by a near bar or a sharp subject.
 
 // A texel is a highlight when its luminance is above kLayeredHighlightMin and this many times
-// the mean of the texels kLayeredHighlightRing away (the square ring around them: a light up
+// the median of the texels kLayeredHighlightRing away (the square ring around them: a light up
 // to 5 texels wide, or one straddling texels as a moving one does, is a highlight in each of
-// its texels); it keeps that level and gives up the rest, so a light that crosses the
-// threshold gives up nothing yet (no popping).
+// its texels). The median, not the mean: the ring of a texel at a light's edge runs through
+// the light, whose texels would raise a mean to near the texel's own level and leave most of
+// its light to the gather, whose sparse samples break it into rings and speckle. The texel
+// keeps that level and gives up the rest, so a light that crosses the threshold gives up
+// nothing yet (no popping).
 const float kLayeredHighlightRatio = 4.0f;
 const int kLayeredHighlightRing = 3;
 const float kLayeredHighlightMin = 1.0f;
@@ -30,18 +33,34 @@ vec3 layeredHighlightExcess(ivec2 p) {
   float l = layeredLuminance(vec3(c));
   if (!(l > kLayeredHighlightMin)) return vec3(0.0f);
   ivec2 size = halfSize();
-  float sum = 0.0f;
-  float n = 0.0f;
+  float ring[24];  // 8 kLayeredHighlightRing texels (a literal: the C++ twin needs one)
+  int n = 0;
+  int darker = 0;  // ring texels below the level at which this texel stops being a highlight
+  float quarter = l / kLayeredHighlightRatio;
   for (int dy = -kLayeredHighlightRing; dy <= kLayeredHighlightRing; ++dy)
     for (int dx = -kLayeredHighlightRing; dx <= kLayeredHighlightRing; ++dx) {
       ivec2 q = p + ivec2(dx, dy);
       if ((abs(dx) < kLayeredHighlightRing && abs(dy) < kLayeredHighlightRing) || q.x < 0 ||
           q.y < 0 || q.x >= size.x || q.y >= size.y)
         continue;
-      sum += layeredLuminance(vec3(halfTexel(q)));
-      n += 1.0f;
+      ring[n] = layeredLuminance(vec3(halfTexel(q)));
+      if (ring[n] < quarter) darker += 1;
+      n += 1;
     }
-  float level = kLayeredHighlightRatio * sum / max(n, 1.0f);
+  // Fewer than half the ring darker: the median is at least that level and the texel no
+  // highlight, decided without sorting (the common case). Else the exact median.
+  if (n == 0 || 2 * darker < n) return vec3(0.0f);
+  for (int i = 1; i < n; ++i) {  // insertion sort
+    float v = ring[i];
+    int j = i;
+    while (j > 0 && ring[j - 1] > v) {
+      ring[j] = ring[j - 1];
+      j -= 1;
+    }
+    ring[j] = v;
+  }
+  float median = (n & 1) != 0 ? ring[n / 2] : 0.5f * (ring[n / 2 - 1] + ring[n / 2]);
+  float level = kLayeredHighlightRatio * median;
   if (l <= level) return vec3(0.0f);
   return vec3(c) * (1.0f - level / l);
 }
