@@ -43,6 +43,15 @@ float layeredSampleWeight(float radius, float d, float area, float spacing, floa
   return cover * area / (unitArea * r * r);
 }
 
+// A hole's fill (a pixel no background sample reaches, hidden by the foreground): the
+// background samples around it, the nearest weighing most, at distance d in samples' spacings
+// 1 / (1 + t^4), so the fill follows the background beside the hole rather than a plain mean
+// of the whole sampled disc, where one far, bright sample (a lamp's rim) made speckle.
+float layeredHoleWeight(vec2 offset, float spacing) {
+  float t2 = dot(offset, offset) / (spacing * spacing);
+  return 1.0f / (1.0f + t2 * t2);
+}
+
 // The gathers' rings: the centre, then ring k of 8k points at k spacings. Each point stands
 // for the same area, a quarter of pi spacing^2: the rings' annuli tile a disc half a spacing
 // wider than the outer ring, so a disc that covers the sampled disc weighs 1.

@@ -1,5 +1,6 @@
 // ---- gather, one quarter-res pixel: the near layer (rgb premultiplied, a its coverage) and
-// the far layer (rgb; a 1 when gathered, 0 when filled from the background mean).
+// the far layer (rgb; a 1 when gathered, 0 when filled from the background around,
+// layeredHoleWeight).
 // Expects halfSize(), halfTexel(ivec2) (rgb colour, w CoC), halfShare(ivec2) (the share of
 // its block the texel stands for), pixelReach(ivec2) (the dilated
 // tile reach, full-res px), u_rings, u_ringCount (1 + 4 u_rings (u_rings + 1) samples),
@@ -44,7 +45,7 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
       nearSum += w * vec4(vec3(s), 1.0f);
     } else {
       farSum += w * vec4(vec3(s), 1.0f);
-      holeSum += vec4(vec3(s), 1.0f);
+      holeSum += layeredHoleWeight(vec2(q - p), max(spacing, 1.0f)) * vec4(vec3(s), 1.0f);
     }
   }
   float alpha = min(nearSum.w, 1.0f);

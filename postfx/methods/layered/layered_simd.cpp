@@ -78,6 +78,7 @@ HWY_INLINE hn::Mask<D> LanesOnImage(D d, int qx, int width) {
 struct SampleOffset {
   int x, y;
   float far_distance, near_distance;
+  float hole_weight;  // layeredHoleWeight
 };
 
 // The gather of the Lanes(d) quarter-res pixels from (x, y) on, whose tiles share one reach
@@ -128,10 +129,11 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
     fg = hn::Add(fg, hn::Mul(wf, g));
     fb = hn::Add(fb, hn::Mul(wf, b));
     fw = hn::Add(fw, wf);
-    hr = hn::Add(hr, hn::IfThenElseZero(is_hole, r));
-    hg = hn::Add(hg, hn::IfThenElseZero(is_hole, g));
-    hb = hn::Add(hb, hn::IfThenElseZero(is_hole, b));
-    hw = hn::Add(hw, hn::IfThenElseZero(is_hole, one));
+    const V wh = hn::IfThenElseZero(is_hole, hn::Set(d, o.hole_weight));
+    hr = hn::Add(hr, hn::Mul(wh, r));
+    hg = hn::Add(hg, hn::Mul(wh, g));
+    hb = hn::Add(hb, hn::Mul(wh, b));
+    hw = hn::Add(hw, wh);
   }
   const V alpha = hn::Min(nw, one);
   const auto has_near = hn::Gt(nw, hn::Zero(d));
@@ -219,6 +221,7 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
           o.far_distance = shape.apertureDistance(offset, false, glm::vec2(0.0f));
           o.near_distance =
               inverts ? shape.apertureDistance(offset, true, glm::vec2(0.0f)) : o.far_distance;
+          o.hole_weight = glsl::layeredHoleWeight(offset, std::max(spacing, 1.0f));
         }
       }
       const bool pair = n2 == 2 * n && n == kLayeredTileHalf && x + n2 <= w &&
