@@ -17,6 +17,7 @@
 #include "glpath/context.h"
 #include "postfx/dof.h"
 #include "postfx_gl/dof_gl.h"
+#include "test_util.h"
 
 namespace {
 
@@ -142,8 +143,13 @@ Compared compare_paths(const DofSettings& settings, const ConstRgbView& color,
                        ConstImageView depth) {
   const int w = color.width(), h = color.height(), hw = (w + 1) / 2, hh = (h + 1) / 2;
   postfx::DepthOfField cpu(settings);
-  RgbImage cpu_out(w, h);
+  RgbImage cpu_out(w, h), cpu_passes_out(w, h);
   cpu.apply(color, depth, cpu_out.view());
+  // apply() of a method that streams keeps no quarter-res image: the passes one by one make
+  // the intermediates compared below, and the same output.
+  testutil::run_passes(cpu, color, depth, cpu_passes_out.view());
+  for (int ch = 0; ch < 3; ++ch)
+    EXPECT_EQ(testutil::max_abs_diff(cpu_out.c[ch].view(), cpu_passes_out.c[ch].view()), 0.0);
 
   postfx_gl::GlDepthOfField gl(settings);
   RgbImage gl_out(w, h), gl_half(hw, hh), gl_blurred(hw, hh);
@@ -162,8 +168,8 @@ Compared compare_paths(const DofSettings& settings, const ConstRgbView& color,
   postfx::coc_map(settings.coc, depth, cpu_coc.view());
   c.coc = max_relative_diff(cpu_coc.view(), gl_coc.view());
   c.half = max_relative_diff(cpu.half_coc(), gl_half_coc.view());
-  // Before the blur runs, the CPU's quarter-res colour is the downsample's output; Gaussian
-  // and circular have overwritten it by now, so compare the blur outputs and the CoC only.
+  // Compare the blur outputs and the CoC (the quarter-res colour is the downsample's, which
+  // the blur outputs depend on).
   for (int ch = 0; ch < 3; ++ch)
     c.blurred =
         std::max(c.blurred, max_relative_diff(cpu.blurred().c[ch], gl_blurred.c[ch].view()));

@@ -128,7 +128,7 @@ Disc blur_point(const std::string& m, float coc_px, int components = 2) {
       static_cast<float>(0.05 * 0.05 / (5 - 0.05) / 0.036 * PointLight::kW / coc_px);
   DepthOfField dof(s);
   RgbImage out(PointLight::kW, PointLight::kH);
-  dof.apply(scene.color.view(), scene.depth.view(), out.view());
+  testutil::run_passes(dof, scene.color.view(), scene.depth.view(), out.view());
   return measure_disc(dof.blurred().c[1]);
 }
 

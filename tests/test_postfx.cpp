@@ -166,6 +166,8 @@ TEST(Dof, ConstantCocConservesEnergyForEveryMethod) {
       DepthOfField dof(s);
       RgbImage out(w, h);
       dof.apply(in.view(), depth.view(), out.view());
+      RgbImage passes_out(w, h);
+      testutil::run_passes(dof, in.view(), depth.view(), passes_out.view());
       EXPECT_NEAR(dof.half_coc().at(5, 5), 24.0f, 1e-3);
       for (int ch = 0; ch < 3; ++ch) {
         const double before = mean(in.c[ch].view()), after = mean(out.c[ch].view());
@@ -197,24 +199,66 @@ TEST(Dof, OutputDoesNotDependOnThreadCount) {
 }
 
 // Issue 13: working memory at 1280x720 (the benchmarks' settings: best target, 2 threads, a
-// 32 px clamp). circular2 is within the seed's 6 MB; the others are held to what they use now
-// (the seed's: 1.5 MB Gaussian and Poisson, 3.75 MB circular1, would need the quarter-res
-// colour in half floats or streamed too), so the memory cannot grow back.
-TEST(Dof, WorkingMemoryAt720pStaysWithinItsBound) {
+// 32 px clamp), within the seed's. A method that streams keeps, per band (thread), rings of
+// 4 + 2R + 1 rows (R = clamp / 4 quarter-res pixels): its x rows (3 floats a pixel for the
+// Gaussian, 6C for circular, none for the Poisson gather), the quarter-res colour and CoC,
+// and 6 blurred rows for the composite; no whole quarter-res image and no full-res CoC.
+TEST(Dof, WorkingMemoryAt720pIsTheRingsWithinTheSeeds) {
   struct Bound {
     const char* method;
     int components;
-    double mb;
+    int x_floats;  // a pixel of the x half's rows
+    double seed_mb;
   };
-  for (const Bound& b : {Bound{"gaussian", 2, 4.3}, Bound{"poisson", 2, 4.1},
-                         Bound{"circular", 1, 4.6}, Bound{"circular", 2, 6.0}}) {
+  for (const Bound& b : {Bound{"gaussian", 2, 3, 1.5}, Bound{"poisson", 2, 0, 1.5},
+                         Bound{"circular", 1, 6, 3.75}, Bound{"circular", 2, 12, 6.0}}) {
     DofSettings s = settings_for(b.method, best_target(), b.components);
     ASSERT_EQ(s.coc.max_coc_px, 32.0f);
     DepthOfField dof(s);
     dof.prepare(1280, 720);
-    EXPECT_LE(static_cast<double>(dof.working_bytes()) * 1e-6, b.mb)
-        << b.method << " " << b.components;
+    const double row_bytes = 640 * sizeof(float), rows = 4 + 2 * 8 + 1;
+    const double bound = s.threads * row_bytes * ((b.x_floats + 4) * rows + 3 * (4 + 2));
+    EXPECT_LE(static_cast<double>(dof.working_bytes()), bound) << b.method << " " << b.components;
+    EXPECT_LE(bound * 1e-6, b.seed_mb) << b.method << " " << b.components;
     EXPECT_EQ(dof.coc().width, 0) << "no full-res CoC kept";
+    EXPECT_EQ(dof.half_color().width(), 0) << "no whole quarter-res colour kept";
+    EXPECT_EQ(dof.half_coc().width, 0) << "no whole quarter-res CoC kept";
+  }
+}
+
+// apply() streams every method but layered (the quarter-res rows made inside each band, the
+// composite too); the passes one by one run on whole images. Both must give the same bytes:
+// sizes odd and tiny, bands of one or two rows at awkward splits, every target, and a clamp
+// raised between frames so the rings grow.
+TEST(Dof, StreamedChainEqualsThePassesOneByOne) {
+  struct Size {
+    int w, h;
+  };
+  for (const Size sz : {Size{1, 1}, Size{3, 2}, Size{37, 23}, Size{150, 97}}) {
+    RgbImage in = testutil::random_color(sz.w, sz.h, 21);
+    Plane depth(sz.w, sz.h);
+    for (int y = 0; y < sz.h; ++y)
+      for (int x = 0; x < sz.w; ++x)
+        depth.at(x, y) = 0.4f + 0.2f * static_cast<float>((x * 5 + y * 11) % 61);
+    for (const std::string& m : all_methods())
+      for (Target t : available_targets())
+        for (int threads : {1, 2, 5}) {
+          DofSettings s = settings_for(m, t, m == "circular" && threads == 2 ? 1 : 2);
+          s.threads = threads;
+          s.coc.lens = lens_with_infinity_coc(40.0f, sz.w);  // near pixels reach the clamp
+          DepthOfField dof(s);
+          for (float clamp : {6.0f, 60.0f}) {
+            s.coc.max_coc_px = clamp;
+            dof.set_coc(s.coc);
+            RgbImage streamed(sz.w, sz.h), passes(sz.w, sz.h);
+            dof.apply(in.view(), depth.view(), streamed.view());
+            testutil::run_passes(dof, in.view(), depth.view(), passes.view());
+            for (int ch = 0; ch < 3; ++ch)
+              EXPECT_EQ(max_abs_diff(streamed.c[ch].view(), passes.c[ch].view()), 0.0)
+                  << m << "/" << to_string(t) << " " << sz.w << "x" << sz.h << " threads "
+                  << threads << " clamp " << clamp;
+          }
+        }
   }
 }
 
@@ -331,8 +375,17 @@ TEST(Registry, DescribeAndPassNamesComeFromTheMethod) {
   RgbImage color = testutil::random_color(32, 16, 5), out(32, 16);
   Plane depth = testutil::constant_plane(32, 16, 9.0f);
   PassTimes t;
+  // The Gaussian streams: apply() runs its passes as one.
   dof.apply(color.view(), depth.view(), out.view(), &t);
-  ASSERT_EQ(t.passes.size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(t.passes[i].name, expected[i]);
+  ASSERT_EQ(t.passes.size(), 1u);
+  EXPECT_EQ(t.passes[0].name, "streamed");
   EXPECT_EQ(t.ms("no such pass"), 0.0);
+  // Layered does not: apply()'s times are its passes'.
+  DofSettings l;
+  l.method = "layered";
+  DepthOfField layered(l);
+  layered.apply(color.view(), depth.view(), out.view(), &t);
+  ASSERT_EQ(t.passes.size(), layered.pass_names().size());
+  for (std::size_t i = 0; i < t.passes.size(); ++i)
+    EXPECT_EQ(t.passes[i].name, layered.pass_names()[i]);
 }

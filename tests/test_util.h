@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <random>
 
+#include "postfx/dof.h"
 #include "postfx/image.h"
 
 namespace testutil {
@@ -19,6 +21,15 @@ inline postfx::RgbImage random_color(int w, int h, std::uint32_t seed, float lo 
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x) p.at(x, y) = u(rng);
   return img;
+}
+
+// The chain's passes one by one (DepthOfField::run_pass), which keep its intermediates:
+// apply() of a method that streams keeps no quarter-res image.
+inline void run_passes(postfx::DepthOfField& dof, const postfx::ConstRgbView& color,
+                       postfx::ConstImageView depth, const postfx::RgbView& out) {
+  dof.prepare(color.width(), color.height());
+  const postfx::DepthOfField::FrameIo io{color, depth, out};
+  for (std::size_t i = 0; i < dof.pass_names().size(); ++i) dof.run_pass(i, io);
 }
 
 inline postfx::Plane constant_plane(int w, int h, float v) {

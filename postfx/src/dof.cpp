@@ -235,6 +235,7 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
   chain_ = module.make_chain(settings.params, bit);
   composites_ = module.composites;
   downsamples_ = module.downsamples;
+  streams_ = module.streams;
   full_coc_ = downsamples_ || composites_;
   pass_names_ = {"coc"};
   if (!downsamples_) pass_names_.push_back("downsample");
@@ -251,12 +252,32 @@ void DepthOfField::prepare(int width, int height) {
   height_ = height;
   const int hw = (width + 1) / 2, hh = (height + 1) / 2;
   coc_ = full_coc_ ? Plane(width, height) : Plane();
-  half_coc_ = Plane(hw, hh);
-  half_color_ = RgbImage(hw, hh);
+  // A method that streams keeps no whole quarter-res image unless the passes run one by one.
+  const bool planes = !streams_ || whole_planes_;
+  half_coc_ = planes ? Plane(hw, hh) : Plane();
+  half_color_ = planes ? RgbImage(hw, hh) : RgbImage();
   // The lens first: a method sizes its rolling bands by the CoC clamp.
   shared_->coc = make_coc_params(settings_.coc, width);
-  chain_->prepare(
-      {half_color_.view(), half_coc_.view(), coc_.view(), &frame_, &shared_->coc, pool_->size()});
+  bind_chain();
+}
+
+void DepthOfField::bind_chain() {
+  HalfRes half{half_color_.view(), half_coc_.view(), coc_.view(), &frame_,
+               &shared_->coc,      pool_->size()};
+  half.width = (width_ + 1) / 2;
+  half.height = (height_ + 1) / 2;
+  half.shared = shared_->kernels;
+  chain_->prepare(half);
+}
+
+// The passes one by one read and write whole quarter-res images, which a method that streams
+// makes only now, on their first use.
+void DepthOfField::make_planes() {
+  if (!streams_ || whole_planes_ || width_ == 0) return;
+  whole_planes_ = true;
+  half_coc_ = Plane((width_ + 1) / 2, (height_ + 1) / 2);
+  half_color_ = RgbImage((width_ + 1) / 2, (height_ + 1) / 2);
+  bind_chain();
 }
 
 void DepthOfField::set_coc(const CocSettings& coc) {
@@ -276,27 +297,31 @@ ConstRgbView DepthOfField::blurred() const {
 }
 
 void DepthOfField::pass_coc(ConstImageView depth) {
+  make_planes();
   const Shared& k = *shared_;
   if (full_coc_) {
     pool_->parallel_for(height_,
                         [&](int y0, int y1) { k.kernels->coc(k.coc, depth, coc_.view(), y0, y1); });
   } else {
+    const RowRing whole{0, 0, half_coc_.height()};
     pool_->parallel_for(half_coc_.height(), [&](int y0, int y1) {
-      k.kernels->half_coc(k.coc, depth, half_coc_.view(), y0, y1);
+      k.kernels->half_coc(k.coc, depth, half_coc_.view(), whole, y0, y1);
     });
   }
 }
 
 void DepthOfField::pass_downsample(const ConstRgbView& color) {
   if (downsamples_) throw std::logic_error("this method downsamples in its own first pass");
+  make_planes();
   const Shared& k = *shared_;
   const RgbView half = half_color_.view();
-  pool_->parallel_for(half_coc_.height(),
-                      [&](int y0, int y1) { k.kernels->downsample(color, half, y0, y1); });
+  const RowRing whole{0, 0, half.height()};
+  pool_->parallel_for(half.height(),
+                      [&](int y0, int y1) { k.kernels->downsample(color, half, whole, y0, y1); });
 }
 
 void DepthOfField::run_method_pass(const MethodPass& p) {
-  const int rows = p.rows > 0 ? p.rows : half_coc_.height();
+  const int rows = p.rows > 0 ? p.rows : (height_ + 1) / 2;
   if (p.run_band) {
     pool_->parallel_bands(rows, pool_->size(), p.run_band);
     if (p.finish) p.finish();
@@ -306,14 +331,16 @@ void DepthOfField::run_method_pass(const MethodPass& p) {
 }
 
 void DepthOfField::pass_blur() {
+  make_planes();
   for (const MethodPass& p : chain_->passes()) run_method_pass(p);
 }
 
 void DepthOfField::pass_composite(const ConstRgbView& color, ConstImageView depth,
                                   const RgbView& out) {
   if (composites_) throw std::logic_error("this method composites in its own last pass");
+  make_planes();
   const Shared& k = *shared_;
-  const ConstRgbView blurred_view = blurred();
+  const HalfRows blurred_view = whole_rows(blurred(), {});
   pool_->parallel_for(height_, [&](int y0, int y1) {
     k.kernels->composite(k.coc, color, depth, blurred_view, out, y0, y1);
   });
@@ -322,6 +349,7 @@ void DepthOfField::pass_composite(const ConstRgbView& color, ConstImageView dept
 void DepthOfField::run_pass(std::size_t index, const FrameIo& io) {
   const std::size_t method_passes = chain_->passes().size();
   const std::size_t first = downsamples_ ? 1 : 2;  // the method's first pass
+  make_planes();
   frame_ = io;
   if (index == 0)
     pass_coc(io.depth);
@@ -347,6 +375,14 @@ void DepthOfField::apply(const ConstRgbView& color, ConstImageView depth, const 
   prepare(w, h);
   PassTimes t;
   const FrameIo io{color, depth, out};
+  if (streams_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    frame_ = io;
+    run_method_pass(*chain_->streamed());
+    t.passes.push_back({"streamed", ms_since(t0)});
+    if (times) *times = std::move(t);
+    return;
+  }
   for (std::size_t i = 0; i < pass_names_.size(); ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     run_pass(i, io);

@@ -22,7 +22,11 @@ namespace postfx {
 // itself also reads the frame: `frame` points at the colour, depth and output of the frame
 // being processed, and `coc_params` at its lens (set before prepare(); a game may change it
 // between frames), valid while passes run. `threads`: how many bands a banded pass runs as.
+// A method that streams (MethodModule::streams) gets the quarter-res colour and CoC only once
+// the passes run one by one (empty views until then), and the shared kernels, which its
+// streamed pass runs row by row inside its bands.
 struct CocParams;
+struct SharedKernels;
 struct HalfRes {
   RgbView color;
   ImageView coc;  // written only by a method that downsamples itself
@@ -30,6 +34,8 @@ struct HalfRes {
   const DepthOfField::FrameIo* frame = nullptr;
   const CocParams* coc_params = nullptr;  // the lens of the frame being processed
   int threads = 1;
+  int width = 0, height = 0;  // the quarter-res size, whether or not color is allocated
+  const SharedKernels* shared = nullptr;
 };
 
 // One of a method's passes, bound to its buffers: fills rows [y0, y1) of its output, which has
@@ -53,8 +59,11 @@ class MethodChain {
   // Allocates the temporaries for this quarter-res frame and binds the passes to `half`.
   virtual void prepare(const HalfRes& half) = 0;
   virtual const std::vector<MethodPass>& passes() const = 0;
-  // The quarter-res result of the last passes.
+  // The quarter-res result of the last passes (run one by one, for a method that streams).
   virtual ConstRgbView blurred() const = 0;
+  // For a method that streams: the whole chain (downsample, quarter-res CoC, the method's rows,
+  // composite) as one banded pass from the frame to its output (valid after prepare()).
+  virtual const MethodPass* streamed() const { return nullptr; }
   virtual std::size_t working_bytes() const = 0;
 };
 
@@ -72,6 +81,10 @@ struct MethodModule {
   std::string (*validate)(const MethodParams& params);
   // hwy_target 0 is the scalar reference; otherwise a Highway target bit this build compiled.
   std::unique_ptr<MethodChain> (*make_chain)(const MethodParams& params, std::int64_t hwy_target);
+  // Whether DepthOfField::apply() runs the chain's streamed() pass instead of the passes one by
+  // one, so that no whole quarter-res image is kept (issue 13's working memory). The passes one
+  // by one still run the same rows (tests, benchmarks), on whole images made on first use.
+  bool streams = false;
 };
 
 // The factory every method's module names: its chain class, built from its parameters and target.

@@ -12,6 +12,7 @@
 #include "glsl.h"
 #include "postfx/dof.h"
 #include "postfx/image.h"
+#include "rolling_band.h"
 
 namespace postfx {
 
@@ -30,11 +31,15 @@ CocParams make_coc_params(const CocSettings& coc, int image_width);
 struct SharedKernels {
   void (*coc)(const CocParams&, ConstImageView depth, ImageView coc, int y0, int y1);
   // The quarter-res CoC: the CoC pass's value at each pixel of the 2x2 block, averaged as
-  // downsample.glsl averages the full-res CoC.
-  void (*half_coc)(const CocParams&, ConstImageView depth, ImageView half_coc, int y0, int y1);
-  void (*downsample)(const ConstRgbView& color, const RgbView& half, int y0, int y1);
+  // downsample.glsl averages the full-res CoC. It and the downsample write quarter-res row y
+  // at ring.slot(y) (a streamed band's ring, or the whole image).
+  void (*half_coc)(const CocParams&, ConstImageView depth, ImageView half_coc, const RowRing& ring,
+                   int y0, int y1);
+  void (*downsample)(const ConstRgbView& color, const RgbView& half, const RowRing& ring, int y0,
+                     int y1);
+  // Full-res rows [y0, y1) from the blurred quarter-res rows (their CoC unused).
   void (*composite)(const CocParams&, const ConstRgbView& color, ConstImageView depth,
-                    const ConstRgbView& blurred, const RgbView& out, int y0, int y1);
+                    const HalfRows& blurred, const RgbView& out, int y0, int y1);
 };
 
 const SharedKernels& reference_shared_kernels();
@@ -81,11 +86,11 @@ struct CompositeShader {
   ConstRgbView color;
   ConstImageView depth;
   const CocParams& coc;
-  ConstRgbView blurred;
+  const HalfRows& blurred;
   vec3 sharpColor(ivec2 p) const { return rgb_at(color, p); }
   float fullCoc(ivec2 p) const { return CocShader{coc}.cocPixel(depth.at(p.x, p.y)); }
-  ivec2 blurredSize() const { return ivec2(blurred.width(), blurred.height()); }
-  vec3 blurredTexel(ivec2 p) const { return rgb_at(blurred, p); }
+  ivec2 blurredSize() const { return ivec2(blurred.width(), blurred.height); }
+  vec3 blurredTexel(ivec2 p) const { return rgb_at(blurred.color, ivec2(p.x, blurred.slot(p.y))); }
 #include "../shaders/composite.glsl"
 };
 
@@ -107,14 +112,15 @@ inline float half_coc(const CocParams& p, ConstImageView depth, int x, int y) {
   return s.downsamplePixel(glm::ivec2(x, y)).w;
 }
 
-inline void downsample(const ConstRgbView& color, const RgbView& half, int x, int y) {
+// Stores quarter-res pixel (x, y) at row out_y of half.
+inline void downsample(const ConstRgbView& color, const RgbView& half, int out_y, int x, int y) {
   glsl::DownsampleShader s{&color, ConstImageView(nullptr, color.width(), color.height(), 0),
                            nullptr};
-  glsl::store_rgb(half, {x, y}, glm::vec3(s.downsamplePixel(glm::ivec2(x, y))));
+  glsl::store_rgb(half, {x, out_y}, glm::vec3(s.downsamplePixel(glm::ivec2(x, y))));
 }
 
 inline void composite(const CocParams& p, const ConstRgbView& color, ConstImageView depth,
-                      const ConstRgbView& blurred, const RgbView& out, int x, int y) {
+                      const HalfRows& blurred, const RgbView& out, int x, int y) {
   glsl::CompositeShader s{color, depth, p, blurred};
   glsl::store_rgb(out, {x, y}, s.compositePixel(glm::ivec2(x, y)));
 }

@@ -1,22 +1,15 @@
 // Rolling bands of rows (issue 13's working memory). A separable blur's y half reads, for
-// output row y, the x half's rows y - reach .. y + reach + 1 only, so one band of a pass
-// (rows [y0, y1), one per thread) keeps a ring of the x half's rows in place of a whole
-// intermediate image: it runs the x half a few rows ahead of the y half, overwriting rows no
-// output row still reads. Every row is the same function of the inputs whatever the split,
-// so the output stays independent of the thread count.
-//
-// The y half (and the Poisson gather, which reads the same rows of its input) writes over the
-// quarter-res colour that it reads: a band's own rows are read by the band before it writes
-// them, but the rows at a band's edges are also read by its neighbours. A band writes those
-// (deferred_rows) into a side buffer, and the pass copies them into place once every band is
-// done.
+// output row y, the x half's rows y - reach .. y + reach + 1 only (and the Poisson gather the
+// same rows of its input), so one band of a pass (rows [y0, y1), one per thread) keeps a ring
+// of those rows in place of a whole intermediate image: it makes them a few rows ahead of the
+// output rows, overwriting rows no output row still reads. Every row is the same function of
+// the inputs whatever the split, so the output stays independent of the thread count.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
-#include <vector>
 
 #include "postfx/image.h"
 
@@ -34,12 +27,13 @@ struct RowRing {
 
 // The flat offsets (slot x stride) of the rows a y half reads, by row before clamping to
 // the image: the clamp and the ring's wrap looked up once per call instead of per tap. It
-// covers rows first_row - rows .. first_row + 2 rows - 1, which holds every row a tap of an
-// output row in the ring reads (at most reach + 1 from it, reach < rows).
+// covers the ring's rows and kReach more either side, which holds every row a tap of an output
+// row in the ring reads (at most reach + 1 from it), even where the ring is the whole of a
+// small image and the reach is larger than the ring.
 class RowOffsets {
  public:
   RowOffsets(const RowRing& ring, int height, std::ptrdiff_t stride)
-      : base_(ring.first_row - ring.rows), count_(3 * ring.rows) {
+      : base_(ring.first_row - kReach), count_(ring.rows + 2 * kReach) {
     if (count_ > kMax) throw std::length_error("RowOffsets: ring too tall");
     for (int i = 0; i < count_; ++i)
       offsets_[i] = ring.slot(std::clamp(base_ + i, 0, height - 1)) * stride;
@@ -47,7 +41,8 @@ class RowOffsets {
   std::ptrdiff_t operator()(int row) const { return offsets_[row - base_]; }
 
  private:
-  static constexpr int kMax = 3 * 160;  // a ring is at most 4 + 2 x 64 + 1 rows
+  static constexpr int kReach = 64 + 2;  // the largest reach (a 256 px clamp) and its next row
+  static constexpr int kMax = 160 + 2 * kReach;  // a ring is at most 4 + 2 x 64 + 1 rows
   int base_, count_;
   std::ptrdiff_t offsets_[kMax];
 };
@@ -67,75 +62,19 @@ inline int ring_rows(int reach, int height) {
   return std::min(height, kBandBatch + 2 * reach + 1);
 }
 
-// The output rows of band [y0, y1) that a neighbour's x half reads as input: [y0, top_end)
-// (the band above reads up to reach + 1 rows past its end) and [bottom_begin, y1) (the band
-// below reads reach rows before its start). The side buffer holds the top ones from its row 0,
-// then the bottom ones: at most 2 reach + 1 rows.
-struct DeferredRows {
-  int y0 = 0, y1 = 0, top_end = 0, bottom_begin = 0;
-  int side_rows() const { return (top_end - y0) + (y1 - bottom_begin); }
-  // The offset that maps output row y to its side buffer row, y - offset.
-  int top_offset() const { return y0; }
-  int bottom_offset() const { return bottom_begin - (top_end - y0); }
+// Quarter-res rows as a pass reads them: the colour and CoC of an image `height` rows tall,
+// row r at ring.slot(r) of the planes (the whole image: ring {0, 0, height}). A streamed
+// band's rows (banded_blur.h) live in rings; the passes run one by one read whole images.
+struct HalfRows {
+  ConstRgbView color;
+  ConstImageView coc;  // empty where a pass reads no CoC (the composite's blurred rows)
+  RowRing ring;
+  int height = 0;
+  int width() const { return color.width(); }
+  int slot(int r) const { return ring.slot(r); }
 };
-inline DeferredRows deferred_rows(int y0, int y1, int height, int reach) {
-  DeferredRows d{y0, y1, y0, y1};
-  if (y0 > 0) d.top_end = std::min(y1, y0 + reach + 1);
-  if (y1 < height) d.bottom_begin = std::max(d.top_end, y1 - reach);
-  return d;
-}
-inline int max_side_rows(int reach) {
-  return 2 * reach + 1;
-}
-
-// One band's deferred output rows and the side buffer that holds them until the pass ends.
-struct BandOutput {
-  RgbImage side;
-  DeferredRows rows;
-  bool ran = false;
-  // Room for this reach's rows (reallocated only to grow or for a new width).
-  void fit(int width, int reach) {
-    const int n = max_side_rows(reach);
-    if (side.width() != width || side.height() < n) side = RgbImage(width, n);
-  }
-};
-
-// Copies every band's deferred rows into out, once all bands of the pass have run.
-inline void copy_deferred(std::vector<BandOutput>& bands, const RgbView& out) {
-  for (BandOutput& b : bands) {
-    if (!b.ran) continue;
-    b.ran = false;
-    const DeferredRows& d = b.rows;
-    auto copy = [&](int y, int offset) {
-      for (int ch = 0; ch < 3; ++ch)
-        std::copy_n(b.side.c[ch].row(y - offset), out.width(), out.c[ch].row(y));
-    };
-    for (int y = d.y0; y < d.top_end; ++y) copy(y, d.top_offset());
-    for (int y = d.bottom_begin; y < d.y1; ++y) copy(y, d.bottom_offset());
-  }
-}
-
-// Runs the band of rows def.y0 .. def.y1 - 1: x_rows(r0, r1, ring) fills x rows [r0, r1) at
-// their ring slots, and y_rows(ya, yb, ring, side, offset) writes output rows [ya, yb), row y
-// to row y - offset of the side buffer (side) or of the output itself (offset 0), reading the
-// x rows in the ring.
-template <class XRows, class YRows>
-void run_rolling_band(const DeferredRows& def, int height, int reach, int ring_size,
-                      const XRows& x_rows, const YRows& y_rows) {
-  const int y0 = def.y0, y1 = def.y1;
-  int done = std::max(0, y0 - reach);  // the next x row to compute
-  for (int ya = y0; ya < y1; ya += kBandBatch) {
-    const int yb = std::min(y1, ya + kBandBatch);
-    const int need = std::min(height, yb + reach + 1);
-    const int first = std::max(0, need - ring_size);
-    const RowRing ring{first, first % ring_size, ring_size};
-    if (done < need) x_rows(done, need, ring);
-    done = need;
-    const int a = std::clamp(def.top_end, ya, yb), b = std::clamp(def.bottom_begin, a, yb);
-    if (ya < a) y_rows(ya, a, ring, true, def.top_offset());
-    if (a < b) y_rows(a, b, ring, false, 0);
-    if (b < yb) y_rows(b, yb, ring, true, def.bottom_offset());
-  }
+inline HalfRows whole_rows(const ConstRgbView& color, ConstImageView coc) {
+  return {color, coc, {0, 0, color.height()}, color.height()};
 }
 
 }  // namespace postfx

@@ -57,40 +57,43 @@ HWY_INLINE V Box(ConstImageView v, int ya, int yb, int x, const Value& value) {
 }
 #endif
 
-void HalfCocRows(const CocParams& p, ConstImageView depth, ImageView half_coc, int y0, int y1) {
+void HalfCocRows(const CocParams& p, ConstImageView depth, ImageView half_coc, const RowRing& ring,
+                 int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   for (int y = y0; y < y1; ++y) {
     int x = 0;
+    float* out = half_coc.row(ring.slot(y));
 #if HWY_TARGET != HWY_SCALAR
     const int ya = 2 * y, yb = std::min(2 * y + 1, depth.height - 1);
     for (; 2 * (x + n) <= depth.width; x += n)
-      hn::StoreU(Box(depth, ya, yb, x, [&](V z) { return CocPixel(p, z); }), d,
-                 half_coc.row(y) + x);
+      hn::StoreU(Box(depth, ya, yb, x, [&](V z) { return CocPixel(p, z); }), d, out + x);
 #else
     (void)d;
     (void)n;
 #endif
-    for (; x < half_coc.width; ++x) half_coc.at(x, y) = ref::half_coc(p, depth, x, y);
+    for (; x < half_coc.width; ++x) out[x] = ref::half_coc(p, depth, x, y);
   }
 }
 
-void DownsampleRows(const ConstRgbView& color, const RgbView& half, int y0, int y1) {
+void DownsampleRows(const ConstRgbView& color, const RgbView& half, const RowRing& ring, int y0,
+                    int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   for (int y = y0; y < y1; ++y) {
     int x = 0;
+    const int s = ring.slot(y);
 #if HWY_TARGET != HWY_SCALAR
     const int ya = 2 * y, yb = std::min(2 * y + 1, color.height() - 1);
     for (; 2 * (x + n) <= color.width(); x += n)
       for (int ch = 0; ch < 3; ++ch)
         hn::StoreU(Box(color.c[ch], ya, yb, x, [](V v) { return SanitizeColor(v); }), d,
-                   half.c[ch].row(y) + x);
+                   half.c[ch].row(s) + x);
 #else
     (void)d;
     (void)n;
 #endif
-    for (; x < half.width(); ++x) ref::downsample(color, half, x, y);
+    for (; x < half.width(); ++x) ref::downsample(color, half, s, x, y);
   }
 }
 
@@ -131,10 +134,10 @@ void UpsampleRow(const std::vector<float>& padded, int hw, float* full) {
 }
 
 void CompositeRows(const CocParams& p, const ConstRgbView& color, ConstImageView depth,
-                   const ConstRgbView& blurred, const RgbView& out, int y0, int y1) {
+                   const HalfRows& blurred, const RgbView& out, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const int hw = blurred.c[0].width, hh = blurred.c[0].height;
+  const int hw = blurred.width(), hh = blurred.height;
   const std::size_t up_size = static_cast<std::size_t>((hw + n - 1) / n) * n * 2;
   std::vector<float> padded, up[3] = {std::vector<float>(up_size), std::vector<float>(up_size),
                                       std::vector<float>(up_size)};
@@ -145,7 +148,8 @@ void CompositeRows(const CocParams& p, const ConstRgbView& color, ConstImageView
     const int ra = std::clamp(y / 2 + ky, 0, hh - 1), rb = std::clamp(y / 2 + ky + 1, 0, hh - 1);
     const float fy = (y & 1) ? 0.25f : 0.75f;
     for (int ch = 0; ch < 3; ++ch) {
-      LerpRowsPadded(blurred.c[ch].row(ra), blurred.c[ch].row(rb), fy, hw, padded);
+      LerpRowsPadded(blurred.color.c[ch].row(blurred.slot(ra)),
+                     blurred.color.c[ch].row(blurred.slot(rb)), fy, hw, padded);
       UpsampleRow(padded, hw, up[ch].data());
     }
     int x = 0;

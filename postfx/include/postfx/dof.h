@@ -117,12 +117,16 @@ class BOKEH_API DepthOfField {
   void set_coc(const CocSettings& coc);
   Target target() const { return target_; }  // resolved, never Best
 
-  // out must not alias color. depth is in metres along the view axis (+inf for sky).
+  // out must not alias color. depth is in metres along the view axis (+inf for sky). For a
+  // method that streams (all but layered), the whole chain runs as one pass in rolling bands of
+  // rows, which keeps no whole quarter-res image, and `times` holds that one pass, "streamed";
+  // the passes one by one (below) give the same output to the bit.
   void apply(const ConstRgbView& color, ConstImageView depth, const RgbView& out,
              PassTimes* times = nullptr);
 
   // The passes one by one, for tests and benchmarks: "coc", "downsample", the method's own
-  // passes, "composite". Each uses the buffers of the last prepare(). The CoC pass makes the
+  // passes, "composite". Each uses the buffers of the last prepare() (a method that streams
+  // makes its whole quarter-res images on their first use, then keeps them). The CoC pass makes the
   // full-res CoC for a method that downsamples or composites itself, else the quarter-res
   // CoC straight from the depth; the shared composite takes each pixel's CoC from the depth.
   struct FrameIo {
@@ -141,9 +145,10 @@ class BOKEH_API DepthOfField {
   void pass_blur();
   void pass_composite(const ConstRgbView& color, ConstImageView depth, const RgbView& out);
 
-  // Intermediates, valid after the passes that fill them. coc() is empty (0 x 0) for a method
-  // that reads no full-res CoC (all but those that downsample and composite themselves):
-  // coc_map() gives the same values.
+  // Intermediates, valid after the passes that fill them, when run one by one (apply() of a
+  // method that streams fills none). coc() is empty (0 x 0) for a method that reads no full-res
+  // CoC (all but those that downsample and composite themselves): coc_map() gives the same
+  // values.
   ConstImageView coc() const { return coc_.view(); }
   ConstImageView half_coc() const { return half_coc_.view(); }
   ConstRgbView half_color() const { return half_color_.view(); }
@@ -163,11 +168,15 @@ class BOKEH_API DepthOfField {
   std::unique_ptr<Shared> shared_;
   std::unique_ptr<MethodChain> chain_;
   std::vector<std::string> pass_names_;
-  bool downsamples_ = false;  // the method's first pass makes the quarter-res images
-  bool composites_ = false;   // the method's last pass writes the output
-  bool full_coc_ = false;     // the method reads the full-res CoC (downsamples or composites)
-  FrameIo frame_;             // the frame run_pass() is working on
+  bool downsamples_ = false;   // the method's first pass makes the quarter-res images
+  bool composites_ = false;    // the method's last pass writes the output
+  bool full_coc_ = false;      // the method reads the full-res CoC (downsamples or composites)
+  bool streams_ = false;       // apply() runs the method's streamed pass
+  bool whole_planes_ = false;  // a method that streams has run its passes one by one
+  FrameIo frame_;              // the frame run_pass() is working on
   void run_method_pass(const MethodPass& p);
+  void bind_chain();   // binds the chain to the current buffers
+  void make_planes();  // the whole quarter-res images, for the passes one by one
   int width_ = 0, height_ = 0;
   Plane coc_, half_coc_;
   RgbImage half_color_;

@@ -13,17 +13,17 @@
 namespace postfx {
 namespace {
 
-void blur_x_rows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const CircularTemp& out, const RowRing& ring, int y0, int y1) {
+void blur_x_rows(const CircularParams& p, const HalfRows& half, const CircularTemp& out,
+                 const RowRing& ring, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x) ref::circ_x(p, in, coc, out.planes.data(), ring, x, y);
+    for (int x = 0; x < half.width(); ++x) ref::circ_x(p, half, out.planes.data(), ring, x, y);
 }
 
 void blur_y_rows(const CircularParams& p, const CircularTemp& in, const RowRing& ring,
-                 ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
+                 const HalfRows& half, const RgbView& out, int out_row0, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x)
-      ref::circ_y(p, in.planes.data(), ring, coc, out, out_row0, x, y);
+    for (int x = 0; x < half.width(); ++x)
+      ref::circ_y(p, in.planes.data(), ring, half, out, out_row0, x, y);
 }
 
 MethodInfo info() {
@@ -71,11 +71,13 @@ class CircularChain final : public MethodChain {
     }
   }
   // One pass, the x and y halves in a rolling band per thread (banded_blur.h): the x half's
-  // 6C values a pixel are kept for a few rows, not for the whole image.
+  // 6C values a pixel are kept for a few rows, not for the whole image; streamed, the band also
+  // makes the quarter-res rows it reads and composites its full-res rows.
   void prepare(const HalfRes& half) override {
-    out_ = half.color;  // the y half writes over the quarter-res colour
-    const int hw = half.color.width(), planes = 6 * p_.components;
-    const int blocked_width = planes * static_cast<int>(half.coc.stride);
+    const int hw = half.width, planes = 6 * p_.components;
+    // A blocked row holds 6C padded quarter-res rows (a Plane's stride: whole vectors).
+    const int blocked_width =
+        planes * ((hw + kRowAlignFloats - 1) / kRowAlignFloats * kRowAlignFloats);
     passes_ = {band_.prepare(
         half, "blur",
         [this, hw, planes, blocked_width](int rows) {
@@ -89,16 +91,16 @@ class CircularChain final : public MethodChain {
           }
           return r;
         },
-        [this, half](const Ring& r, const RowRing& where, int y0, int y1) {
-          kernels_->blur_x(p_, half.color, half.coc, r.temp, where, y0, y1);
+        [this](const Ring& r, const RowRing& where, const HalfRows& in, int y0, int y1) {
+          kernels_->blur_x(p_, in, r.temp, where, y0, y1);
         },
-        [this, half](const Ring& r, const RowRing& where, const RgbView& out, int out_row0, int y0,
-                     int y1) {
-          kernels_->blur_y(p_, r.temp, where, half.coc, out, out_row0, y0, y1);
-        })};
+        [this](const Ring& r, const RowRing& where, const HalfRows& in, const RgbView& out,
+               int out_row0, int y0,
+               int y1) { kernels_->blur_y(p_, r.temp, where, in, out, out_row0, y0, y1); })};
   }
   const std::vector<MethodPass>& passes() const override { return passes_; }
-  ConstRgbView blurred() const override { return out_; }
+  ConstRgbView blurred() const override { return band_.blurred(); }
+  const MethodPass* streamed() const override { return &band_.streamed(); }
   std::size_t working_bytes() const override { return band_.bytes(); }
 
  private:
@@ -117,7 +119,6 @@ class CircularChain final : public MethodChain {
   bool blocked_;  // which CircularTemp layout the kernels use: SIMD blocked, reference planar
   CircularParams p_{};
   BandedBlur<Ring> band_;
-  RgbView out_;
   std::vector<MethodPass> passes_;
 };
 
@@ -149,8 +150,8 @@ const CircularKernels& circular_reference_kernels() {
 }
 
 const MethodModule& circular_module() {
-  static const MethodModule m{info(), {"blur"}, false,
-                              false,  validate, make_chain_of<CircularChain>};
+  static const MethodModule m{
+      info(), {"blur"}, false, false, validate, make_chain_of<CircularChain>, true};
   return m;
 }
 

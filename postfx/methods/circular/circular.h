@@ -46,13 +46,14 @@ struct CircularTemp {
   ImageView blocked;              // SIMD: width 6C * (half-res stride)
 };
 
-// blur_x fills x rows [y0, y1) at their ring slots; blur_y writes output rows [y0, y1), row y
-// to out's row y - out_row0, from the x rows in the ring.
+// blur_x fills x rows [y0, y1) at their ring slots from the quarter-res rows `half`; blur_y
+// writes output rows [y0, y1), row y to out's row y - out_row0, from the x rows in the ring
+// and half's CoC.
 struct CircularKernels {
-  void (*blur_x)(const CircularParams&, const ConstRgbView& in, ConstImageView coc,
-                 const CircularTemp& out, const RowRing& ring, int y0, int y1);
+  void (*blur_x)(const CircularParams&, const HalfRows& half, const CircularTemp& out,
+                 const RowRing& ring, int y0, int y1);
   void (*blur_y)(const CircularParams&, const CircularTemp& in, const RowRing& ring,
-                 ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1);
+                 const HalfRows& half, const RgbView& out, int out_row0, int y0, int y1);
 };
 const CircularKernels& circular_reference_kernels();
 const CircularKernels* circular_simd_kernels(std::int64_t hwy_target);
@@ -63,13 +64,14 @@ namespace {
 #pragma GCC diagnostic ignored "-Wunused-function"
 struct CircularXShader {
   const CircularParams& params;
-  ConstRgbView in;
-  ConstImageView coc;
+  const HalfRows& half;
   const ImageView* out;
   const RowRing& ring;
   int u_circComponents, u_circTaps;
-  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
-  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  ivec2 halfSize() const { return ivec2(half.width(), half.height); }
+  vec4 halfTexel(ivec2 p) const {
+    return rgb_coc_at(half.color, half.coc, ivec2(p.x, half.slot(p.y)));
+  }
   float circTapOffset(int i) const { return params.offsets[i]; }
   vec2 circXWeight(int c, int i) const { return vec2(params.x_re[c][i], params.x_im[c][i]); }
   void storeCircularX(ivec2 p, int c, vec3 re, vec3 im) const {
@@ -84,10 +86,10 @@ struct CircularYShader {
   const CircularParams& params;
   const ImageView* in;
   const RowRing& ring;
-  ConstImageView coc;
+  const HalfRows& half;
   int u_circComponents, u_circTaps;
-  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
-  float circCentreCoc(ivec2 p) const { return coc.at(p.x, p.y); }
+  ivec2 halfSize() const { return ivec2(half.width(), half.height); }
+  float circCentreCoc(ivec2 p) const { return half.coc.at(p.x, half.slot(p.y)); }
   vec3 circXTexel(int c, int part, ivec2 p) const {
     const int y = ring.slot(p.y);
     return vec3(in[circ_plane(c, 0, part)].at(p.x, y), in[circ_plane(c, 1, part)].at(p.x, y),
@@ -102,16 +104,16 @@ struct CircularYShader {
 }  // namespace glsl
 
 namespace ref {
-inline void circ_x(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                   const ImageView* out, const RowRing& ring, int x, int y) {
-  glsl::CircularXShader s{p, in, coc, out, ring, p.components, p.taps};
+inline void circ_x(const CircularParams& p, const HalfRows& half, const ImageView* out,
+                   const RowRing& ring, int x, int y) {
+  glsl::CircularXShader s{p, half, out, ring, p.components, p.taps};
   s.circularXPixel(glm::ivec2(x, y));
 }
 
 // Stores pixel (x, y) at row y - out_row0 of out.
 inline void circ_y(const CircularParams& p, const ImageView* in, const RowRing& ring,
-                   ConstImageView coc, const RgbView& out, int out_row0, int x, int y) {
-  glsl::CircularYShader s{p, in, ring, coc, p.components, p.taps};
+                   const HalfRows& half, const RgbView& out, int out_row0, int x, int y) {
+  glsl::CircularYShader s{p, in, ring, half, p.components, p.taps};
   glsl::store_rgb(out, {x, y - out_row0}, s.circularYPixel(glm::ivec2(x, y)));
 }
 }  // namespace ref

@@ -131,10 +131,11 @@ bool PaddedForVectors(ConstImageView v) {
 }
 
 template <int C>
-void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-                const CircularTemp& out, const RowRing& ring, int y0, int y1) {
+void CircXRowsT(const CircularParams& p, const HalfRows& half, const CircularTemp& out,
+                const RowRing& ring, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
+  const ConstImageView coc = half.coc;
   HWY_ASSERT(PaddedForVectors(coc) && out.blocked.width >= 6 * C * coc.stride);
   WeightTable w(p.taps, 2 * C);
   for (int i = 0; i < p.taps; ++i)
@@ -143,11 +144,12 @@ void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView 
       w.set(i, 2 * c + 1, p.x_im[c][i]);
     }
   for (int y = y0; y < y1; ++y) {
-    const float* r0 = in.c[0].row(y);
-    const float* r1 = in.c[1].row(y);
-    const float* r2 = in.c[2].row(y);
+    const int in_y = half.slot(y);
+    const float* r0 = half.color.c[0].row(in_y);
+    const float* r1 = half.color.c[1].row(in_y);
+    const float* r2 = half.color.c[2].row(in_y);
     for (int x = 0; x < coc.width; x += n) {
-      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(in_y) + x));
       CircXVector<C>(p, w, r0, r1, r2, r, x, coc.width, out.blocked.row(ring.slot(y)) + 6 * C * x);
     }
   }
@@ -155,13 +157,14 @@ void CircXRowsT(const CircularParams& p, const ConstRgbView& in, ConstImageView 
 
 template <int C>
 void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& ring,
-                ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
+                const HalfRows& half, const RgbView& out, int out_row0, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
+  const ConstImageView coc = half.coc;
   HWY_ASSERT(PaddedForVectors(coc) && PaddedForVectors(out.c[0]) && PaddedForVectors(out.c[1]) &&
              PaddedForVectors(out.c[2]));
   const std::ptrdiff_t stride = in.blocked.stride;
-  const int h = coc.height;
+  const int h = half.height;
   WeightTable w(p.taps, 2 * C);
   for (int i = 0; i < p.taps; ++i)
     for (int c = 0; c < C; ++c) {
@@ -177,7 +180,7 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& 
   const RowOffsets row_at(ring, h, stride);
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < coc.width; x += n) {
-      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(half.slot(y)) + x));
       const int block = 6 * C * x;  // the block's first float within a row
       for (int i = 0; i < p.taps; ++i) {
         const V offset = hn::Mul(hn::Set(d, p.offsets[i]), r);
@@ -220,27 +223,27 @@ void CircYRowsT(const CircularParams& p, const CircularTemp& in, const RowRing& 
   }
 }
 
-void CircXRows(const CircularParams& p, const ConstRgbView& in, ConstImageView coc,
-               const CircularTemp& out, const RowRing& ring, int y0, int y1) {
+void CircXRows(const CircularParams& p, const HalfRows& half, const CircularTemp& out,
+               const RowRing& ring, int y0, int y1) {
   switch (p.components) {
-    case 1: return CircXRowsT<1>(p, in, coc, out, ring, y0, y1);
-    case 2: return CircXRowsT<2>(p, in, coc, out, ring, y0, y1);
-    case 3: return CircXRowsT<3>(p, in, coc, out, ring, y0, y1);
-    case 4: return CircXRowsT<4>(p, in, coc, out, ring, y0, y1);
-    case 5: return CircXRowsT<5>(p, in, coc, out, ring, y0, y1);
-    default: return CircXRowsT<6>(p, in, coc, out, ring, y0, y1);
+    case 1: return CircXRowsT<1>(p, half, out, ring, y0, y1);
+    case 2: return CircXRowsT<2>(p, half, out, ring, y0, y1);
+    case 3: return CircXRowsT<3>(p, half, out, ring, y0, y1);
+    case 4: return CircXRowsT<4>(p, half, out, ring, y0, y1);
+    case 5: return CircXRowsT<5>(p, half, out, ring, y0, y1);
+    default: return CircXRowsT<6>(p, half, out, ring, y0, y1);
   }
 }
 
 void CircYRows(const CircularParams& p, const CircularTemp& in, const RowRing& ring,
-               ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
+               const HalfRows& half, const RgbView& out, int out_row0, int y0, int y1) {
   switch (p.components) {
-    case 1: return CircYRowsT<1>(p, in, ring, coc, out, out_row0, y0, y1);
-    case 2: return CircYRowsT<2>(p, in, ring, coc, out, out_row0, y0, y1);
-    case 3: return CircYRowsT<3>(p, in, ring, coc, out, out_row0, y0, y1);
-    case 4: return CircYRowsT<4>(p, in, ring, coc, out, out_row0, y0, y1);
-    case 5: return CircYRowsT<5>(p, in, ring, coc, out, out_row0, y0, y1);
-    default: return CircYRowsT<6>(p, in, ring, coc, out, out_row0, y0, y1);
+    case 1: return CircYRowsT<1>(p, in, ring, half, out, out_row0, y0, y1);
+    case 2: return CircYRowsT<2>(p, in, ring, half, out, out_row0, y0, y1);
+    case 3: return CircYRowsT<3>(p, in, ring, half, out, out_row0, y0, y1);
+    case 4: return CircYRowsT<4>(p, in, ring, half, out, out_row0, y0, y1);
+    case 5: return CircYRowsT<5>(p, in, ring, half, out, out_row0, y0, y1);
+    default: return CircYRowsT<6>(p, in, ring, half, out, out_row0, y0, y1);
   }
 }
 

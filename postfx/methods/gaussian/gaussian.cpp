@@ -11,19 +11,18 @@
 namespace postfx {
 namespace {
 
-void blur_x_rows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, const RowRing& ring, int y0, int y1) {
-  const RowRing whole{0, 0, coc.height};
+void blur_x_rows(const GaussParams& p, const HalfRows& half, const RgbView& out,
+                 const RowRing& ring, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x)
-      ref::gauss(p, in, whole, coc, out, ring.slot(y), x, y, true);
+    for (int x = 0; x < half.width(); ++x)
+      ref::gauss(p, half.color, half.ring, half, out, ring.slot(y), x, y, true);
 }
 
 void blur_y_rows(const GaussParams& p, const ConstRgbView& in, const RowRing& ring,
-                 ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
+                 const HalfRows& half, const RgbView& out, int out_row0, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
-    for (int x = 0; x < coc.width; ++x)
-      ref::gauss(p, in, ring, coc, out, y - out_row0, x, y, false);
+    for (int x = 0; x < half.width(); ++x)
+      ref::gauss(p, in, ring, half, out, y - out_row0, x, y, false);
 }
 
 MethodInfo info() {
@@ -60,22 +59,22 @@ class GaussianChain final : public MethodChain {
     p_ = {static_cast<int>(tables_.offsets.size()), tables_.offsets.data(), tables_.weights.data()};
   }
   // One pass, the x and y halves in a rolling band per thread (banded_blur.h): the x half's
-  // output is kept for a few rows, not for the whole image.
+  // output is kept for a few rows, not for the whole image; streamed, the band also makes the
+  // quarter-res rows it reads and composites its full-res rows.
   void prepare(const HalfRes& half) override {
-    out_ = half.color;  // the y half writes over the quarter-res colour
-    const int hw = half.color.width();
+    const int hw = half.width;
     passes_ = {band_.prepare(
         half, "blur", [hw](int rows) { return RgbImage(hw, rows); },
-        [this, half](RgbImage& ring, const RowRing& where, int y0, int y1) {
-          kernels_->blur_x(p_, half.color, half.coc, ring.view(), where, y0, y1);
+        [this](RgbImage& ring, const RowRing& where, const HalfRows& in, int y0, int y1) {
+          kernels_->blur_x(p_, in, ring.view(), where, y0, y1);
         },
-        [this, half](const RgbImage& ring, const RowRing& where, const RgbView& out, int out_row0,
-                     int y0, int y1) {
-          kernels_->blur_y(p_, ring.view(), where, half.coc, out, out_row0, y0, y1);
-        })};
+        [this](const RgbImage& ring, const RowRing& where, const HalfRows& in, const RgbView& out,
+               int out_row0, int y0,
+               int y1) { kernels_->blur_y(p_, ring.view(), where, in, out, out_row0, y0, y1); })};
   }
   const std::vector<MethodPass>& passes() const override { return passes_; }
-  ConstRgbView blurred() const override { return out_; }
+  ConstRgbView blurred() const override { return band_.blurred(); }
+  const MethodPass* streamed() const override { return &band_.streamed(); }
   std::size_t working_bytes() const override { return band_.bytes(); }
 
  private:
@@ -83,7 +82,6 @@ class GaussianChain final : public MethodChain {
   const GaussianKernels* kernels_;
   GaussParams p_{};
   BandedBlur<RgbImage> band_;  // the x half's rows
-  RgbView out_;
   std::vector<MethodPass> passes_;
 };
 
@@ -106,8 +104,8 @@ const GaussianKernels& gaussian_reference_kernels() {
 }
 
 const MethodModule& gaussian_module() {
-  static const MethodModule m{info(), {"blur"}, false,
-                              false,  validate, make_chain_of<GaussianChain>};
+  static const MethodModule m{
+      info(), {"blur"}, false, false, validate, make_chain_of<GaussianChain>, true};
   return m;
 }
 

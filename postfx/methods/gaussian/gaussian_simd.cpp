@@ -62,19 +62,20 @@ HWY_INLINE void GaussYTap(const GaussParams& p, int i, V r, int x, int y, int h,
   }
 }
 
-void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc,
-                const RgbView& out, const RowRing& ring, int y0, int y1) {
-  const RowRing whole{0, 0, coc.height};
+void GaussXRows(const GaussParams& p, const HalfRows& half, const RgbView& out, const RowRing& ring,
+                int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
-  const int w = coc.width;
+  const int w = half.width();
   for (int y = y0; y < y1; ++y) {
-    const float* r0 = in.c[0].row(y);
-    const float* r1 = in.c[1].row(y);
-    const float* r2 = in.c[2].row(y);
+    const int in_y = half.slot(y);
+    const float* r0 = half.color.c[0].row(in_y);
+    const float* r1 = half.color.c[1].row(in_y);
+    const float* r2 = half.color.c[2].row(in_y);
+    const float* coc = half.coc.row(in_y);
     int x = 0;
     for (; x + n <= w; x += n) {
-      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc + x));
       V e0 = hn::Zero(d), e1 = e0, e2 = e0, o0 = e0, o1 = e0, o2 = e0;  // even and odd taps
       int i = 0;
       for (; i + 1 < p.taps; i += 2) {
@@ -87,25 +88,26 @@ void GaussXRows(const GaussParams& p, const ConstRgbView& in, ConstImageView coc
       hn::StoreU(hn::Add(e1, o1), d, out.c[1].row(s) + x);
       hn::StoreU(hn::Add(e2, o2), d, out.c[2].row(s) + x);
     }
-    for (; x < w; ++x) ref::gauss(p, in, whole, coc, out, ring.slot(y), x, y, true);
+    for (; x < w; ++x) ref::gauss(p, half.color, half.ring, half, out, ring.slot(y), x, y, true);
   }
 }
 
 void GaussYRows(const GaussParams& p, const ConstRgbView& in, const RowRing& ring,
-                ConstImageView coc, const RgbView& out, int out_row0, int y0, int y1) {
+                const HalfRows& half, const RgbView& out, int out_row0, int y0, int y1) {
   const D d;
   const int n = static_cast<int>(hn::Lanes(d));
   const bool simd = SameLayout(in.c[0], in.c[1]) && SameLayout(in.c[0], in.c[2]);
   const std::ptrdiff_t stride = in.c[0].stride;
-  const int h = coc.height;
+  const int h = half.height, w = half.width();
   const float* p0 = in.c[0].data;
   const float* p1 = in.c[1].data;
   const float* p2 = in.c[2].data;
-  const int vec_end = simd ? coc.width / n * n : 0;
+  const int vec_end = simd ? w / n * n : 0;
   const RowOffsets row_at(ring, h, stride);
   for (int y = y0; y < y1; ++y) {
+    const float* coc = half.coc.row(half.slot(y));
     for (int x = 0; x < vec_end; x += n) {
-      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc.row(y) + x));
+      const V r = CocRadiusQuarterRes(hn::LoadU(d, coc + x));
       V e0 = hn::Zero(d), e1 = e0, e2 = e0, o0 = e0, o1 = e0, o2 = e0;  // even and odd taps
       int i = 0;
       for (; i + 1 < p.taps; i += 2) {
@@ -119,8 +121,7 @@ void GaussYRows(const GaussParams& p, const ConstRgbView& in, const RowRing& rin
     }
   }
   for (int y = y0; y < y1; ++y) {
-    for (int x = vec_end; x < coc.width; ++x)
-      ref::gauss(p, in, ring, coc, out, y - out_row0, x, y, false);
+    for (int x = vec_end; x < w; ++x) ref::gauss(p, in, ring, half, out, y - out_row0, x, y, false);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "passes.h"
+#include "rolling_band.h"
 
 namespace postfx {
 
@@ -24,10 +25,10 @@ struct PoissonTables {
 };
 PoissonTables make_poisson_tables(const MethodParams& params);
 
-// Gathers rows [y0, y1), row y into out's row y - out_row0.
+// Gathers rows [y0, y1) from the quarter-res rows `in`, row y into out's row y - out_row0.
 struct PoissonKernels {
-  void (*gather)(const PoissonParams&, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int out_row0, int y0, int y1);
+  void (*gather)(const PoissonParams&, const HalfRows& in, const RgbView& out, int out_row0, int y0,
+                 int y1);
 };
 const PoissonKernels& poisson_reference_kernels();
 const PoissonKernels* poisson_simd_kernels(std::int64_t hwy_target);
@@ -38,11 +39,10 @@ namespace {
 #pragma GCC diagnostic ignored "-Wunused-function"
 struct PoissonShader {
   const PoissonParams& params;
-  ConstRgbView in;
-  ConstImageView coc;
+  const HalfRows& in;
   int u_poissonCount, u_poissonDepthAware;
-  ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
-  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  ivec2 halfSize() const { return ivec2(in.width(), in.height); }
+  vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in.color, in.coc, ivec2(p.x, in.slot(p.y))); }
   vec2 poissonPoint(int i) const { return vec2(params.px[i], params.py[i]); }
   float poissonLength(int i) const { return params.length[i]; }
 #include "poisson.glsl"
@@ -53,9 +53,9 @@ struct PoissonShader {
 
 namespace ref {
 // Stores pixel (x, y) at row y - out_row0 of out.
-inline void poisson(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
-                    const RgbView& out, int out_row0, int x, int y) {
-  glsl::PoissonShader s{p, in, coc, p.count, p.depth_aware ? 1 : 0};
+inline void poisson(const PoissonParams& p, const HalfRows& in, const RgbView& out, int out_row0,
+                    int x, int y) {
+  glsl::PoissonShader s{p, in, p.count, p.depth_aware ? 1 : 0};
   glsl::store_rgb(out, {x, y - out_row0}, s.poissonPixel(glm::ivec2(x, y)));
 }
 }  // namespace ref

@@ -26,8 +26,9 @@ struct BilinearVectors {  // not a struct of vectors, which SVE forbids: referen
   V& fy;
   VI &i00, &i01, &i10, &i11;  // gathers
 };
+// Rows are clamped to the image (h rows), then found in the planes through `ring`.
 HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std::ptrdiff_t stride,
-                                 const BilinearVectors& v) {
+                                 const RowRing& ring, const BilinearVectors& v) {
   const D d;
   const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -37,15 +38,16 @@ HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std
   Bilinear b;
   b.loads = ox.spread == 0 && oy.spread == 0 && x0 >= 0 && x0 + 1 + n <= w;
   if (b.loads) {
-    const int y0 = std::clamp(y + oy.kmin, 0, h - 1), y1 = std::clamp(y + oy.kmin + 1, 0, h - 1);
+    const int y0 = ring.slot(std::clamp(y + oy.kmin, 0, h - 1));
+    const int y1 = ring.slot(std::clamp(y + oy.kmin + 1, 0, h - 1));
     b.base0 = y0 * stride + x0;
     b.base1 = y1 * stride + x0;
   } else {
     const VI ix = hn::Add(hn::Iota(di, x), kx), iy = hn::Add(hn::Set(di, y), ky);
     const VI s = hn::Set(di, static_cast<int>(stride));
     const VI c0 = ClampIndex(ix, w), c1 = ClampIndex(hn::Add(ix, hn::Set(di, 1)), w);
-    const VI r0 = hn::Mul(ClampIndex(iy, h), s),
-             r1 = hn::Mul(ClampIndex(hn::Add(iy, hn::Set(di, 1)), h), s);
+    const VI r0 = hn::Mul(RingSlot(ring, ClampIndex(iy, h)), s),
+             r1 = hn::Mul(RingSlot(ring, ClampIndex(hn::Add(iy, hn::Set(di, 1)), h)), s);
     v.i00 = hn::Add(r0, c0);
     v.i01 = hn::Add(r0, c1);
     v.i10 = hn::Add(r1, c0);
@@ -72,18 +74,20 @@ HWY_INLINE V SampleBilinear(const float* plane, const Bilinear& b, const Bilinea
   return hn::MulAdd(v.fy, hn::Sub(bottom, top), top);
 }
 
-void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView coc,
-                 const RgbView& out, int out_row0, int y0, int y1) {
+void PoissonRows(const PoissonParams& p, const HalfRows& half, const RgbView& out, int out_row0,
+                 int y0, int y1) {
   const D d;
   const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
+  const ConstRgbView& in = half.color;
+  const ConstImageView coc = half.coc;
   const bool simd =
       SameLayout(in.c[0], coc) && SameLayout(in.c[1], coc) && SameLayout(in.c[2], coc);
   const V one = hn::Set(d, 1.0f);
   const int vec_end = simd ? coc.width / n * n : 0;
   for (int y = y0; y < y1; ++y) {
     for (int x = 0; x < vec_end; x += n) {
-      const V centre = hn::LoadU(d, coc.row(y) + x);
+      const V centre = hn::LoadU(d, coc.row(half.slot(y)) + x);
       const V r = CocRadiusQuarterRes(centre);
       V sum0 = hn::Zero(d), sum1 = hn::Zero(d), sum2 = hn::Zero(d), wsum = hn::Zero(d);
       for (int i = 0; i < p.count; ++i) {
@@ -93,7 +97,7 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
         const BilinearVectors v{fx, fy, i00, i01, i10, i11};
         const Bilinear b =
             PlanBilinear(hn::Mul(hn::Set(d, p.px[i]), r), hn::Mul(hn::Set(d, p.py[i]), r), x, y,
-                         coc.width, coc.height, coc.stride, v);
+                         coc.width, half.height, coc.stride, half.ring, v);
         V w = one;
         if (p.depth_aware) {  // mirrors poisson.glsl's poissonSampleWeight
           const V s_coc = SampleBilinear(coc.data, b, v);
@@ -117,7 +121,7 @@ void PoissonRows(const PoissonParams& p, const ConstRgbView& in, ConstImageView 
     }
   }
   for (int y = y0; y < y1; ++y) {
-    for (int x = vec_end; x < coc.width; ++x) ref::poisson(p, in, coc, out, out_row0, x, y);
+    for (int x = vec_end; x < coc.width; ++x) ref::poisson(p, half, out, out_row0, x, y);
   }
 }
 
