@@ -375,10 +375,10 @@ TEST(Registry, DescribeAndPassNamesComeFromTheMethod) {
   RgbImage color = testutil::random_color(32, 16, 5), out(32, 16);
   Plane depth = testutil::constant_plane(32, 16, 9.0f);
   PassTimes t;
-  // The Gaussian streams: apply() runs its passes as one.
+  // The Gaussian streams: apply() runs its passes as one, named after them.
   dof.apply(color.view(), depth.view(), out.view(), &t);
   ASSERT_EQ(t.passes.size(), 1u);
-  EXPECT_EQ(t.passes[0].name, "streamed");
+  EXPECT_EQ(t.passes[0].name, "coc+downsample+blur+composite");
   EXPECT_EQ(t.ms("no such pass"), 0.0);
   // Layered does not: apply()'s times are its passes'.
   DofSettings l;

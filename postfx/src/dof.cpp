@@ -241,6 +241,9 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
   if (!downsamples_) pass_names_.push_back("downsample");
   for (const std::string& n : module.pass_names) pass_names_.push_back(n);
   if (!composites_) pass_names_.push_back("composite");
+  // A streamed chain's one time is all of its passes': say which.
+  for (const std::string& n : pass_names_)
+    streamed_name_ += (streamed_name_.empty() ? "" : "+") + n;
 }
 
 DepthOfField::~DepthOfField() = default;
@@ -379,7 +382,7 @@ void DepthOfField::apply(const ConstRgbView& color, ConstImageView depth, const 
     const auto t0 = std::chrono::steady_clock::now();
     frame_ = io;
     run_method_pass(*chain_->streamed());
-    t.passes.push_back({"streamed", ms_since(t0)});
+    t.passes.push_back({streamed_name_, ms_since(t0)});
     if (times) *times = std::move(t);
     return;
   }

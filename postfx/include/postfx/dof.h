@@ -119,7 +119,8 @@ class BOKEH_API DepthOfField {
 
   // out must not alias color. depth is in metres along the view axis (+inf for sky). For a
   // method that streams (all but layered), the whole chain runs as one pass in rolling bands of
-  // rows, which keeps no whole quarter-res image, and `times` holds that one pass, "streamed";
+  // rows, which keeps no whole quarter-res image, and `times` holds that one pass, named after
+  // the passes it runs ("coc+downsample+blur+composite");
   // the passes one by one (below) give the same output to the bit.
   void apply(const ConstRgbView& color, ConstImageView depth, const RgbView& out,
              PassTimes* times = nullptr);
@@ -168,6 +169,7 @@ class BOKEH_API DepthOfField {
   std::unique_ptr<Shared> shared_;
   std::unique_ptr<MethodChain> chain_;
   std::vector<std::string> pass_names_;
+  std::string streamed_name_;  // apply()'s one time for a method that streams
   bool downsamples_ = false;   // the method's first pass makes the quarter-res images
   bool composites_ = false;    // the method's last pass writes the output
   bool full_coc_ = false;      // the method reads the full-res CoC (downsamples or composites)
