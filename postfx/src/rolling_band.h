@@ -33,16 +33,20 @@ struct RowRing {
 class RowOffsets {
  public:
   RowOffsets(const RowRing& ring, int height, std::ptrdiff_t stride)
-      : base_(ring.first_row - kReach), count_(ring.rows + 2 * kReach) {
+      : RowOffsets(ring, height, stride, ring.first_row, ring.first_row + ring.rows) {}
+  // The rows that output rows [y0, y1) read (a gather's rows, in a ring or a whole image).
+  RowOffsets(const RowRing& ring, int height, std::ptrdiff_t stride, int y0, int y1)
+      : base_(y0 - kReach), count_(y1 - y0 + 2 * kReach) {
     if (count_ > kMax) throw std::length_error("RowOffsets: ring too tall");
     for (int i = 0; i < count_; ++i)
       offsets_[i] = ring.slot(std::clamp(base_ + i, 0, height - 1)) * stride;
   }
+  static constexpr int kMaxRows = 160;  // output rows [y0, y1) one table covers
   std::ptrdiff_t operator()(int row) const { return offsets_[row - base_]; }
 
  private:
   static constexpr int kReach = 64 + 2;  // the largest reach (a 256 px clamp) and its next row
-  static constexpr int kMax = 160 + 2 * kReach;  // a ring is at most 4 + 2 x 64 + 1 rows
+  static constexpr int kMax = kMaxRows + 2 * kReach;  // a ring is at most 4 + 2 x 64 + 1 rows
   int base_, count_;
   std::ptrdiff_t offsets_[kMax];
 };

@@ -6,6 +6,9 @@
 
 #include <hwy/highway.h>
 
+#include <algorithm>
+#include <optional>
+
 #include "methods/poisson/poisson.h"
 
 #include "simd/fetch-inl.h"
@@ -26,9 +29,11 @@ struct BilinearVectors {  // not a struct of vectors, which SVE forbids: referen
   V& fy;
   VI &i00, &i01, &i10, &i11;  // gathers
 };
-// Rows are clamped to the image (h rows), then found in the planes through `ring`.
+// Rows are clamped to the image (h rows), then found in the planes through `ring`; row_at
+// looks the loads' rows up with both folded in.
 HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std::ptrdiff_t stride,
-                                 const RowRing& ring, const BilinearVectors& v) {
+                                 const RowRing& ring, const RowOffsets& row_at,
+                                 const BilinearVectors& v) {
   const D d;
   const DI di;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -38,10 +43,8 @@ HWY_INLINE Bilinear PlanBilinear(V offx, V offy, int x, int y, int w, int h, std
   Bilinear b;
   b.loads = ox.spread == 0 && oy.spread == 0 && x0 >= 0 && x0 + 1 + n <= w;
   if (b.loads) {
-    const int y0 = ring.slot(std::clamp(y + oy.kmin, 0, h - 1));
-    const int y1 = ring.slot(std::clamp(y + oy.kmin + 1, 0, h - 1));
-    b.base0 = y0 * stride + x0;
-    b.base1 = y1 * stride + x0;
+    b.base0 = row_at(y + oy.kmin) + x0;
+    b.base1 = row_at(y + oy.kmin + 1) + x0;
   } else {
     const VI ix = hn::Add(hn::Iota(di, x), kx), iy = hn::Add(hn::Set(di, y), ky);
     const VI s = hn::Set(di, static_cast<int>(stride));
@@ -85,7 +88,10 @@ void PoissonRows(const PoissonParams& p, const HalfRows& half, const RgbView& ou
       SameLayout(in.c[0], coc) && SameLayout(in.c[1], coc) && SameLayout(in.c[2], coc);
   const V one = hn::Set(d, 1.0f);
   const int vec_end = simd ? coc.width / n * n : 0;
+  std::optional<RowOffsets> row_at;  // the rows read by the next kMaxRows output rows
   for (int y = y0; y < y1; ++y) {
+    if ((y - y0) % RowOffsets::kMaxRows == 0)
+      row_at.emplace(half.ring, half.height, coc.stride, y, std::min(y1, y + RowOffsets::kMaxRows));
     for (int x = 0; x < vec_end; x += n) {
       const V centre = hn::LoadU(d, coc.row(half.slot(y)) + x);
       const V r = CocRadiusQuarterRes(centre);
@@ -97,7 +103,7 @@ void PoissonRows(const PoissonParams& p, const HalfRows& half, const RgbView& ou
         const BilinearVectors v{fx, fy, i00, i01, i10, i11};
         const Bilinear b =
             PlanBilinear(hn::Mul(hn::Set(d, p.px[i]), r), hn::Mul(hn::Set(d, p.py[i]), r), x, y,
-                         coc.width, half.height, coc.stride, half.ring, v);
+                         coc.width, half.height, coc.stride, half.ring, *row_at, v);
         V w = one;
         if (p.depth_aware) {  // mirrors poisson.glsl's poissonSampleWeight
           const V s_coc = SampleBilinear(coc.data, b, v);
