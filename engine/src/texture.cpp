@@ -32,7 +32,7 @@ MipTexture::MipTexture(const Image& image, const Sampler& sampler) : sampler_(sa
     total += static_cast<std::size_t>(w) * h;
     blocked_total += static_cast<std::size_t>(level_block_row_.back()) * ((h + 3) / 4);
   }
-  // Filter in float, then store 16-bit unorm.
+  // Filter in float, then store as colour words and 16-bit alpha.
   std::vector<glm::vec4> texels(total);
   struct FloatLevel {
     int width, height;
