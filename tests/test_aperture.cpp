@@ -279,6 +279,59 @@ TEST(Aperture, SharpBarInFrontCutsAFarHighlightsDisc) {
   EXPECT_GT(out.c[1].at(light + 10, py), 0.05);
 }
 
+// A blurred black bar (CoC -32 px, 12 px wide) before a far light (disc 64 px) just beside
+// it: the bar takes a strip out of the light's disc where the thin lens says its rays are
+// blocked, in aperture space. A ray through aperture point u reaches pixel p from the light
+// when p = h + R_h u and passes the bar's depth at x = p + |R_n| u, so the bar [b0, b1) hides
+// (p - h) in [b0 - h, b1 - h] / (1 + |R_n| / R_h): a strip 8 px wide centred 6 px from the
+// light, where dimming the disc by the bar's opacity would centre a 12 px dip on the bar (9 px
+// away) and dim the disc beside the bar too. On every target.
+TEST(Aperture, BlurredNearBarCutsAFarHighlightsDiscWhereItsRaysAreBlocked) {
+  const ThinLens lens = shaped_lens(80.0f, base::Aperture{0, 0, 1});
+  const float scale = thin_lens_scale_px(lens, kW);
+  const float far_depth = lens.focus_m / (1.0f - 64.0f / scale);
+  const float near_depth = lens.focus_m / (1.0f + 32.0f / scale);
+  const int bar0 = 100, bar1 = 112, lx = 96, ly = 64;  // the light's centre: (97, 65)
+  const double h = lx + 1.0, rh = 32.0, rn = 16.0;
+  PointFrame f = point_frame(lx, ly, far_depth);
+  for (int y = 0; y < kH; ++y)
+    for (int x = bar0; x < bar1; ++x) {
+      for (int c = 0; c < 3; ++c) f.color.c[c].at(x, y) = 0.0f;
+      f.depth.at(x, y) = near_depth;
+    }
+  const double strip0 = h + (bar0 - h) / (1.0 + rn / rh), strip1 = h + (bar1 - h) / (1.0 + rn / rh);
+  for (Target t : available_targets()) {
+    const RgbImage out = apply_layered(layered(lens, {}, t), f);
+    // The disc's middle rows: its level left of the bar's blur, where nothing occludes, and the
+    // dip's centre and width (its darkness summed) inside the disc.
+    double plateau = 0, n = 0;
+    for (int y = ly - 4; y <= ly + 5; ++y)
+      for (int x = 76; x < 84; ++x) {
+        plateau += out.c[1].at(x, y);
+        n += 1;
+      }
+    plateau /= n;
+    double dark = 0, dark_x = 0, beside = 0;
+    for (int y = ly - 4; y <= ly + 5; ++y) {
+      for (int x = static_cast<int>(h - 20); x < static_cast<int>(h + 20); ++x) {
+        const double d = std::max(0.0, 1.0 - out.c[1].at(x, y) / plateau);
+        dark += d;
+        dark_x += d * (x + 0.5);
+      }
+      beside += out.c[1].at(bar0 - 6, y) / plateau;  // under the bar's blur, its ray open
+    }
+    const double centre = dark_x / dark, width = dark / 10.0;
+    beside /= 10.0;
+    std::printf(
+        "%s: dip centred %.2f px from the light (thin lens %.2f), %.2f px wide (%.2f); "
+        "the disc beside the bar at %.3f of its level\n",
+        to_string(t), centre - h, 0.5 * (strip0 + strip1) - h, width, strip1 - strip0, beside);
+    EXPECT_NEAR(centre, 0.5 * (strip0 + strip1), 1.0) << to_string(t);
+    EXPECT_NEAR(width, strip1 - strip0, 1.5) << to_string(t);
+    EXPECT_GT(beside, 0.95) << to_string(t);
+  }
+}
+
 // A small light moving across the frame a full-res pixel a frame, over texel boundaries (half
 // the time it straddles two quarter-res texels): its disc keeps its energy and its shape, and
 // follows the light within a pixel, so it does not flicker.

@@ -55,9 +55,9 @@ void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRg
 }
 
 void splat_rows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
-                ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
-                int y1) {
-  glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc);
+                ConstImageView share, ConstImageView reach, const LayeredHighlights& h,
+                const LayeredHalf& out, int y0, int y1) {
+  glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc, share);
   for (int y = y0; y < y1; ++y)
     for (int x = 0; x < half_coc.width; ++x) ref::layered_splat(s, half_coc, reach, h, out, x, y);
 }
@@ -135,10 +135,11 @@ class LayeredChain final : public MethodChain {
       reach_ = Plane(tw, th);
       near_ = RgbImage(hw, hh);
       near_alpha_ = Plane(hw, hh);
+      near_coc_ = Plane(hw, hh);
       far_ = RgbImage(hw, hh);
       share_ = Plane(hw, hh);
     }
-    const LayeredHalf layers{near_.view(), near_alpha_.view(), far_.view()};
+    const LayeredHalf layers{near_.view(), near_alpha_.view(), near_coc_.view(), far_.view()};
     const ConstLayeredHalf read{near_.view(), near_alpha_.view(), far_.view(), half.coc};
     const int full_rows = half.full_coc.height;
     passes_ = {
@@ -180,8 +181,8 @@ class LayeredChain final : public MethodChain {
          hh},
         {"splat",
          [this, half, layers](int y0, int y1) {
-           kernels_->splat(tables_, *half.coc_params, half.coc, reach_.view(), highlights_, layers,
-                           y0, y1);
+           kernels_->splat(tables_, *half.coc_params, half.coc, share_.view(), reach_.view(),
+                           highlights_, layers, y0, y1);
          },
          hh},
         {"composite",
@@ -196,7 +197,7 @@ class LayeredChain final : public MethodChain {
   ConstRgbView blurred() const override { return far_.view(); }
   std::size_t working_bytes() const override {
     return tile_min_.bytes() + tile_max_.bytes() + reach_.bytes() + near_.bytes() +
-           near_alpha_.bytes() + far_.bytes() + share_.bytes();
+           near_alpha_.bytes() + near_coc_.bytes() + far_.bytes() + share_.bytes();
   }
 
  private:
@@ -204,7 +205,7 @@ class LayeredChain final : public MethodChain {
   const LayeredKernels* kernels_;
   Plane tile_min_, tile_max_, reach_;
   RgbImage near_, far_;
-  Plane near_alpha_, share_;
+  Plane near_alpha_, near_coc_, share_;
   LayeredHighlights highlights_;
   std::vector<MethodPass> passes_;
 };
@@ -277,7 +278,7 @@ void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const C
   for (const LayeredHighlight& l : h.all) h.extent = std::max(h.extent, splat_extent(l));
   const int e = h.extent, side = 2 * e + 1;
   h.stride = side + 2 * kSplatTablePad;
-  glsl::LayeredHighlightShader s{lens, {}, {}, t.lens_inversion, t.cat_eye};
+  glsl::LayeredHighlightShader s{lens, {}, {}, {}, t.lens_inversion, t.cat_eye};
   for (int turned = 0; turned < 2; ++turned) {
     std::vector<float>& table = h.distance[turned];
     table.assign(static_cast<std::size_t>(side) * h.stride, std::numeric_limits<float>::infinity());

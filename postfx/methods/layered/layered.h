@@ -61,10 +61,11 @@ void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const C
 // highlights are few.
 void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles_x, int tiles_y);
 
-// The quarter-res layers: near rgb (premultiplied) and coverage, far rgb.
+// The quarter-res layers: near rgb (premultiplied), coverage and CoC, far rgb.
 struct LayeredHalf {
   RgbView near_rgb;
   ImageView near_alpha;
+  ImageView near_coc;  // LayeredLayers::nearCoc, for the splat's occlusion
   RgbView far_rgb;
 };
 struct ConstLayeredHalf {
@@ -89,12 +90,13 @@ struct LayeredKernels {
   void (*highlights)(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
                      ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
                      int y1);
-  // Per quarter-res row: each pixel's highlights added to the near or the far layer.
+  // Per quarter-res row: each pixel's highlights added to the near or the far layer (a far one
+  // where the near layer covers the pixel to the near layer, as much as it sees past it).
   // Pixels of in-focus tiles (reach under a quarter pixel) take none, as the gather gives them
   // their own colour.
   void (*splat)(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
-                ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
-                int y1);
+                ConstImageView share, ConstImageView reach, const LayeredHighlights& h,
+                const LayeredHalf& out, int y0, int y1);
   void (*composite)(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
                     ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out,
                     int y0, int y1);
@@ -155,16 +157,21 @@ struct LayeredGatherShader : CocParams {  // the aperture's members, for apertur
 #include "shaders/aperture.glsl"
 };
 
-// The highlights' functions: the excess (from the quarter-res texels) and the splat's weights.
+// The highlights' functions: the excess (from the quarter-res texels), the splat's weights and
+// the near layer's occlusion of them.
 struct LayeredHighlightShader : CocParams {
   ConstRgbView in;
   ConstImageView coc;
+  ConstImageView share;
   int u_lensInversion;
   float u_catEye;
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
+  float halfCocAt(ivec2 p) const { return coc.at(p.x, p.y); }
+  float halfShare(ivec2 p) const { return share.at(p.x, p.y); }
 #include "layered_cateye.glsl"
 #include "layered_highlights.glsl"
+#include "layered_occlusion.glsl"
 #include "shaders/aperture.glsl"
 };
 
@@ -226,6 +233,7 @@ inline void layered_gather(const LayeredTables& t, const CocParams& lens, const 
   const glsl::LayeredLayers l = s.layeredGatherPixel(glm::ivec2(x, y));
   glsl::store_rgb(out.near_rgb, {x, y}, glm::vec3(l.nearLayer));
   out.near_alpha.at(x, y) = l.nearLayer.w;
+  out.near_coc.at(x, y) = l.nearCoc;
   glsl::store_rgb(out.far_rgb, {x, y}, glm::vec3(l.farLayer));
 }
 
@@ -233,7 +241,7 @@ inline glsl::LayeredHighlightShader layered_highlight_shader(const LayeredTables
                                                              const CocParams& lens,
                                                              const ConstRgbView& half,
                                                              ConstImageView half_coc) {
-  return {lens, half, half_coc, t.lens_inversion, t.cat_eye};
+  return {lens, half, half_coc, {}, t.lens_inversion, t.cat_eye};
 }
 
 // Texel (x, y) onto `row` when it is a highlight (layered_highlights.glsl).
@@ -251,12 +259,16 @@ inline void layered_highlight(glsl::LayeredHighlightShader& s, ConstImageView ha
 
 inline glsl::LayeredHighlightShader layered_splat_shader(const LayeredTables& t,
                                                          const CocParams& lens,
-                                                         ConstImageView half_coc) {
-  return {lens, {}, half_coc, t.lens_inversion, t.cat_eye};
+                                                         ConstImageView half_coc,
+                                                         ConstImageView share) {
+  return {lens, {}, half_coc, share, t.lens_inversion, t.cat_eye};
 }
 
-// One quarter-res pixel's highlights, added to the near or the far layer. Pixels of in-focus
-// tiles (reach under a quarter pixel) take none, as the gather gives them their own colour.
+// One quarter-res pixel's highlights, added to the near or the far layer. A far highlight at a
+// pixel the near layer covers goes to the near layer, times what it sees past it: the near
+// layer's opacity, which dims the far layer under it, would dim it where its ray is open too.
+// Pixels of in-focus tiles (reach under a quarter pixel) take none, as the gather gives them
+// their own colour.
 inline void layered_splat(glsl::LayeredHighlightShader& s, ConstImageView half_coc,
                           ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out,
                           int x, int y) {
@@ -266,16 +278,23 @@ inline void layered_splat(glsl::LayeredHighlightShader& s, ConstImageView half_c
   const int last = h.tile_first[static_cast<std::size_t>(tile) + 1];
   if (first == last || 0.5f * reach.at(x / kLayeredTileHalf, y / kLayeredTileHalf) < 0.25f) return;
   const float centre = half_coc.at(x, y);
+  const bool covered = out.near_alpha.at(x, y) > 0.0f;
   glm::vec3 near_add(0.0f), far_add(0.0f);
   for (int k = first; k < last; ++k) {
     const LayeredHighlight& l =
         h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
     const float w = s.layeredSplatWeight(glm::ivec2(x, y), centre, glm::ivec2(l.x, l.y), l.coc,
                                          l.share, l.total);
-    if (l.coc <= -glsl::kLayeredNearMinCoc)
+    if (l.coc <= -glsl::kLayeredNearMinCoc) {
       near_add += w * glm::vec3(l.r, l.g, l.b);
-    else
+    } else if (covered) {
+      if (w == 0.0f) continue;  // out of its disc: no need to trace its ray
+      const float seen = w * s.layeredHighlightVisibility(glm::ivec2(x, y), glm::ivec2(l.x, l.y),
+                                                          l.coc, out.near_coc.at(x, y));
+      near_add += seen * glm::vec3(l.r, l.g, l.b);
+    } else {
       far_add += w * glm::vec3(l.r, l.g, l.b);
+    }
   }
   for (int ch = 0; ch < 3; ++ch) {
     out.near_rgb.c[ch].at(x, y) += near_add[ch];

@@ -65,8 +65,11 @@ struct LayeredTexel {
   float share;
 };
 
-// The gather's two outputs.
+// The gather's outputs: the two layers, and the near layer's CoC (its samples' mean, weighed as
+// they cover the pixel; 0 where it has none), the splat's first guess at what occludes a far
+// highlight there (layered_occlusion.glsl).
 struct LayeredLayers {
   vec4 nearLayer;
   vec4 farLayer;
+  float nearCoc;
 };

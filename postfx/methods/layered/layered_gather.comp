@@ -1,5 +1,5 @@
 // GL path, the layered method's gather: layered_gather.glsl per quarter-res pixel, the near
-// layer and the far layer into two images; the ring points from the CPU as an SSBO, the lens
+// layer, the far layer and the near layer's CoC into three images; the ring points from the CPU as an SSBO, the lens
 // (its aperture) as the CoC pass's uniform block.
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -10,6 +10,7 @@ layout(binding = 2) uniform sampler2D u_reach;
 layout(binding = 3) uniform sampler2D u_excess;  // the highlights' light, which the splat draws
 layout(binding = 0, rgba32f) uniform writeonly image2D u_near;
 layout(binding = 1, rgba32f) uniform writeonly image2D u_far;
+layout(binding = 2, r32f) uniform writeonly image2D u_nearCoc;
 layout(std430, binding = 0) readonly buffer RingPoints {
   vec2 ringPoints[];
 };
@@ -49,4 +50,5 @@ void main() {
   LayeredLayers l = layeredGatherPixel(p);
   imageStore(u_near, p, l.nearLayer);
   imageStore(u_far, p, l.farLayer);
+  imageStore(u_nearCoc, p, vec4(l.nearCoc, 0.0f, 0.0f, 0.0f));
 }

@@ -15,6 +15,7 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
   LayeredLayers layers;
   layers.nearLayer = vec4(0.0f);
   layers.farLayer = vec4(vec3(centre), 1.0f);
+  layers.nearCoc = 0.0f;
   if (reach < 0.25f) return layers;
   ivec2 size = halfSize();
   // A small disc is sampled texel by texel, over the square of every texel that can reach
@@ -30,6 +31,7 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
   vec4 nearSum = vec4(0.0f);
   vec4 farSum = vec4(0.0f);
   vec4 holeSum = vec4(0.0f);
+  float nearCocSum = 0.0f;
   for (int i = 0; i < count; ++i) {
     ivec2 q = texels ? p + ivec2(i % side - dense, i / side - dense)
                      : p + ivec2(floor(ringPoint(i) * reach + 0.5f));
@@ -43,13 +45,17 @@ LayeredLayers layeredGatherPixel(ivec2 p) {
                                                                   : apertureClippedArea(clip));
     if (s.w <= -kLayeredNearMinCoc) {
       nearSum += w * vec4(vec3(s), 1.0f);
+      nearCocSum += w * s.w;
     } else {
       farSum += w * vec4(vec3(s), 1.0f);
       holeSum += layeredHoleWeight(vec2(q - p), max(spacing, 1.0f)) * vec4(vec3(s), 1.0f);
     }
   }
   float alpha = min(nearSum.w, 1.0f);
-  if (nearSum.w > 0.0f) layers.nearLayer = vec4(vec3(nearSum) * (alpha / nearSum.w), alpha);
+  if (nearSum.w > 0.0f) {
+    layers.nearLayer = vec4(vec3(nearSum) * (alpha / nearSum.w), alpha);
+    layers.nearCoc = nearCocSum / nearSum.w;
+  }
   if (farSum.w > 1e-6f)
     layers.farLayer = vec4(vec3(farSum) / farSum.w, 1.0f);
   else if (holeSum.w > 0.0f)

@@ -86,6 +86,7 @@ class LayeredGl final : public GlMethodChain {
            glBindTextureUnit(3, excess_.get());
            bind_output(near_.get(), GL_RGBA32F);
            glBindImageTexture(1, h.blurred, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+           glBindImageTexture(2, near_coc_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
            dispatch(h.width, h.height);
          }},
         {"splat",
@@ -96,6 +97,7 @@ class LayeredGl final : public GlMethodChain {
            glBindTextureUnit(1, share_.get());
            glBindTextureUnit(2, reach_.get());
            glBindTextureUnit(3, excess_.get());
+           glBindTextureUnit(4, near_coc_.get());
            glBindImageTexture(0, near_.get(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
            glBindImageTexture(1, h.blurred, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
            dispatch(h.width, h.height);
@@ -118,6 +120,7 @@ class LayeredGl final : public GlMethodChain {
     share_ = glpath::texture_2d(GL_R32F, w, h);
     excess_ = glpath::texture_2d(GL_RGBA32F, w, h);
     near_ = glpath::texture_2d(GL_RGBA32F, w, h);
+    near_coc_ = glpath::texture_2d(GL_R32F, w, h);
     tile_w_ = (w + postfx::kLayeredTileHalf - 1) / postfx::kLayeredTileHalf;
     tile_h_ = (h + postfx::kLayeredTileHalf - 1) / postfx::kLayeredTileHalf;
     tiles_tex_ = glpath::texture_2d(GL_RG32F, tile_w_, tile_h_);
@@ -128,7 +131,7 @@ class LayeredGl final : public GlMethodChain {
  private:
   glpath::Program downsample_, tiles_, dilate_, gather_, highlights_, splat_, composite_;
   glpath::Buffer rings_;
-  glpath::Texture share_, excess_, near_, tiles_tex_, reach_;
+  glpath::Texture share_, excess_, near_, near_coc_, tiles_tex_, reach_;
   int tile_w_ = 0, tile_h_ = 0;
   std::vector<GlPass> passes_;
 };

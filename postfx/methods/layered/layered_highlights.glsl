@@ -6,7 +6,9 @@
 // pixel), each pixel weighed by its disc's cover over the disc's total cover, so the disc
 // keeps the texel's energy exactly, with a flat plateau and an edge one texel wide. It is
 // occluded as the gather occludes: a highlight behind a pixel reaches it no farther than the
-// pixel's own CoC, so a far light is cut by a near bar or a sharp subject.
+// pixel's own CoC, so a far light is cut by a sharp subject; where the near layer covers a
+// pixel, a far light shows as much as the near layer leaves its ray open
+// (layered_occlusion.glsl).
 
 // A texel is a highlight when its luminance is above kLayeredHighlightMin and this many times
 // the median of the texels kLayeredHighlightRing away (the square ring around them: a light up
@@ -88,8 +90,11 @@ float layeredHighlightTotal(ivec2 at, float coc) {
 
 // A highlight's weight at pixel p (CoC centreCoc): its disc's cover, occluded as the gather's
 // samples are (layeredReachRadius), over its total; times the share of its block it stands for.
+// A far highlight at a near pixel is not clamped: what the near layer hides of it is
+// layeredHighlightVisibility's (layered_occlusion.glsl).
 float layeredSplatWeight(ivec2 p, float centreCoc, ivec2 at, float coc, float share, float total) {
-  float radius = layeredReachRadius(coc, centreCoc, 0.25f);
+  bool pastNear = centreCoc <= -kLayeredNearMinCoc && coc > -kLayeredNearMinCoc;
+  float radius = pastNear ? abs(coc) * 0.25f : layeredReachRadius(coc, centreCoc, 0.25f);
   bool turned = u_lensInversion != 0 && coc < 0.0f;
   return share * layeredSplatCover(vec2(at - p), radius, turned, layeredCatEye(at)) / total;
 }

@@ -93,7 +93,7 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
   const int w = half_coc.width, h = half_coc.height;
   const V centre = hn::LoadU(d, half_coc.row(y) + x);
   const V centre_radius = hn::Mul(hn::Abs(centre), hn::Set(d, 0.25f));
-  V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, fr = nr, fg = nr, fb = nr, fw = nr;
+  V nr = hn::Zero(d), ng = nr, nb = nr, nw = nr, nc = nr, fr = nr, fg = nr, fb = nr, fw = nr;
   V hr = nr, hg = nr, hb = nr, hw = nr;
   const V one = hn::Set(d, 1.0f), near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
   const V inv_spacing = hn::Set(d, 1.0f / std::max(spacing, 1.0f));
@@ -125,6 +125,7 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
     ng = hn::Add(ng, hn::Mul(wn, g));
     nb = hn::Add(nb, hn::Mul(wn, b));
     nw = hn::Add(nw, wn);
+    nc = hn::Add(nc, hn::Mul(wn, sc));
     fr = hn::Add(fr, hn::Mul(wf, r));
     fg = hn::Add(fg, hn::Mul(wf, g));
     fb = hn::Add(fb, hn::Mul(wf, b));
@@ -142,6 +143,7 @@ HWY_INLINE void GatherVector(D d, const ConstRgbView& half, ConstImageView half_
   hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(ng, k)), d, out.near_rgb.c[1].row(y) + x);
   hn::StoreU(hn::IfThenElseZero(has_near, hn::Mul(nb, k)), d, out.near_rgb.c[2].row(y) + x);
   hn::StoreU(hn::IfThenElseZero(has_near, alpha), d, out.near_alpha.row(y) + x);
+  hn::StoreU(hn::IfThenElseZero(has_near, hn::Div(nc, nw)), d, out.near_coc.row(y) + x);
   const auto has_far = hn::Gt(fw, hn::Set(d, 1e-6f));
   const auto has_hole = hn::Gt(hw, hn::Zero(d));
   const V* far[3] = {&fr, &fg, &fb};
@@ -185,6 +187,7 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
       if (r_half < 0.25f && x + n <= w) {  // an in-focus tile: no near layer, its own colour
         const auto zero = hn::Zero(d);
         hn::StoreU(zero, d, out.near_alpha.row(y) + x);
+        hn::StoreU(zero, d, out.near_coc.row(y) + x);
         for (int ch = 0; ch < 3; ++ch) {
           hn::StoreU(zero, d, out.near_rgb.c[ch].row(y) + x);
           hn::StoreU(hn::LoadU(d, half.c[ch].row(y) + x), d, out.far_rgb.c[ch].row(y) + x);
@@ -521,12 +524,15 @@ void TilesRows(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y
 // h.distance (the same apertureDistance values the reference computes per pixel). Per lane
 // the reference's arithmetic in its order, so the result is the same to the bit.
 void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
-               ConstImageView reach, const LayeredHighlights& h, const LayeredHalf& out, int y0,
-               int y1) {
+               ConstImageView share, ConstImageView reach, const LayeredHighlights& h,
+               const LayeredHalf& out, int y0, int y1) {
   if (h.stride == 0) {  // the cat-eye's discs: the reference rows
-    layered_reference_kernels().splat(t, lens, half_coc, reach, h, out, y0, y1);
+    layered_reference_kernels().splat(t, lens, half_coc, share, reach, h, out, y0, y1);
     return;
   }
+  // The reference's functions for what is per lane and rare: a far highlight's visibility past
+  // the near layer, and the row's part tile.
+  glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc, share);
   const hn::CappedTag<float, kLayeredTileHalf> d;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
@@ -542,12 +548,14 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
       const int last = h.tile_first[static_cast<std::size_t>(tile) + 1];
       if (first == last || 0.5f * reach.at(x / kLayeredTileHalf, ty) < 0.25f) continue;
       if (x + n > w) {  // the row's part tile: the reference's pixels
-        glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc);
         for (int i = x; i < w; ++i) ref::layered_splat(s, half_coc, reach, h, out, i, y);
         break;
       }
       const V centre = hn::LoadU(d, half_coc.row(y) + x);
       const V centre_radius = hn::Mul(hn::Abs(centre), quarter);
+      const auto centre_near = hn::Le(centre, hn::Set(d, -glsl::kLayeredNearMinCoc));
+      const auto covered = hn::Gt(hn::LoadU(d, out.near_alpha.row(y) + x), zero);
+      const bool any_covered = !hn::AllFalse(d, covered);
       V nr = zero, ng = zero, nb = zero, fr = zero, fg = zero, fb = zero;
       for (int k = first; k < last; ++k) {
         const LayeredHighlight& l =
@@ -559,13 +567,31 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
                            static_cast<std::ptrdiff_t>(dy + e) * h.stride + kSplatTablePad + e -
                            (l.x - x);
         const V dist = hn::LoadU(d, row);
-        // layeredReachRadius(l.coc, centre, 0.25) and layeredSplatCover, per lane.
+        // layeredSplatWeight's radius (layeredReachRadius(l.coc, centre, 0.25) but for a far
+        // highlight at a near pixel) and layeredSplatCover, per lane.
+        const bool far = l.coc > -glsl::kLayeredNearMinCoc;
         const V r = hn::Set(d, std::abs(l.coc) * 0.25f);
-        const V radius =
-            hn::IfThenElse(hn::Lt(centre, hn::Set(d, l.coc)), hn::Min(r, centre_radius), r);
+        auto clamped = hn::Lt(centre, hn::Set(d, l.coc));
+        if (far) clamped = hn::AndNot(centre_near, clamped);
+        const V radius = hn::IfThenElse(clamped, hn::Min(r, centre_radius), r);
         const V cover = hn::Min(hn::Max(hn::Add(hn::Sub(radius, dist), half), zero), one);
-        const V wt = hn::Div(hn::Mul(hn::Set(d, l.share), cover), hn::Set(d, l.total));
-        if (l.coc <= -glsl::kLayeredNearMinCoc) {
+        V wt = hn::Div(hn::Mul(hn::Set(d, l.share), cover), hn::Set(d, l.total));
+        if (far && any_covered) {
+          // The covered lanes' weight times what they see past the near layer, to the near
+          // layer; the others' to the far layer, as below.
+          HWY_ALIGN float lane_wt[kLayeredTileHalf];
+          hn::Store(hn::IfThenElseZero(covered, wt), d, lane_wt);
+          for (int k = 0; k < n; ++k)
+            if (lane_wt[k] != 0.0f)
+              lane_wt[k] *= s.layeredHighlightVisibility(glm::ivec2(x + k, y), glm::ivec2(l.x, l.y),
+                                                         l.coc, out.near_coc.row(y)[x + k]);
+          const V seen = hn::Load(d, lane_wt);
+          nr = hn::Add(nr, hn::Mul(seen, hn::Set(d, l.r)));
+          ng = hn::Add(ng, hn::Mul(seen, hn::Set(d, l.g)));
+          nb = hn::Add(nb, hn::Mul(seen, hn::Set(d, l.b)));
+          wt = hn::IfThenZeroElse(covered, wt);
+        }
+        if (!far) {
           nr = hn::Add(nr, hn::Mul(wt, hn::Set(d, l.r)));
           ng = hn::Add(ng, hn::Mul(wt, hn::Set(d, l.g)));
           nb = hn::Add(nb, hn::Mul(wt, hn::Set(d, l.b)));

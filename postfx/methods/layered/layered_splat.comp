@@ -1,5 +1,6 @@
 // GL path, the layered method's splat: each quarter-res pixel adds the highlights that reach it
-// (layered_highlights.glsl's weights) to the near or the far layer. The CPU walks its tile's
+// (layered_highlights.glsl's weights) to the near or the far layer, a far one where the near
+// layer covers the pixel to the near layer as much as it sees past it (layered_occlusion.glsl). The CPU walks its tile's
 // list of highlights; here the pixel scans the excess image as far as its tile's reach, in the
 // same (row) order, so the same highlights add in the same order.
 #version 450
@@ -9,6 +10,7 @@ layout(binding = 0) uniform sampler2D u_half;
 layout(binding = 1) uniform sampler2D u_share;
 layout(binding = 2) uniform sampler2D u_reach;
 layout(binding = 3) uniform sampler2D u_excess;
+layout(binding = 4) uniform sampler2D u_nearCoc;
 layout(binding = 0, rgba32f) uniform image2D u_near;
 layout(binding = 1, rgba32f) uniform image2D u_far;
 uniform int u_lensInversion;
@@ -26,8 +28,15 @@ ivec2 halfSize() {
 vec4 halfTexel(ivec2 p) {
   return texelFetch(u_half, p, 0);
 }
+float halfCocAt(ivec2 p) {
+  return texelFetch(u_half, p, 0).w;
+}
+float halfShare(ivec2 p) {
+  return texelFetch(u_share, p, 0).r;
+}
 #include "layered_cateye.glsl"
 #include "layered_highlights.glsl"
+#include "layered_occlusion.glsl"
 
 void main() {
   ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -37,6 +46,8 @@ void main() {
   if (reach < 0.25f) return;
   int extent = int(ceil(reach + 0.5f));
   float centre = halfTexel(p).w;
+  bool covered = imageLoad(u_near, p).w > 0.0f;
+  float nearCoc = texelFetch(u_nearCoc, p, 0).r;
   vec3 nearAdd = vec3(0.0f);
   vec3 farAdd = vec3(0.0f);
   for (int y = max(p.y - extent, 0); y <= min(p.y + extent, size.y - 1); ++y)
@@ -46,10 +57,15 @@ void main() {
       float coc = halfTexel(ivec2(x, y)).w;
       float w = layeredSplatWeight(p, centre, ivec2(x, y), coc,
                                    texelFetch(u_share, ivec2(x, y), 0).r, e.w);
-      if (coc <= -kLayeredNearMinCoc)
+      if (coc <= -kLayeredNearMinCoc) {
         nearAdd += w * vec3(e);
-      else
+      } else if (covered) {
+        if (w == 0.0f) continue;  // out of its disc: no need to trace its ray
+        float seen = w * layeredHighlightVisibility(p, ivec2(x, y), coc, nearCoc);
+        nearAdd += seen * vec3(e);
+      } else {
         farAdd += w * vec3(e);
+      }
     }
   if (nearAdd != vec3(0.0f)) imageStore(u_near, p, imageLoad(u_near, p) + vec4(nearAdd, 0.0f));
   if (farAdd != vec3(0.0f)) imageStore(u_far, p, imageLoad(u_far, p) + vec4(farAdd, 0.0f));
