@@ -9,15 +9,25 @@
 // The radius r at which the aperture scaled by r passes through u (aperture coordinates, x
 // right, y up): u lies inside the aperture of radius r when apertureRadiusAt(u) <= r. A
 // circle's is |u|; a polygon's is its largest distance along a side's normal over the
-// apothem cos(pi / N).
+// apothem cos(pi / N). Products and a maximum, no angle of u: the SIMD rows take it a lane at
+// a time with the same arithmetic (apertureSideNormal's values hoisted).
+vec2 apertureSideNormal(int k) {
+  float a = u_apertureRotation + float(k) * (6.28318531f / float(u_apertureBlades));
+  return vec2(cos(a), sin(a));
+}
+float apertureApothem() {
+  return cos(3.14159265f / float(u_apertureBlades));
+}
 float apertureRadiusAt(vec2 u) {
   float x = u.x * u_apertureRatio;
-  float len = sqrt(x * x + u.y * u.y);
-  if (u_apertureBlades < 3) return len;
-  float sector = 6.28318531f / float(u_apertureBlades);
-  float a = atan(u.y, x) - u_apertureRotation;
-  float t = a - sector * floor(a / sector + 0.5f);  // the angle from the nearest side's normal
-  return len * cos(t) / cos(0.5f * sector);
+  if (u_apertureBlades < 3) return sqrt(x * x + u.y * u.y);
+  vec2 n = apertureSideNormal(0);
+  float along = x * n.x + u.y * n.y;
+  for (int k = 1; k < u_apertureBlades; ++k) {
+    n = apertureSideNormal(k);
+    along = max(along, x * n.x + u.y * n.y);
+  }
+  return along / apertureApothem();
 }
 
 // The area of the aperture of radius 1.

@@ -43,10 +43,10 @@ void gather_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbVi
       ref::layered_gather(t, lens, half, half_coc, share, reach, out, x, y);
 }
 
-void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
-                    ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
-                    int y1) {
-  glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, half, half_coc);
+void highlight_rows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& full,
+                    const ConstRgbView& half, ConstImageView half_coc, ConstImageView share,
+                    LayeredHighlights& h, int y0, int y1) {
+  glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, full, half, half_coc);
   for (int y = y0; y < y1; ++y) {
     std::vector<LayeredHighlight>& row = h.rows[static_cast<std::size_t>(y)];
     row.clear();
@@ -151,8 +151,8 @@ class LayeredChain final : public MethodChain {
          hh},
         {"highlights",
          [this, half](int y0, int y1) {
-           kernels_->highlights(tables_, *half.coc_params, half.color, half.coc, share_.view(),
-                                highlights_, y0, y1);
+           kernels_->highlights(tables_, *half.coc_params, half.frame->color, half.color, half.coc,
+                                share_.view(), highlights_, y0, y1);
          },
          hh},
         {"tiles",
@@ -223,10 +223,10 @@ LayeredTables make_layered_tables(const MethodParams& params) {
 }
 
 namespace {
-// Texels a highlight's disc reaches either side of it: its splat's cover is 0 beyond
-// ceil(radius + 0.5), as layeredHighlightTotal's loop bound.
+// Texels a highlight's disc reaches either side of its texel: its splat's cover is 0 beyond
+// ceil(radius + 1) (half a texel of ramp, half of offset), as layeredHighlightTotal's loop bound.
 int splat_extent(const LayeredHighlight& l) {
-  return static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 0.5f));
+  return static_cast<int>(std::ceil(std::abs(l.coc) * 0.25f + 1.0f));
 }
 }  // namespace
 
@@ -278,7 +278,7 @@ void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const C
   for (const LayeredHighlight& l : h.all) h.extent = std::max(h.extent, splat_extent(l));
   const int e = h.extent, side = 2 * e + 1;
   h.stride = side + 2 * kSplatTablePad;
-  glsl::LayeredHighlightShader s{lens, {}, {}, {}, t.lens_inversion, t.cat_eye};
+  glsl::LayeredHighlightShader s{lens, {}, {}, {}, {}, t.lens_inversion, t.cat_eye};
   for (int turned = 0; turned < 2; ++turned) {
     std::vector<float>& table = h.distance[turned];
     table.assign(static_cast<std::size_t>(side) * h.stride, std::numeric_limits<float>::infinity());
@@ -307,6 +307,7 @@ void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const C
     for (LayeredHighlight& l : h.all) {
       if ((t.lens_inversion != 0 && l.coc < 0.0f) != (turned == 1)) continue;
       const float radius = std::abs(l.coc) * 0.25f;
+      if (radius < s.kLayeredOffsetTotalRadius) continue;  // summed at its offset already
       // Full cover where radius - d + 0.5 >= 1, none where it is <= 0, as the shader rounds.
       const auto full = std::partition_point(sorted.begin(), sorted.end(),
                                              [&](float d) { return radius - d + 0.5f >= 1.0f; });

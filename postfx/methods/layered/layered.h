@@ -27,11 +27,12 @@ LayeredTables make_layered_tables(const MethodParams& params);
 int layered_tile_radius(float max_coc_px);
 
 // A highlight (layered_highlights.glsl): its texel, the excess light it gives up, its CoC, the
-// share of its block it stands for and its disc's total cover.
+// share of its block it stands for, its disc's total cover and its place within its texel.
 struct LayeredHighlight {
   int x, y;
   float r, g, b;
   float coc, share, total;
+  float offset_x, offset_y;
 };
 // The frame's highlights: per quarter-res row as the highlights pass finds them, then all of
 // them in row order, and each tile's list of those whose disc reaches it (tile_first[t] ..
@@ -41,10 +42,9 @@ struct LayeredHighlights {
   std::vector<LayeredHighlight> all;
   std::vector<int> tile_first, items;
   // apertureDistance(d, turned, no cut) at every integer d = highlight - pixel a disc of `all`
-  // reaches, for the SIMD splat, which loads it a row of pixels at a time: distance[turned]
-  // row dy + extent, column kSplatTablePad + extent - dx (so pixels left to right read it
-  // forwards); +inf in the padding. Empty when the cat-eye cuts discs (distances then depend
-  // on the highlight's place).
+  // reaches, for the totals: distance[turned] row dy + extent, column kSplatTablePad + extent -
+  // dx; +inf in the padding. Empty when the cat-eye cuts discs (distances then depend on the
+  // highlight's place). extent: the most texels a disc reaches either side of its texel.
   int extent = 0;
   int stride = 0;
   std::vector<float> distance[2];
@@ -54,7 +54,8 @@ struct LayeredHighlights {
 };
 inline constexpr int kSplatTablePad = 2 * kLayeredTileHalf;
 // Fills h.distance for the discs of h.all (after bin_layered_highlights), and without the
-// cat-eye each highlight's total (layeredHighlightTotal's sum, from the distances sorted).
+// cat-eye the total of each highlight whose total keeps its texel's lattice
+// (layeredHighlightTotal's sum, from the distances sorted).
 void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens);
 // Gathers the rows' highlights into `all`, takes their excess out of the quarter-res colour and
 // bins them by tile (tiles_x x tiles_y tiles of kLayeredTileHalf texels). Serial and cheap:
@@ -87,9 +88,10 @@ struct LayeredKernels {
                  ConstImageView half_coc, ConstImageView share, ConstImageView reach,
                  const LayeredHalf& out, int y0, int y1);
   // Per quarter-res row: the row's highlights into h.rows[y].
-  void (*highlights)(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
-                     ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
-                     int y1);
+  // (full: the full-res colour, for each highlight's place within its texel.)
+  void (*highlights)(const LayeredTables& t, const CocParams& lens, const ConstRgbView& full,
+                     const ConstRgbView& half, ConstImageView half_coc, ConstImageView share,
+                     LayeredHighlights& h, int y0, int y1);
   // Per quarter-res row: each pixel's highlights added to the near or the far layer (a far one
   // where the near layer covers the pixel to the near layer, as much as it sees past it).
   // Pixels of in-focus tiles (reach under a quarter pixel) take none, as the gather gives them
@@ -163,13 +165,17 @@ struct LayeredHighlightShader : CocParams {
   ConstRgbView in;
   ConstImageView coc;
   ConstImageView share;
+  ConstRgbView full;
   int u_lensInversion;
   float u_catEye;
+  ivec2 fullSize() const { return ivec2(full.width(), full.height()); }
+  vec3 fullColor(ivec2 p) const { return rgb_at(full, p); }
   ivec2 halfSize() const { return ivec2(coc.width, coc.height); }
   vec4 halfTexel(ivec2 p) const { return rgb_coc_at(in, coc, p); }
   float halfCocAt(ivec2 p) const { return coc.at(p.x, p.y); }
   float halfShare(ivec2 p) const { return share.at(p.x, p.y); }
 #include "layered_cateye.glsl"
+#include "layered_highlight_offset.glsl"
 #include "layered_highlights.glsl"
 #include "layered_occlusion.glsl"
 #include "shaders/aperture.glsl"
@@ -239,9 +245,10 @@ inline void layered_gather(const LayeredTables& t, const CocParams& lens, const 
 
 inline glsl::LayeredHighlightShader layered_highlight_shader(const LayeredTables& t,
                                                              const CocParams& lens,
+                                                             const ConstRgbView& full,
                                                              const ConstRgbView& half,
                                                              ConstImageView half_coc) {
-  return {lens, half, half_coc, {}, t.lens_inversion, t.cat_eye};
+  return {lens, half, half_coc, {}, full, t.lens_inversion, t.cat_eye};
 }
 
 // Texel (x, y) onto `row` when it is a highlight (layered_highlights.glsl).
@@ -251,17 +258,21 @@ inline void layered_highlight(glsl::LayeredHighlightShader& s, ConstImageView ha
   const glm::vec3 e = s.layeredHighlightExcess(glm::ivec2(x, y));
   if (e == glm::vec3(0.0f)) return;
   const float coc = half_coc.at(x, y);
-  // Without the cat-eye a disc's total depends on its radius alone: build_splat_distances then
-  // finds it in its sorted distances, far cheaper than this sum over the disc's square.
-  const float total = s.u_catEye != 0.0f ? s.layeredHighlightTotal(glm::ivec2(x, y), coc) : 0.0f;
-  row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y), total});
+  const glm::vec2 offset = s.layeredHighlightOffset(glm::ivec2(x, y));
+  // Without the cat-eye a large disc's total depends on its radius alone: build_splat_distances
+  // then finds it in its sorted distances, far cheaper than this sum over the disc's square.
+  const bool lattice = std::abs(coc) * 0.25f >= s.kLayeredOffsetTotalRadius;
+  const float total = s.u_catEye != 0.0f || !lattice
+                          ? s.layeredHighlightTotal(glm::ivec2(x, y), coc, offset)
+                          : 0.0f;
+  row.push_back({x, y, e.x, e.y, e.z, coc, share.at(x, y), total, offset.x, offset.y});
 }
 
 inline glsl::LayeredHighlightShader layered_splat_shader(const LayeredTables& t,
                                                          const CocParams& lens,
                                                          ConstImageView half_coc,
                                                          ConstImageView share) {
-  return {lens, {}, half_coc, share, t.lens_inversion, t.cat_eye};
+  return {lens, {}, half_coc, share, {}, t.lens_inversion, t.cat_eye};
 }
 
 // One quarter-res pixel's highlights, added to the near or the far layer. A far highlight at a
@@ -283,8 +294,9 @@ inline void layered_splat(glsl::LayeredHighlightShader& s, ConstImageView half_c
   for (int k = first; k < last; ++k) {
     const LayeredHighlight& l =
         h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
-    const float w = s.layeredSplatWeight(glm::ivec2(x, y), centre, glm::ivec2(l.x, l.y), l.coc,
-                                         l.share, l.total);
+    const float w =
+        s.layeredSplatWeight(glm::ivec2(x, y), centre, glm::ivec2(l.x, l.y),
+                             glm::vec2(l.offset_x, l.offset_y), l.coc, l.share, l.total);
     if (l.coc <= -glsl::kLayeredNearMinCoc) {
       near_add += w * glm::vec3(l.r, l.g, l.b);
     } else if (covered) {

@@ -54,7 +54,9 @@ class LayeredGl final : public GlMethodChain {
            glUseProgram(highlights_.get());
            glBindBufferBase(GL_UNIFORM_BUFFER, 0, h.coc_params);
            glBindTextureUnit(0, h.half);
+           glBindTextureUnit(1, h.color);
            bind_output(excess_.get(), GL_RGBA32F);
+           glBindImageTexture(1, offset_.get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32F);
            dispatch(h.width, h.height);
          }},
         {"tiles",
@@ -98,6 +100,7 @@ class LayeredGl final : public GlMethodChain {
            glBindTextureUnit(2, reach_.get());
            glBindTextureUnit(3, excess_.get());
            glBindTextureUnit(4, near_coc_.get());
+           glBindTextureUnit(5, offset_.get());
            glBindImageTexture(0, near_.get(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
            glBindImageTexture(1, h.blurred, 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
            dispatch(h.width, h.height);
@@ -119,6 +122,7 @@ class LayeredGl final : public GlMethodChain {
   void resize(int w, int h) override {
     share_ = glpath::texture_2d(GL_R32F, w, h);
     excess_ = glpath::texture_2d(GL_RGBA32F, w, h);
+    offset_ = glpath::texture_2d(GL_RG32F, w, h);
     near_ = glpath::texture_2d(GL_RGBA32F, w, h);
     near_coc_ = glpath::texture_2d(GL_R32F, w, h);
     tile_w_ = (w + postfx::kLayeredTileHalf - 1) / postfx::kLayeredTileHalf;
@@ -131,7 +135,7 @@ class LayeredGl final : public GlMethodChain {
  private:
   glpath::Program downsample_, tiles_, dilate_, gather_, highlights_, splat_, composite_;
   glpath::Buffer rings_;
-  glpath::Texture share_, excess_, near_, near_coc_, tiles_tex_, reach_;
+  glpath::Texture share_, excess_, offset_, near_, near_coc_, tiles_tex_, reach_;
   int tile_w_ = 0, tile_h_ = 0;
   std::vector<GlPass> passes_;
 };

@@ -4,7 +4,8 @@
 // energy. A texel far brighter than its neighbours therefore gives up its excess light, which
 // is splatted over its whole disc instead (scatter as gather over the highlights near each
 // pixel), each pixel weighed by its disc's cover over the disc's total cover, so the disc
-// keeps the texel's energy exactly, with a flat plateau and an edge one texel wide. It is
+// keeps the texel's energy (exactly on its texel's lattice, within 0.6 % at an offset within
+// it: layeredHighlightTotal), with a flat plateau and an edge one texel wide. It is
 // occluded as the gather occludes: a highlight behind a pixel reaches it no farther than the
 // pixel's own CoC, so a far light is cut by a sharp subject; where the near layer covers a
 // pixel, a far light shows as much as the near layer leaves its ray open
@@ -21,6 +22,9 @@
 const float kLayeredHighlightRatio = 4.0f;
 const int kLayeredHighlightRing = 3;
 const float kLayeredHighlightMin = 1.0f;
+// Discs of this radius (quarter-res px) and more keep the total of their texel's own lattice
+// (layeredHighlightTotal).
+const float kLayeredOffsetTotalRadius = 4.0f;
 
 float layeredLuminance(vec3 c) {
   return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
@@ -68,23 +72,27 @@ vec3 layeredHighlightExcess(ivec2 p) {
 }
 
 // How much of pixel p a highlight's disc covers: 1 inside, a ramp one texel wide at its edge.
-// d = the highlight's texel - p; radius its reach radius (quarter-res px); turned as the
+// d = the highlight's place - p; radius its reach radius (quarter-res px); turned as the
 // gather's apertureDistance takes it.
 float layeredSplatCover(vec2 d, float radius, bool turned, vec2 clip) {
   return clamp(radius - apertureDistance(d, turned, clip) + 0.5f, 0.0f, 1.0f);
 }
 
-// The total cover of the disc of the highlight at texel `at`, unoccluded: the sum its pixels'
-// weights are divided by.
-float layeredHighlightTotal(ivec2 at, float coc) {
+// The total cover of the disc of the highlight at texel `at` (its place offset within it),
+// unoccluded: the sum its pixels' weights are divided by. Where the disc lies on the lattice
+// changes the total of a disc a texel in radius by up to 6 %, so small discs sum at their
+// offset; from kLayeredOffsetTotalRadius on it changes it by under 0.6 %, and the disc keeps
+// the total at its texel's centre (which the CPU takes from its sorted aperture distances).
+float layeredHighlightTotal(ivec2 at, float coc, vec2 offset) {
   float radius = abs(coc) * 0.25f;
+  if (radius >= kLayeredOffsetTotalRadius) offset = vec2(0.0f);
   bool turned = u_lensInversion != 0 && coc < 0.0f;
   vec2 clip = layeredCatEye(at);
-  int extent = int(ceil(radius + 0.5f));
+  int extent = int(ceil(radius + 1.0f));  // half a texel of ramp, half of offset
   float total = 0.0f;
   for (int dy = -extent; dy <= extent; ++dy)
     for (int dx = -extent; dx <= extent; ++dx)
-      total += layeredSplatCover(vec2(float(dx), float(dy)), radius, turned, clip);
+      total += layeredSplatCover(vec2(float(dx), float(dy)) + offset, radius, turned, clip);
   return total;
 }
 
@@ -92,9 +100,11 @@ float layeredHighlightTotal(ivec2 at, float coc) {
 // samples are (layeredReachRadius), over its total; times the share of its block it stands for.
 // A far highlight at a near pixel is not clamped: what the near layer hides of it is
 // layeredHighlightVisibility's (layered_occlusion.glsl).
-float layeredSplatWeight(ivec2 p, float centreCoc, ivec2 at, float coc, float share, float total) {
+float layeredSplatWeight(ivec2 p, float centreCoc, ivec2 at, vec2 offset, float coc, float share,
+                         float total) {
   bool pastNear = centreCoc <= -kLayeredNearMinCoc && coc > -kLayeredNearMinCoc;
   float radius = pastNear ? abs(coc) * 0.25f : layeredReachRadius(coc, centreCoc, 0.25f);
   bool turned = u_lensInversion != 0 && coc < 0.0f;
-  return share * layeredSplatCover(vec2(at - p), radius, turned, layeredCatEye(at)) / total;
+  return share * layeredSplatCover(vec2(at - p) + offset, radius, turned, layeredCatEye(at)) /
+         total;
 }

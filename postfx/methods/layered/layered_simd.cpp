@@ -519,10 +519,43 @@ void TilesRows(ConstImageView coc, ImageView tile_min, ImageView tile_max, int y
   }
 }
 
+// aperture.glsl's apertureDistance without the cat-eye, for the offsets (dx, dy) in the lanes:
+// the same arithmetic per lane, with apertureSideNormal and apertureApothem hoisted.
+struct ApertureLanes {
+  int blades;
+  float ratio, apothem;
+  float normal_x[16], normal_y[16];
+};
+ApertureLanes aperture_lanes(glsl::LayeredHighlightShader& s) {
+  ApertureLanes a{s.u_apertureBlades, s.u_apertureRatio, 1.0f, {}, {}};
+  if (a.blades < 3) return a;
+  a.apothem = s.apertureApothem();
+  for (int k = 0; k < a.blades && k < 16; ++k) {
+    const glm::vec2 n = s.apertureSideNormal(k);
+    a.normal_x[k] = n.x;
+    a.normal_y[k] = n.y;
+  }
+  return a;
+}
+template <class D>
+HWY_INLINE hn::Vec<D> ApertureDistanceLanes(D d, const ApertureLanes& a, hn::Vec<D> dx,
+                                            hn::Vec<D> dy, bool turned) {
+  using V = hn::Vec<D>;
+  const V ux = turned ? dx : hn::Neg(dx);
+  const V uy = turned ? hn::Neg(dy) : dy;
+  const V x = hn::Mul(ux, hn::Set(d, a.ratio));
+  if (a.blades < 3) return hn::Sqrt(hn::Add(hn::Mul(x, x), hn::Mul(uy, uy)));
+  V along = hn::Add(hn::Mul(x, hn::Set(d, a.normal_x[0])), hn::Mul(uy, hn::Set(d, a.normal_y[0])));
+  for (int k = 1; k < a.blades; ++k)
+    along = hn::Max(along, hn::Add(hn::Mul(x, hn::Set(d, a.normal_x[k])),
+                                   hn::Mul(uy, hn::Set(d, a.normal_y[k]))));
+  return hn::Div(along, hn::Set(d, a.apothem));
+}
+
 // layered.cpp's splat_rows, the pixels of one tile row a vector at a time: they share the
-// tile's list of highlights, and each highlight's aperture distance to them is a row of
-// h.distance (the same apertureDistance values the reference computes per pixel). Per lane
-// the reference's arithmetic in its order, so the result is the same to the bit.
+// tile's list of highlights, whose aperture distances to them (each from its place within its
+// texel) are taken a vector at a time. Per lane the reference's arithmetic in its order, so
+// the result is the same to the bit.
 void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
                ConstImageView share, ConstImageView reach, const LayeredHighlights& h,
                const LayeredHalf& out, int y0, int y1) {
@@ -533,11 +566,12 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
   // The reference's functions for what is per lane and rare: a far highlight's visibility past
   // the near layer, and the row's part tile.
   glsl::LayeredHighlightShader s = ref::layered_splat_shader(t, lens, half_coc, share);
+  const ApertureLanes aperture = aperture_lanes(s);
   const hn::CappedTag<float, kLayeredTileHalf> d;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = half_coc.width, tiles_x = (w + kLayeredTileHalf - 1) / kLayeredTileHalf;
-  const int e = h.extent;
+  const V lane_index = hn::Iota(d, 0.0f);
   const V quarter = hn::Set(d, 0.25f), half = hn::Set(d, 0.5f), zero = hn::Zero(d),
           one = hn::Set(d, 1.0f);
   for (int y = y0; y < y1; ++y) {
@@ -560,13 +594,18 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
       for (int k = first; k < last; ++k) {
         const LayeredHighlight& l =
             h.all[static_cast<std::size_t>(h.items[static_cast<std::size_t>(k)])];
-        const int dy = l.y - y;
-        if (dy < -e || dy > e) continue;  // beyond every disc: weight 0 in every lane
+        // Beyond the disc's radius + 1 in x or y no lane is reached (its cover is 0 there).
+        const int dy = l.y - y, dx0 = l.x - x;  // dx0: the first lane's offset
+        const float bound = std::abs(l.coc) * 0.25f + 1.0f;
+        if (static_cast<float>(std::abs(dy)) > bound || static_cast<float>(-dx0) > bound ||
+            static_cast<float>(dx0 - (n - 1)) > bound)
+          continue;
         const bool turned = t.lens_inversion != 0 && l.coc < 0.0f;
-        const float* row = h.distance[turned ? 1 : 0].data() +
-                           static_cast<std::ptrdiff_t>(dy + e) * h.stride + kSplatTablePad + e -
-                           (l.x - x);
-        const V dist = hn::LoadU(d, row);
+        // vec2(at - p) + offset, lane k's p = (x + k, y).
+        const V ox = hn::Add(hn::Sub(hn::Set(d, static_cast<float>(dx0)), lane_index),
+                             hn::Set(d, l.offset_x));
+        const V oy = hn::Set(d, static_cast<float>(dy) + l.offset_y);
+        const V dist = ApertureDistanceLanes(d, aperture, ox, oy, turned);
         // layeredSplatWeight's radius (layeredReachRadius(l.coc, centre, 0.25) but for a far
         // highlight at a near pixel) and layeredSplatCover, per lane.
         const bool far = l.coc > -glsl::kLayeredNearMinCoc;
@@ -619,14 +658,14 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
 // (so no more than the largest), above kLayeredHighlightMin. The test is looser than the
 // shader's by a margin, so rounding never drops a texel, and the lanes it passes go through
 // the reference's own function: the same highlights, to the bit.
-void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& half,
-                   ConstImageView half_coc, ConstImageView share, LayeredHighlights& h, int y0,
-                   int y1) {
+void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& full,
+                   const ConstRgbView& half, ConstImageView half_coc, ConstImageView share,
+                   LayeredHighlights& h, int y0, int y1) {
   const hn::ScalableTag<float> d;
   using V = hn::Vec<decltype(d)>;
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = half_coc.width;
-  glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, half, half_coc);
+  glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, full, half, half_coc);
   const V min_coc = hn::Set(d, glsl::kLayeredNearMinCoc * (1.0f - 1e-4f));
   const V min_lum = hn::Set(d, s.kLayeredHighlightMin * (1.0f - 1e-4f));
   for (int y = y0; y < y1; ++y) {

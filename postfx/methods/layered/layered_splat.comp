@@ -11,6 +11,7 @@ layout(binding = 1) uniform sampler2D u_share;
 layout(binding = 2) uniform sampler2D u_reach;
 layout(binding = 3) uniform sampler2D u_excess;
 layout(binding = 4) uniform sampler2D u_nearCoc;
+layout(binding = 5) uniform sampler2D u_offset;  // each highlight's place within its texel
 layout(binding = 0, rgba32f) uniform image2D u_near;
 layout(binding = 1, rgba32f) uniform image2D u_far;
 uniform int u_lensInversion;
@@ -44,7 +45,7 @@ void main() {
   if (any(greaterThanEqual(p, size))) return;
   float reach = 0.5f * texelFetch(u_reach, p / (kLayeredTile / 2), 0).r;  // quarter-res px
   if (reach < 0.25f) return;
-  int extent = int(ceil(reach + 0.5f));
+  int extent = int(ceil(reach + 1.0f));  // half a texel of ramp, half of offset
   float centre = halfTexel(p).w;
   bool covered = imageLoad(u_near, p).w > 0.0f;
   float nearCoc = texelFetch(u_nearCoc, p, 0).r;
@@ -55,8 +56,8 @@ void main() {
       vec4 e = texelFetch(u_excess, ivec2(x, y), 0);
       if (e.w == 0.0f) continue;
       float coc = halfTexel(ivec2(x, y)).w;
-      float w = layeredSplatWeight(p, centre, ivec2(x, y), coc,
-                                   texelFetch(u_share, ivec2(x, y), 0).r, e.w);
+      float w = layeredSplatWeight(p, centre, ivec2(x, y), texelFetch(u_offset, ivec2(x, y), 0).rg,
+                                   coc, texelFetch(u_share, ivec2(x, y), 0).r, e.w);
       if (coc <= -kLayeredNearMinCoc) {
         nearAdd += w * vec3(e);
       } else if (covered) {
