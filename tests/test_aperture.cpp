@@ -358,6 +358,33 @@ TEST(Aperture, AMovingSmallLightKeepsItsDiscFromFrameToFrame) {
   }
 }
 
+// A light one pixel wide sits a quarter texel off its quarter-res texel's centre: its disc
+// (40 px) is centred on the light, not on the texel, to within a quarter of a pixel (from the
+// texel's centre it would be half a pixel off), whichever of the texel's columns it lies in.
+TEST(Aperture, ASmallLightsDiscIsCentredOnTheLightNotOnItsTexel) {
+  const ThinLens lens = shaped_lens(80.0f, base::Aperture{0, 0, 1});
+  const float depth = lens.focus_m / (1.0f - 40.0f / thin_lens_scale_px(lens, kW));
+  for (Target t : available_targets())
+    for (const int lx : {96, 97}) {
+      const RgbImage out = apply_layered(layered(lens, {}, t), point_frame(lx, 64, depth, 1));
+      // The half-plateau crossings of the disc's middle row, interpolated between pixels.
+      const int y = 64;
+      double plateau = 0;
+      for (int x = lx - 4; x <= lx + 4; ++x) plateau = std::max<double>(plateau, out.c[1].at(x, y));
+      auto crossing = [&](int from, int step) {
+        for (int x = from;; x += step) {
+          const double a = out.c[1].at(x, y), b = out.c[1].at(x + step, y);
+          if (a >= 0.5 * plateau && b < 0.5 * plateau)
+            return x + 0.5 + step * (a - 0.5 * plateau) / (a - b);
+        }
+      };
+      const double centre = 0.5 * (crossing(lx, -1) + crossing(lx, 1));
+      std::printf("%s, light at x %d: disc centred at %.3f (light %.1f, its texel %.1f)\n",
+                  to_string(t), lx, centre, lx + 0.5, 2 * (lx / 2) + 1.0);
+      EXPECT_NEAR(centre, lx + 0.5, 0.25) << to_string(t) << ", light at " << lx;
+    }
+}
+
 // Cat-eye (optional, off by default): a far light near the frame's corner is cut by the
 // barrel's circle offset towards the frame's centre, into the analytic lens shape (dof truth
 // models no barrel, so the reference is the analytic intersection of the two circles); at
