@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 
 #include "method.h"
@@ -170,7 +169,7 @@ class LayeredChain final : public MethodChain {
         {"bin",
          [this, half, tw, th](int, int) {
            bin_layered_highlights(highlights_, half.color, tw, th);
-           build_splat_distances(highlights_, tables_, *half.coc_params);
+           build_splat_totals(highlights_, tables_, *half.coc_params);
          },
          1},
         {"gather",
@@ -267,39 +266,26 @@ void bin_layered_highlights(LayeredHighlights& h, const RgbView& half, int tiles
     });
 }
 
-void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens) {
-  h.extent = 0;
-  h.stride = 0;
-  if (t.cat_eye != 0.0f) {
-    h.distance[0].clear();
-    h.distance[1].clear();
-    return;
-  }
-  for (const LayeredHighlight& l : h.all) h.extent = std::max(h.extent, splat_extent(l));
-  const int e = h.extent, side = 2 * e + 1;
-  h.stride = side + 2 * kSplatTablePad;
+void build_splat_totals(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens) {
+  if (t.cat_eye != 0.0f) return;  // every total summed where it was found
+  int e = 0;                      // the most texels a disc reaches either side of its texel
+  for (const LayeredHighlight& l : h.all) e = std::max(e, splat_extent(l));
   glsl::LayeredHighlightShader s{lens, {}, {}, {}, {}, t.lens_inversion, t.cat_eye};
-  for (int turned = 0; turned < 2; ++turned) {
-    std::vector<float>& table = h.distance[turned];
-    table.assign(static_cast<std::size_t>(side) * h.stride, std::numeric_limits<float>::infinity());
-    if (turned == 1 && t.lens_inversion == 0) continue;  // no disc is turned
-    for (int dy = -e; dy <= e; ++dy)
-      for (int dx = -e; dx <= e; ++dx)
-        table[static_cast<std::size_t>(dy + e) * h.stride + kSplatTablePad + e - dx] =
-            s.apertureDistance(glm::vec2(static_cast<float>(dx), static_cast<float>(dy)),
-                               turned == 1, glm::vec2(0.0f));
-  }
   // layeredHighlightTotal(radius) sums clamp(radius - d + 0.5, 0, 1) over the offsets of its
   // disc's square: 1 for every d <= radius - 0.5, radius + 0.5 - d up to radius + 0.5. Offsets
   // beyond the square have d > radius + 0.5 (the aperture lies inside its circle), so over the
-  // whole table, sorted with prefix sums, it is two binary searches a highlight instead of a
-  // sum over (2 radius + 2)^2 offsets (the same terms, added in another order).
+  // distances of every offset the frame's discs reach, sorted with prefix sums, it is two
+  // binary searches a highlight instead of a sum over (2 radius + 2)^2 offsets (the same
+  // terms, added in another order).
   for (int turned = 0; turned < 2; ++turned) {
-    if (turned == 1 && t.lens_inversion == 0) continue;
+    if (turned == 1 && t.lens_inversion == 0) continue;  // no disc is turned
     std::vector<float>& sorted = h.sorted_distance;
     sorted.clear();
-    for (const float d : h.distance[turned])
-      if (std::isfinite(d)) sorted.push_back(d);
+    for (int dy = -e; dy <= e; ++dy)
+      for (int dx = -e; dx <= e; ++dx)
+        sorted.push_back(
+            s.apertureDistance(glm::vec2(static_cast<float>(dx), static_cast<float>(dy)),
+                               turned == 1, glm::vec2(0.0f)));
     std::sort(sorted.begin(), sorted.end());
     std::vector<double>& prefix = h.distance_prefix;
     prefix.assign(sorted.size() + 1, 0.0);

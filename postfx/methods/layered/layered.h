@@ -41,22 +41,14 @@ struct LayeredHighlights {
   std::vector<std::vector<LayeredHighlight>> rows;
   std::vector<LayeredHighlight> all;
   std::vector<int> tile_first, items;
-  // apertureDistance(d, turned, no cut) at every integer d = highlight - pixel a disc of `all`
-  // reaches, for the totals: distance[turned] row dy + extent, column kSplatTablePad + extent -
-  // dx; +inf in the padding. Empty when the cat-eye cuts discs (distances then depend on the
-  // highlight's place). extent: the most texels a disc reaches either side of its texel.
-  int extent = 0;
-  int stride = 0;
-  std::vector<float> distance[2];
-  // build_splat_distances's scratch for the totals, kept from frame to frame.
+  // build_splat_totals's scratch, kept from frame to frame.
   std::vector<float> sorted_distance;
   std::vector<double> distance_prefix;
 };
-inline constexpr int kSplatTablePad = 2 * kLayeredTileHalf;
-// Fills h.distance for the discs of h.all (after bin_layered_highlights), and without the
-// cat-eye the total of each highlight whose total keeps its texel's lattice
-// (layeredHighlightTotal's sum, from the distances sorted).
-void build_splat_distances(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens);
+// Without the cat-eye, the total of each highlight of h.all whose total keeps its texel's
+// lattice (layeredHighlightTotal's sum, from the aperture distances of every offset the
+// frame's discs reach, sorted). With the cat-eye every total is summed where it is found.
+void build_splat_totals(LayeredHighlights& h, const LayeredTables& t, const CocParams& lens);
 // Gathers the rows' highlights into `all`, takes their excess out of the quarter-res colour and
 // bins them by tile (tiles_x x tiles_y tiles of kLayeredTileHalf texels). Serial and cheap:
 // highlights are few.
@@ -259,7 +251,7 @@ inline void layered_highlight(glsl::LayeredHighlightShader& s, ConstImageView ha
   if (e == glm::vec3(0.0f)) return;
   const float coc = half_coc.at(x, y);
   const glm::vec2 offset = s.layeredHighlightOffset(glm::ivec2(x, y));
-  // Without the cat-eye a large disc's total depends on its radius alone: build_splat_distances
+  // Without the cat-eye a large disc's total depends on its radius alone: build_splat_totals
   // then finds it in its sorted distances, far cheaper than this sum over the disc's square.
   const bool lattice = std::abs(coc) * 0.25f >= s.kLayeredOffsetTotalRadius;
   const float total = s.u_catEye != 0.0f || !lattice

@@ -1,6 +1,6 @@
 // GL path, the layered method's gather: layered_gather.glsl per quarter-res pixel, the near
-// layer, the far layer and the near layer's CoC into three images; the ring points from the CPU as an SSBO, the lens
-// (its aperture) as the CoC pass's uniform block.
+// layer, the far layer and the near layer's CoC into three images; the ring points from the
+// CPU as an SSBO, the lens (its aperture) as the CoC pass's uniform block.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8) in;

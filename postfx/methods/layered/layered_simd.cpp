@@ -559,7 +559,7 @@ HWY_INLINE hn::Vec<D> ApertureDistanceLanes(D d, const ApertureLanes& a, hn::Vec
 void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView half_coc,
                ConstImageView share, ConstImageView reach, const LayeredHighlights& h,
                const LayeredHalf& out, int y0, int y1) {
-  if (h.stride == 0) {  // the cat-eye's discs: the reference rows
+  if (t.cat_eye != 0.0f) {  // the cat-eye's discs: the reference rows
     layered_reference_kernels().splat(t, lens, half_coc, share, reach, h, out, y0, y1);
     return;
   }

@@ -1,8 +1,9 @@
 // GL path, the layered method's splat: each quarter-res pixel adds the highlights that reach it
 // (layered_highlights.glsl's weights) to the near or the far layer, a far one where the near
-// layer covers the pixel to the near layer as much as it sees past it (layered_occlusion.glsl). The CPU walks its tile's
-// list of highlights; here the pixel scans the excess image as far as its tile's reach, in the
-// same (row) order, so the same highlights add in the same order.
+// layer covers the pixel to the near layer as much as it sees past it
+// (layered_occlusion.glsl). The CPU walks its tile's list of highlights; here the pixel scans
+// the excess image as far as its tile's reach, in the same (row) order, so the same
+// highlights add in the same order.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 layout(local_size_x = 8, local_size_y = 8) in;
