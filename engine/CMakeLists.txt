@@ -29,3 +29,9 @@ target_link_libraries(engine PUBLIC base glm::glm
   PRIVATE TinyGLTF::TinyGLTF stb::stb hwy::hwy Threads::Threads)
 # The same Highway targets as postfx: portable fallback, SSE4, AVX2, AVX-512.
 target_compile_definitions(engine PRIVATE "HWY_DISABLED_TARGETS=(HWY_SSSE3|HWY_AVX3_DL)")
+# __builtin_prefetch(p, 1) is PREFETCHW only with -mprfchw; every x86-64 CPU this runs on has
+# it (CPUs without it decode it as a NOP hint). The set-up's stores need it (renderer.cpp).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND
+   CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/renderer.cpp PROPERTIES COMPILE_OPTIONS -mprfchw)
+endif()

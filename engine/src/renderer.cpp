@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <tuple>
 
 #include "base/timing.h"
@@ -43,10 +44,10 @@ using base::ms_since;
 
 constexpr std::uint32_t kTrianglesPerChunk = 4096;
 constexpr int kChunkShift = 20;  // visibility id = chunk << 20 | index within the chunk
-constexpr int kVerticesPerTask = 16384;
 // Triangles are culled against the frustum a cluster at a time (consecutive triangles of a
 // chunk, their vertices' bounding box) before any is looked at one by one.
 constexpr std::uint32_t kTrianglesPerCluster = 128;
+constexpr std::uint32_t kNoVertex = ~0u;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
@@ -133,12 +134,34 @@ bool box_outside(const Bounds& b, const FrameGeometry& g) {
          (std::isfinite(g.zfar) && least(rw, ow - g.zfar) > 0);  // w > far
 }
 
-struct Chunk {
+// Two workers set up chunks at once, and the tile phase then reads every chunk's output on
+// either core; each store into a line the other core read waits for the line to come back.
+// So a chunk keeps what it writes few and contiguous: bins in two flat arrays (a small heap
+// vector per tile and chunk took the atrium's set-up at 1280x720 on two threads from 3.7 to
+// 4.5 ms), vertices transformed into its own arrays on its own worker (3.5 against 3.7 ms),
+// and triangles stored after a prefetch for writing (push_prefetched).
+struct alignas(64) Chunk {  // its own cache lines: two workers fill neighbouring chunks
   std::uint32_t mesh = 0, first_triangle = 0, triangle_count = 0;
   std::vector<Bounds> clusters;  // triangles [first + k * kTrianglesPerCluster, ...) each
   std::uint32_t box_culled = 0;  // this frame: triangles rejected with their box
   std::vector<SetupTriangle> triangles;
-  std::vector<std::vector<std::uint32_t>> bins;  // per tile: indices into triangles
+  // Tile t's triangles (indices into triangles, in order) are
+  // bin_items[bin_start[t] .. bin_start[t + 1]).
+  std::vector<std::uint32_t> bin_start;
+  std::vector<std::uint32_t> bin_items;
+  std::vector<std::uint32_t> pair_tile, pair_triangle;  // what the sort reads
+  // The vertices its triangles use, transformed by the chunk itself (a vertex shared with a
+  // neighbouring chunk is transformed by both, to the same numbers).
+  std::vector<std::uint32_t> vertices;       // the mesh's vertex indices, in order of first use
+  std::vector<std::uint32_t> local_indices;  // per triangle corner: an index into vertices
+  std::vector<glm::vec3> clip;               // per frame, per vertex: (X, Y, W)
+  // Per frame, per vertex: snapped, where it is in front of the near plane (what an
+  // unclipped triangle's corner needs; snapped once, not once per triangle using it).
+  std::vector<ScreenVertex> screen;
+
+  std::span<const std::uint32_t> bin(std::size_t tile) const {
+    return {bin_items.data() + bin_start[tile], bin_items.data() + bin_start[tile + 1]};
+  }
 };
 
 // Planes f(px, row) = a px + b row + c through three (column, row, value) points. The
@@ -186,24 +209,28 @@ int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, Dist dist) {
   return m;
 }
 
+// push_back that first asks for ownership of the lines a few triangles ahead, so the wait
+// for lines the other core read in the last frame's tile phase overlaps the set-up's work:
+// the atrium at 1280x720 on two threads, 6.2 ms without it (6.5 on one thread), 4.5 with it.
+void push_prefetched(std::vector<SetupTriangle>& triangles, const SetupTriangle& t) {
+  constexpr std::size_t kAhead = 8;
+  if (triangles.size() + kAhead < triangles.capacity()) {
+    const char* ahead = reinterpret_cast<const char*>(triangles.data() + triangles.size() + kAhead);
+    for (std::size_t b = 0; b < sizeof(SetupTriangle); b += 64) __builtin_prefetch(ahead + b, 1);
+  }
+  triangles.push_back(t);
+}
+
 }  // namespace
 
 struct Renderer::Impl {
   const Scene& scene;
   TilePool pool;
   std::vector<MipTexture> textures;
-  std::vector<MaterialData> materials;       // the scene's, then the default one last
-  std::vector<std::vector<glm::vec3>> clip;  // per mesh: (X, Y, W) per vertex
-  // Per mesh: each vertex snapped, where it is in front of the near plane (what an unclipped
-  // triangle's corner needs; a vertex is snapped once, not once per triangle using it).
-  std::vector<std::vector<ScreenVertex>> screen;
+  std::vector<MaterialData> materials;  // the scene's, then the default one last
   std::vector<Bounds> mesh_bounds;
   std::vector<char> mesh_visible;  // per frame: the mesh's box is not wholly outside
   std::vector<Chunk> chunks;
-  struct VertexTask {
-    std::uint32_t mesh, first, count;
-  };
-  std::vector<VertexTask> vertex_tasks;
   std::vector<std::unique_ptr<TileBuffers>> tile_buffers;  // one per worker
   std::vector<std::vector<const SetupTriangle*>> tile_lists;
   std::vector<std::vector<std::uint32_t>> tile_ids;
@@ -239,19 +266,12 @@ struct Renderer::Impl {
     }
     materials.push_back(MaterialData{});  // glTF's default material: white, single-sided
 
-    clip.resize(scene.meshes.size());
-    screen.resize(scene.meshes.size());
     mesh_bounds.resize(scene.meshes.size());
     mesh_visible.assign(scene.meshes.size(), 1);
     for (std::uint32_t mi = 0; mi < scene.meshes.size(); ++mi) {
       const Mesh& mesh = scene.meshes[mi];
-      clip[mi].resize(mesh.positions.size());
-      screen[mi].resize(mesh.positions.size());
       for (const glm::vec3& p : mesh.positions) mesh_bounds[mi].add(p);
-      for (std::size_t v = 0; v < mesh.positions.size(); v += kVerticesPerTask)
-        vertex_tasks.push_back({mi, static_cast<std::uint32_t>(v),
-                                static_cast<std::uint32_t>(std::min<std::size_t>(
-                                    kVerticesPerTask, mesh.positions.size() - v))});
+      std::vector<std::uint32_t> local_of(mesh.positions.size(), kNoVertex);
       const std::uint32_t tris = static_cast<std::uint32_t>(mesh.indices.size() / 3);
       for (std::uint32_t t = 0; t < tris; t += kTrianglesPerChunk) {
         Chunk c;
@@ -265,6 +285,18 @@ struct Renderer::Impl {
             b.add(mesh.positions[mesh.indices[j]]);
           c.clusters.push_back(b);
         }
+        c.local_indices.reserve(3 * static_cast<std::size_t>(c.triangle_count));
+        for (std::uint32_t j = 3 * t; j < 3 * (t + c.triangle_count); ++j) {
+          std::uint32_t& local = local_of[mesh.indices[j]];
+          if (local == kNoVertex) {
+            local = static_cast<std::uint32_t>(c.vertices.size());
+            c.vertices.push_back(mesh.indices[j]);
+          }
+          c.local_indices.push_back(local);
+        }
+        for (const std::uint32_t v : c.vertices) local_of[v] = kNoVertex;
+        c.clip.resize(c.vertices.size());
+        c.screen.resize(c.vertices.size());
         chunks.push_back(std::move(c));
       }
     }
@@ -280,21 +312,18 @@ struct Renderer::Impl {
     return index >= 0 && index < last ? index : last;
   }
 
-  void transform_vertices(const VertexTask& task) {
-    if (!mesh_visible[task.mesh]) return;  // no triangle of it is looked at
-    const Mesh& mesh = scene.meshes[task.mesh];
-    glm::vec3* out = clip[task.mesh].data();
-    ScreenVertex* snapped = screen[task.mesh].data();
+  void transform_vertices(Chunk& chunk) const {
+    const Mesh& mesh = scene.meshes[chunk.mesh];
     const FrameGeometry& g = geometry;
-    for (std::uint32_t v = task.first; v < task.first + task.count; ++v) {
-      const glm::vec3 p = mesh.positions[v];
+    for (std::size_t v = 0; v < chunk.vertices.size(); ++v) {
+      const glm::vec3 p = mesh.positions[chunk.vertices[v]];
       const glm::vec3 c = {glm::dot(g.row_x, p) + g.off_x, glm::dot(g.row_y, p) + g.off_y,
                            glm::dot(g.row_w, p) + g.off_w};
-      out[v] = c;
+      chunk.clip[v] = c;
       // Only an unclipped triangle reads this: all its corners finite and w - near >= 0.
       const bool usable =
           std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && c.z - g.znear >= 0.0f;
-      snapped[v] = usable ? snap(c.x, c.y, c.z, g) : ScreenVertex{0, 0, 0.0};
+      chunk.screen[v] = usable ? snap(c.x, c.y, c.z, g) : ScreenVertex{0, 0, 0.0};
     }
   }
 
@@ -388,12 +417,11 @@ struct Renderer::Impl {
 
   void setup_chunk(Chunk& chunk) {
     const Mesh& mesh = scene.meshes[chunk.mesh];
-    const std::vector<glm::vec3>& cv = clip[chunk.mesh];
     const FrameGeometry& g = geometry;
     chunk.triangles.clear();
     const std::size_t tile_count = static_cast<std::size_t>(tiles_x) * tiles_y;
-    if (chunk.bins.size() != tile_count) chunk.bins.assign(tile_count, {});
-    for (auto& b : chunk.bins) b.clear();
+    chunk.bin_start.assign(tile_count + 1, 0);
+    chunk.bin_items.clear();
     chunk.box_culled = 0;
     if (!mesh_visible[chunk.mesh]) {
       chunk.box_culled = chunk.triangle_count;
@@ -401,7 +429,9 @@ struct Renderer::Impl {
     }
     const bool far_finite = std::isfinite(g.zfar);
     const std::int32_t material_index = material_slot(mesh.material);
-    const ScreenVertex* snapped = screen[chunk.mesh].data();
+    transform_vertices(chunk);
+    const glm::vec3* cv = chunk.clip.data();
+    const ScreenVertex* snapped = chunk.screen.data();
     static constexpr glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (std::uint32_t k = 0; k < chunk.triangle_count; ++k) {
       if (k % kTrianglesPerCluster == 0 &&
@@ -414,7 +444,7 @@ struct Renderer::Impl {
       ClipVertex v[3];
       bool finite = true;
       for (int i = 0; i < 3; ++i) {
-        const glm::vec3 c = cv[mesh.indices[3 * tri + static_cast<std::uint32_t>(i)]];
+        const glm::vec3 c = cv[chunk.local_indices[3 * k + static_cast<std::uint32_t>(i)]];
         finite = finite && std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
         v[i] = {c.x, c.y, c.z, glm::vec3(i == 0, i == 1, i == 2)};
       }
@@ -444,10 +474,10 @@ struct Renderer::Impl {
                                needs(d_right) || needs(d_bottom) || needs(d_top);
       SetupTriangle st;
       if (!clip_needed) {
-        const std::uint32_t* idx = &mesh.indices[3 * static_cast<std::size_t>(tri)];
+        const std::uint32_t* idx = &chunk.local_indices[3 * static_cast<std::size_t>(k)];
         const ScreenVertex corners[3] = {snapped[idx[0]], snapped[idx[1]], snapped[idx[2]]};
         if (setup_triangle(corners, kCorners, chunk, tri, material_index, st))
-          chunk.triangles.push_back(st);
+          push_prefetched(chunk.triangles, st);
         continue;
       }
       // Homogeneous clipping: the near plane for real, the guard band for the rest.
@@ -481,10 +511,14 @@ struct Renderer::Impl {
           bary[c] = piece[c]->bary;
         }
         if (setup_triangle(corners, bary, chunk, tri, material_index, st))
-          chunk.triangles.push_back(st);
+          push_prefetched(chunk.triangles, st);
       }
     }
-    // Bin: every tile the bounding box touches, less those wholly outside one edge.
+    // Bin: every tile the bounding box touches, less those wholly outside one edge. The
+    // (tile, triangle) pairs are counted per tile, then placed by a stable counting sort.
+    chunk.pair_tile.clear();
+    chunk.pair_triangle.clear();
+    std::vector<std::uint32_t>& start = chunk.bin_start;
     for (std::uint32_t idx = 0; idx < chunk.triangles.size(); ++idx) {
       const SetupTriangle& t = chunk.triangles[idx];
       const int tx0 = t.x0 / kTileSize, tx1 = t.x1 / kTileSize;
@@ -493,9 +527,20 @@ struct Renderer::Impl {
       for (int ty = ty0; ty <= ty1; ++ty)
         for (int tx = tx0; tx <= tx1; ++tx) {
           if (!single && tile_outside(t, tx, ty)) continue;
-          chunk.bins[static_cast<std::size_t>(ty) * tiles_x + tx].push_back(idx);
+          const auto tile = static_cast<std::uint32_t>(ty * tiles_x + tx);
+          chunk.pair_tile.push_back(tile);
+          chunk.pair_triangle.push_back(idx);
+          ++start[tile + 1];
         }
     }
+    for (std::size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
+    // start[t] walks from tile t's first slot to its end (tile t + 1's first), in pair order,
+    // so each bin keeps submission order; then every entry moves up one place.
+    chunk.bin_items.resize(chunk.pair_triangle.size());
+    for (std::size_t k = 0; k < chunk.pair_tile.size(); ++k)
+      chunk.bin_items[start[chunk.pair_tile[k]]++] = chunk.pair_triangle[k];
+    for (std::size_t t = start.size() - 1; t > 0; --t) start[t] = start[t - 1];
+    start[0] = 0;
   }
 
   // True when some edge is negative at every pixel centre of the tile (its corners suffice).
@@ -639,7 +684,7 @@ struct Renderer::Impl {
     list.clear();
     ids.clear();
     for (std::uint32_t c = 0; c < chunks.size(); ++c)
-      for (std::uint32_t i : chunks[c].bins[static_cast<std::size_t>(tile_index)]) {
+      for (std::uint32_t i : chunks[c].bin(static_cast<std::size_t>(tile_index))) {
         list.push_back(&chunks[c].triangles[i]);
         ids.push_back(c << kChunkShift | i);
       }
@@ -729,9 +774,6 @@ void Renderer::render(const Camera& camera, const RenderSettings& settings, Fram
 
   for (std::size_t m = 0; m < im.mesh_bounds.size(); ++m)
     im.mesh_visible[m] = !box_outside(im.mesh_bounds[m], g);
-  im.pool.run(static_cast<int>(im.vertex_tasks.size()), [&](int i, int) {
-    im.transform_vertices(im.vertex_tasks[static_cast<std::size_t>(i)]);
-  });
   im.pool.run(static_cast<int>(im.chunks.size()),
               [&](int i, int) { im.setup_chunk(im.chunks[static_cast<std::size_t>(i)]); });
   im.chunk_triangles.clear();
