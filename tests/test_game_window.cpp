@@ -5,7 +5,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -62,6 +64,64 @@ TEST(GameWindow, ScriptedRunSavesAScreenshotOfTheScene) {
   EXPECT_LT(static_cast<double>(clear) / n, 0.01) << "screenshot is mostly the clear colour";
   EXPECT_GT(mean, 20.0) << "screenshot is (nearly) black";
   EXPECT_GT(sd, 10.0) << "screenshot is one flat colour";
+
+  // Right way up: the strip right of the panel, row by row, follows the same script's
+  // headless frames (a frame near the screenshot's time), not those frames turned over. The
+  // window's rows run bottom-up, the frame's top-down; a blit that missed the turn shows
+  // the scene upside down (correlation about -0.1 against 0.98).
+  const auto strip_profile = [](const std::vector<unsigned char>& rgb, int w, int h) {
+    std::vector<double> rows(static_cast<std::size_t>(h), 0.0);
+    const int x0 = w * 9 / 10;
+    for (int y = 0; y < h; ++y) {
+      for (int x = x0; x < w; ++x) {
+        const unsigned char* p = &rgb[3 * (static_cast<std::size_t>(y) * w + x)];
+        rows[static_cast<std::size_t>(y)] += 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      }
+      rows[static_cast<std::size_t>(y)] /= w - x0;
+    }
+    return rows;
+  };
+  const auto correlation = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double ma = 0, mb = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ma += a[i] / a.size();
+      mb += b[i] / b.size();
+    }
+    double ab = 0, aa = 0, bb = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ab += (a[i] - ma) * (b[i] - mb);
+      aa += (a[i] - ma) * (a[i] - ma);
+      bb += (b[i] - mb) * (b[i] - mb);
+    }
+    return ab / std::sqrt(aa * bb + 1e-30);
+  };
+  const auto headless = dir / "headless";
+  const std::string headless_cmd = env + "'" + DOFGAME_EXE +
+                                   "' --headless --scene atrium --width 640 --height 360 "
+                                   "--script '" +
+                                   BOKEH_GAME_ASSETS + "/smoke.txt' --out '" + headless.string() +
+                                   "' > '" + (dir / "headless_log.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(headless_cmd.c_str()), 0) << "see " << (dir / "headless_log.txt");
+  const std::vector<double> shot_rows = strip_profile(px, spec.width, spec.height);
+  double best = -2, best_flipped = -2;
+  for (int f = 20; f <= 36; ++f) {  // the script's 1.0 s screenshot, at 30 frames a second
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", f);
+    auto frame_in = OIIO::ImageInput::open((headless / name).string());
+    if (!frame_in) continue;
+    std::vector<unsigned char> frame(px.size());
+    const bool read = frame_in->spec().width == spec.width &&
+                      frame_in->spec().height == spec.height &&
+                      frame_in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, frame.data());
+    frame_in->close();
+    if (!read) continue;
+    std::vector<double> rows = strip_profile(frame, spec.width, spec.height);
+    best = std::max(best, correlation(shot_rows, rows));
+    std::reverse(rows.begin(), rows.end());
+    best_flipped = std::max(best_flipped, correlation(shot_rows, rows));
+  }
+  EXPECT_GT(best, 0.6) << "the window shows no headless frame of the same script";
+  EXPECT_GT(best, best_flipped + 0.3) << "the window's picture is upside down";
   std::filesystem::remove_all(dir);
 }
 
