@@ -426,7 +426,7 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
   int tex_w = 0, tex_h = 0;
   // The frame reaches the window by a framebuffer blit from this texture, not as a textured
   // quad through the UI's blending shader: on Mesa's llvmpipe (no GPU) that took the atrium
-  // at 1280x720 from 39.6 to 45.2 fps in the window.
+  // at 1280x720 from about 39.6 to 43.7 fps in the window.
   GLuint frame_fbo = 0;
   glGenFramebuffers(1, &frame_fbo);
 
