@@ -591,11 +591,11 @@ int run_window(const engine::Scene& scene, const game::GameSettings& initial,
     glClearColor(kClear[0], kClear[1], kClear[2], 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     if (w > 0 && h > 0) {
-      // The frame's row 0 is its top, the window's the bottom: the blit turns it over.
+      // The frame is the framebuffer's size (render_size_for), so the blit copies pixel for
+      // pixel; the frame's row 0 is its top, the window's the bottom, so it turns it over.
       glBindFramebuffer(GL_READ_FRAMEBUFFER, frame_fbo);
       glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
-      glBlitFramebuffer(0, 0, w, h, 0, fb_h, fb_w, 0, GL_COLOR_BUFFER_BIT,
-                        w == fb_w && h == fb_h ? GL_NEAREST : GL_LINEAR);
+      glBlitFramebuffer(0, 0, w, h, 0, fb_h, fb_w, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
       glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     }
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
