@@ -8,8 +8,11 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <span>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 #include "base/timing.h"
 #include "glsl.h"
@@ -48,6 +51,28 @@ constexpr int kChunkShift = 20;  // visibility id = chunk << 20 | index within t
 // chunk, their vertices' bounding box) before any is looked at one by one.
 constexpr std::uint32_t kTrianglesPerCluster = 128;
 constexpr std::uint32_t kNoVertex = ~0u;
+
+// A vertex's outcode: not finite; outside one side of the view volume as the trivial
+// rejection tests it (all three corners outside one side: nothing drawn); behind one of the
+// planes the triangle is clipped against (the near and far planes, the guard band).
+enum : std::uint16_t {
+  kNotFinite = 1u << 0,
+  kOutRight = 1u << 1,   // x > w
+  kOutLeft = 1u << 2,    // x < -w
+  kOutTop = 1u << 3,     // y > w
+  kOutBottom = 1u << 4,  // y < -w
+  kOutNear = 1u << 5,    // w < near
+  kOutFar = 1u << 6,     // w > far
+  kClipNear = 1u << 7,
+  kClipFar = 1u << 8,
+  kClipLeft = 1u << 9,
+  kClipRight = 1u << 10,
+  kClipBottom = 1u << 11,
+  kClipTop = 1u << 12,
+};
+constexpr std::uint16_t kOutAny = kOutRight | kOutLeft | kOutTop | kOutBottom | kOutNear | kOutFar;
+constexpr std::uint16_t kClipAny =
+    kClipNear | kClipFar | kClipLeft | kClipRight | kClipBottom | kClipTop;
 
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
@@ -134,6 +159,29 @@ bool box_outside(const Bounds& b, const FrameGeometry& g) {
          (std::isfinite(g.zfar) && least(rw, ow - g.zfar) > 0);  // w > far
 }
 
+// An allocator whose construct() with no arguments default-initialises: a triangle set up
+// in place is written field by field, and value-initialising it first (zeroing its 144
+// bytes, a rep stos) was a tenth of the set-up loop.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <typename U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using TriangleList = std::vector<SetupTriangle, DefaultInitAllocator<SetupTriangle>>;
+
 // Two workers set up chunks at once, and the tile phase then reads every chunk's output on
 // either core; each store into a line the other core read waits for the line to come back.
 // So a chunk keeps what it writes few and contiguous: bins in two flat arrays (a small heap
@@ -144,7 +192,7 @@ struct alignas(64) Chunk {  // its own cache lines: two workers fill neighbourin
   std::uint32_t mesh = 0, first_triangle = 0, triangle_count = 0;
   std::vector<Bounds> clusters;  // triangles [first + k * kTrianglesPerCluster, ...) each
   std::uint32_t box_culled = 0;  // this frame: triangles rejected with their box
-  std::vector<SetupTriangle> triangles;
+  TriangleList triangles;
   // Tile t's triangles (indices into triangles, in order) are
   // bin_items[bin_start[t] .. bin_start[t + 1]).
   std::vector<std::uint32_t> bin_start;
@@ -158,6 +206,9 @@ struct alignas(64) Chunk {  // its own cache lines: two workers fill neighbourin
   // Per frame, per vertex: snapped, where it is in front of the near plane (what an
   // unclipped triangle's corner needs; snapped once, not once per triangle using it).
   std::vector<ScreenVertex> screen;
+  // Per frame, per vertex: where it lies against the view volume and the clipping planes
+  // (kOut*, kClip*), so that a triangle's tests are three loads and two bitwise operations.
+  std::vector<std::uint16_t> outcode;
 
   std::span<const std::uint32_t> bin(std::size_t tile) const {
     return {bin_items.data() + bin_start[tile], bin_items.data() + bin_start[tile + 1]};
@@ -212,13 +263,23 @@ int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, Dist dist) {
 // push_back that first asks for ownership of the lines a few triangles ahead, so the wait
 // for lines the other core read in the last frame's tile phase overlaps the set-up's work:
 // the atrium at 1280x720 on two threads, 6.2 ms without it (6.5 on one thread), 4.5 with it.
-void push_prefetched(std::vector<SetupTriangle>& triangles, const SetupTriangle& t) {
+void push_prefetched(TriangleList& triangles, const SetupTriangle& t) {
   constexpr std::size_t kAhead = 8;
   if (triangles.size() + kAhead < triangles.capacity()) {
     const char* ahead = reinterpret_cast<const char*>(triangles.data() + triangles.size() + kAhead);
     for (std::size_t b = 0; b < sizeof(SetupTriangle); b += 64) __builtin_prefetch(ahead + b, 1);
   }
   triangles.push_back(t);
+}
+
+// The same for a triangle set up in place: the new last element, to be filled.
+SetupTriangle& emplace_prefetched(TriangleList& triangles) {
+  constexpr std::size_t kAhead = 8;
+  if (triangles.size() + kAhead < triangles.capacity()) {
+    const char* ahead = reinterpret_cast<const char*>(triangles.data() + triangles.size() + kAhead);
+    for (std::size_t b = 0; b < sizeof(SetupTriangle); b += 64) __builtin_prefetch(ahead + b, 1);
+  }
+  return triangles.emplace_back();
 }
 
 }  // namespace
@@ -297,6 +358,7 @@ struct Renderer::Impl {
         for (const std::uint32_t v : c.vertices) local_of[v] = kNoVertex;
         c.clip.resize(c.vertices.size());
         c.screen.resize(c.vertices.size());
+        c.outcode.resize(c.vertices.size());
         chunks.push_back(std::move(c));
       }
     }
@@ -321,10 +383,52 @@ struct Renderer::Impl {
                            glm::dot(g.row_w, p) + g.off_w};
       chunk.clip[v] = c;
       // Only an unclipped triangle reads this: all its corners finite and w - near >= 0.
-      const bool usable =
-          std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && c.z - g.znear >= 0.0f;
+      const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+      const bool usable = finite && c.z - g.znear >= 0.0f;
       chunk.screen[v] = usable ? snap(c.x, c.y, c.z, g) : ScreenVertex{0, 0, 0.0};
+      chunk.outcode[v] = finite ? vertex_outcode(c.x, c.y, c.z) : std::uint16_t{kNotFinite};
     }
+  }
+
+  // The tests of the per-triangle rejection and clipping, once per vertex (the same
+  // expressions: the clipping below evaluates them again on the polygon's vertices).
+  std::uint16_t vertex_outcode(float x, float y, float w) const {
+    const FrameGeometry& g = geometry;
+    const bool far_finite = std::isfinite(g.zfar);
+    const auto bit = [](bool b, std::uint16_t v) { return static_cast<std::uint16_t>(b ? v : 0); };
+    return bit(x > w, kOutRight) | bit(x < -w, kOutLeft) | bit(y > w, kOutTop) |
+           bit(y < -w, kOutBottom) | bit(w < g.znear, kOutNear) |
+           bit(far_finite && w > g.zfar, kOutFar) | bit(w - g.znear < 0.0f, kClipNear) |
+           bit(far_finite && g.zfar - w < 0.0f, kClipFar) |
+           bit(x + g.guard_x * w < 0.0f, kClipLeft) | bit(g.guard_x * w - x < 0.0f, kClipRight) |
+           bit(y + g.guard_y * w < 0.0f, kClipBottom) | bit(g.guard_y * w - y < 0.0f, kClipTop);
+  }
+
+  // Whether setup_triangle draws an unclipped triangle with these corners: not degenerate,
+  // front-facing unless double-sided, a pixel centre inside its box on screen. The same
+  // decisions without branches (a floor division by kSubpixel is an arithmetic shift), so
+  // that the loop over a chunk's triangles mispredicts once for a triangle at most: four in
+  // ten of the atrium's face away, at random.
+  bool drawn(const ScreenVertex (&sv)[3], bool double_sided) const {
+    const FrameGeometry& g = geometry;
+    const std::int64_t x0 = sv[0].x, x1 = sv[1].x, x2 = sv[2].x;
+    const std::int64_t y0 = sv[0].y, y1 = sv[1].y, y2 = sv[2].y;
+    const std::int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    const std::int64_t origin_x =
+        kSubpixel / 2 - static_cast<std::int64_t>(g.width) * kSubpixel / 2;
+    const std::int64_t origin_y =
+        static_cast<std::int64_t>(g.height) * kSubpixel / 2 - kSubpixel / 2;
+    const std::int64_t min_x = std::min(std::min(x0, x1), x2);
+    const std::int64_t max_x = std::max(std::max(x0, x1), x2);
+    const std::int64_t min_y = std::min(std::min(y0, y1), y2);
+    const std::int64_t max_y = std::max(std::max(y0, y1), y2);
+    const std::int64_t px0 = std::max<std::int64_t>(-((origin_x - min_x) >> kSubpixelBits), 0);
+    const std::int64_t px1 =
+        std::min<std::int64_t>((max_x - origin_x) >> kSubpixelBits, g.width - 1);
+    const std::int64_t row0 = std::max<std::int64_t>(-((max_y - origin_y) >> kSubpixelBits), 0);
+    const std::int64_t row1 =
+        std::min<std::int64_t>((origin_y - min_y) >> kSubpixelBits, g.height - 1);
+    return (area != 0) & ((area > 0) | double_sided) & (px0 <= px1) & (row0 <= row1);
   }
 
   // Culls and sets up one (possibly clipped) triangle from its snapped corners and where
@@ -429,9 +533,11 @@ struct Renderer::Impl {
     }
     const bool far_finite = std::isfinite(g.zfar);
     const std::int32_t material_index = material_slot(mesh.material);
+    const bool double_sided = materials[static_cast<std::size_t>(material_index)].double_sided;
     transform_vertices(chunk);
     const glm::vec3* cv = chunk.clip.data();
     const ScreenVertex* snapped = chunk.screen.data();
+    const std::uint16_t* outcodes = chunk.outcode.data();
     static constexpr glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (std::uint32_t k = 0; k < chunk.triangle_count; ++k) {
       if (k % kTrianglesPerCluster == 0 &&
@@ -441,26 +547,30 @@ struct Renderer::Impl {
         continue;
       }
       const std::uint32_t tri = chunk.first_triangle + k;
+      const std::uint32_t* corner = &chunk.local_indices[3 * static_cast<std::size_t>(k)];
+      const std::uint16_t o0 = outcodes[corner[0]], o1 = outcodes[corner[1]],
+                          o2 = outcodes[corner[2]];
+      const std::uint16_t any = o0 | o1 | o2;
+      if ((any & kNotFinite) != 0) continue;
+      // Trivial rejection: all three vertices outside one side of the view volume.
+      if ((o0 & o1 & o2 & kOutAny) != 0) continue;
+      const bool clip_needed = (any & kClipAny) != 0;
+      if (!clip_needed) {
+        const ScreenVertex corners[3] = {snapped[corner[0]], snapped[corner[1]],
+                                         snapped[corner[2]]};
+        if (!drawn(corners, double_sided)) continue;
+        // drawn() has made every decision of setup_triangle's: it fills the slot.
+        SetupTriangle& slot = emplace_prefetched(chunk.triangles);
+        if (!setup_triangle(corners, kCorners, chunk, tri, material_index, slot))
+          chunk.triangles.pop_back();
+        continue;
+      }
+      SetupTriangle st;
       ClipVertex v[3];
-      bool finite = true;
       for (int i = 0; i < 3; ++i) {
-        const glm::vec3 c = cv[chunk.local_indices[3 * k + static_cast<std::uint32_t>(i)]];
-        finite = finite && std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
+        const glm::vec3 c = cv[corner[i]];
         v[i] = {c.x, c.y, c.z, glm::vec3(i == 0, i == 1, i == 2)};
       }
-      if (!finite) continue;
-      // Trivial rejection: all three vertices outside one side of the view volume.
-      const auto all_out = [&](auto outside) {
-        return outside(v[0]) && outside(v[1]) && outside(v[2]);
-      };
-      if (all_out([](const ClipVertex& p) { return p.x > p.w; }) ||
-          all_out([](const ClipVertex& p) { return p.x < -p.w; }) ||
-          all_out([](const ClipVertex& p) { return p.y > p.w; }) ||
-          all_out([](const ClipVertex& p) { return p.y < -p.w; }) ||
-          all_out([&](const ClipVertex& p) { return p.w < g.znear; }) ||
-          (far_finite && all_out([&](const ClipVertex& p) { return p.w > g.zfar; })))
-        continue;
-
       const auto needs = [&](auto dist) {
         return dist(v[0]) < 0 || dist(v[1]) < 0 || dist(v[2]) < 0;
       };
@@ -470,16 +580,6 @@ struct Renderer::Impl {
       const auto d_right = [&](const ClipVertex& p) { return g.guard_x * p.w - p.x; };
       const auto d_bottom = [&](const ClipVertex& p) { return p.y + g.guard_y * p.w; };
       const auto d_top = [&](const ClipVertex& p) { return g.guard_y * p.w - p.y; };
-      const bool clip_needed = needs(d_near) || (far_finite && needs(d_far)) || needs(d_left) ||
-                               needs(d_right) || needs(d_bottom) || needs(d_top);
-      SetupTriangle st;
-      if (!clip_needed) {
-        const std::uint32_t* idx = &chunk.local_indices[3 * static_cast<std::size_t>(k)];
-        const ScreenVertex corners[3] = {snapped[idx[0]], snapped[idx[1]], snapped[idx[2]]};
-        if (setup_triangle(corners, kCorners, chunk, tri, material_index, st))
-          push_prefetched(chunk.triangles, st);
-        continue;
-      }
       // Homogeneous clipping: the near plane for real, the guard band for the rest.
       ClipVertex buf_a[12], buf_b[12];
       int n = 3;
