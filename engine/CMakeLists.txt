@@ -16,6 +16,7 @@ add_library(engine
   src/gltf/nodes.cpp
   src/renderer.cpp
   src/raster_simd.cpp
+  src/vertex_simd.cpp
   src/texture.cpp
   src/tile_pool.cpp
   src/thin_lens.cpp

@@ -23,6 +23,56 @@ inline constexpr float kGuardBandPixels = 8192.0f;
 inline constexpr int kMaxFrameSize = 8192;
 inline constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
 
+// The frustum of one frame: what the set-up needs from the camera.
+struct FrameGeometry {
+  glm::vec3 row_x, row_y, row_w;  // world -> clip rows
+  float off_x, off_y, off_w;
+  float znear, zfar;
+  float guard_x, guard_y;  // guard band as multiples of W
+  int width, height;
+};
+
+// A vertex's outcode: not finite; outside one side of the view volume as the trivial
+// rejection tests it (all three corners outside one side: nothing drawn); behind one of the
+// planes the triangle is clipped against (the near and far planes, the guard band).
+enum : std::uint16_t {
+  kNotFinite = 1u << 0,
+  kOutRight = 1u << 1,   // x > w
+  kOutLeft = 1u << 2,    // x < -w
+  kOutTop = 1u << 3,     // y > w
+  kOutBottom = 1u << 4,  // y < -w
+  kOutNear = 1u << 5,    // w < near
+  kOutFar = 1u << 6,     // w > far
+  kClipNear = 1u << 7,
+  kClipFar = 1u << 8,
+  kClipLeft = 1u << 9,
+  kClipRight = 1u << 10,
+  kClipBottom = 1u << 11,
+  kClipTop = 1u << 12,
+};
+constexpr std::uint16_t kOutAny = kOutRight | kOutLeft | kOutTop | kOutBottom | kOutNear | kOutFar;
+constexpr std::uint16_t kClipAny =
+    kClipNear | kClipFar | kClipLeft | kClipRight | kClipBottom | kClipTop;
+
+// The set-up's per-vertex work for a chunk, vectorised: each vertex to clip space (X, Y, W),
+// its outcode, and where W is at least the near plane and all is finite its snapped
+// position (sub-pixels from the viewport centre, y up) and q = 1 / W; elsewhere 0, 0, 0.
+// The same operations in the same order as the scalar snap of a clipped polygon's vertices.
+struct VertexTransformJob {
+  const glm::vec3* positions;     // the mesh's
+  const std::uint32_t* vertices;  // indices into positions
+  std::size_t count;
+  FrameGeometry geometry;
+  float* clip_x;
+  float* clip_y;
+  float* clip_w;
+  std::int32_t* screen_x;
+  std::int32_t* screen_y;
+  double* screen_q;
+  std::uint16_t* outcode;
+};
+void transform_vertices(const VertexTransformJob& job);
+
 // One screen-space triangle after clipping, culling and snapping, ready to rasterise.
 // Edge i is inside where a[i] * px + b[i] * row + c[i] >= 0 for integer pixel column px and
 // row (row 0 at the top); the top-left rule is folded into c.

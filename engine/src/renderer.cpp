@@ -52,28 +52,6 @@ constexpr int kChunkShift = 20;  // visibility id = chunk << 20 | index within t
 constexpr std::uint32_t kTrianglesPerCluster = 128;
 constexpr std::uint32_t kNoVertex = ~0u;
 
-// A vertex's outcode: not finite; outside one side of the view volume as the trivial
-// rejection tests it (all three corners outside one side: nothing drawn); behind one of the
-// planes the triangle is clipped against (the near and far planes, the guard band).
-enum : std::uint16_t {
-  kNotFinite = 1u << 0,
-  kOutRight = 1u << 1,   // x > w
-  kOutLeft = 1u << 2,    // x < -w
-  kOutTop = 1u << 3,     // y > w
-  kOutBottom = 1u << 4,  // y < -w
-  kOutNear = 1u << 5,    // w < near
-  kOutFar = 1u << 6,     // w > far
-  kClipNear = 1u << 7,
-  kClipFar = 1u << 8,
-  kClipLeft = 1u << 9,
-  kClipRight = 1u << 10,
-  kClipBottom = 1u << 11,
-  kClipTop = 1u << 12,
-};
-constexpr std::uint16_t kOutAny = kOutRight | kOutLeft | kOutTop | kOutBottom | kOutNear | kOutFar;
-constexpr std::uint16_t kClipAny =
-    kClipNear | kClipFar | kClipLeft | kClipRight | kClipBottom | kClipTop;
-
 std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
   if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
@@ -93,15 +71,6 @@ inline std::int64_t round_half_away(float x) {
 struct ClipVertex {
   float x, y, w;
   glm::vec3 bary;
-};
-
-// The frustum of one frame: what the set-up needs from the camera.
-struct FrameGeometry {
-  glm::vec3 row_x, row_y, row_w;  // world -> clip rows
-  float off_x, off_y, off_w;
-  float znear, zfar;
-  float guard_x, guard_y;  // guard band as multiples of W
-  int width, height;
 };
 
 // A vertex snapped to the sub-pixel grid (relative to the viewport centre, y up) and its
@@ -202,12 +171,13 @@ struct alignas(64) Chunk {  // its own cache lines: two workers fill neighbourin
   // neighbouring chunk is transformed by both, to the same numbers).
   std::vector<std::uint32_t> vertices;       // the mesh's vertex indices, in order of first use
   std::vector<std::uint32_t> local_indices;  // per triangle corner: an index into vertices
-  std::vector<glm::vec3> clip;               // per frame, per vertex: (X, Y, W)
-  // Per frame, per vertex: snapped, where it is in front of the near plane (what an
-  // unclipped triangle's corner needs; snapped once, not once per triangle using it).
-  std::vector<ScreenVertex> screen;
-  // Per frame, per vertex: where it lies against the view volume and the clipping planes
-  // (kOut*, kClip*), so that a triangle's tests are three loads and two bitwise operations.
+  // Per frame, per vertex (transform_vertices): clip space (X, Y, W); snapped, where it is
+  // finite and in front of the near plane (what an unclipped triangle's corner needs:
+  // snapped once, not once per triangle using it); and its outcode (kOut*, kClip*), so that
+  // a triangle's tests are three loads and two bitwise operations.
+  std::vector<float> clip_x, clip_y, clip_w;
+  std::vector<std::int32_t> screen_x, screen_y;
+  std::vector<double> screen_q;
   std::vector<std::uint16_t> outcode;
 
   std::span<const std::uint32_t> bin(std::size_t tile) const {
@@ -356,8 +326,10 @@ struct Renderer::Impl {
           c.local_indices.push_back(local);
         }
         for (const std::uint32_t v : c.vertices) local_of[v] = kNoVertex;
-        c.clip.resize(c.vertices.size());
-        c.screen.resize(c.vertices.size());
+        for (auto* plane : {&c.clip_x, &c.clip_y, &c.clip_w}) plane->resize(c.vertices.size());
+        c.screen_x.resize(c.vertices.size());
+        c.screen_y.resize(c.vertices.size());
+        c.screen_q.resize(c.vertices.size());
         c.outcode.resize(c.vertices.size());
         chunks.push_back(std::move(c));
       }
@@ -375,33 +347,18 @@ struct Renderer::Impl {
   }
 
   void transform_vertices(Chunk& chunk) const {
-    const Mesh& mesh = scene.meshes[chunk.mesh];
-    const FrameGeometry& g = geometry;
-    for (std::size_t v = 0; v < chunk.vertices.size(); ++v) {
-      const glm::vec3 p = mesh.positions[chunk.vertices[v]];
-      const glm::vec3 c = {glm::dot(g.row_x, p) + g.off_x, glm::dot(g.row_y, p) + g.off_y,
-                           glm::dot(g.row_w, p) + g.off_w};
-      chunk.clip[v] = c;
-      // Only an unclipped triangle reads this: all its corners finite and w - near >= 0.
-      const bool finite = std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z);
-      const bool usable = finite && c.z - g.znear >= 0.0f;
-      chunk.screen[v] = usable ? snap(c.x, c.y, c.z, g) : ScreenVertex{0, 0, 0.0};
-      chunk.outcode[v] = finite ? vertex_outcode(c.x, c.y, c.z) : std::uint16_t{kNotFinite};
-    }
-  }
-
-  // The tests of the per-triangle rejection and clipping, once per vertex (the same
-  // expressions: the clipping below evaluates them again on the polygon's vertices).
-  std::uint16_t vertex_outcode(float x, float y, float w) const {
-    const FrameGeometry& g = geometry;
-    const bool far_finite = std::isfinite(g.zfar);
-    const auto bit = [](bool b, std::uint16_t v) { return static_cast<std::uint16_t>(b ? v : 0); };
-    return bit(x > w, kOutRight) | bit(x < -w, kOutLeft) | bit(y > w, kOutTop) |
-           bit(y < -w, kOutBottom) | bit(w < g.znear, kOutNear) |
-           bit(far_finite && w > g.zfar, kOutFar) | bit(w - g.znear < 0.0f, kClipNear) |
-           bit(far_finite && g.zfar - w < 0.0f, kClipFar) |
-           bit(x + g.guard_x * w < 0.0f, kClipLeft) | bit(g.guard_x * w - x < 0.0f, kClipRight) |
-           bit(y + g.guard_y * w < 0.0f, kClipBottom) | bit(g.guard_y * w - y < 0.0f, kClipTop);
+    const VertexTransformJob job{scene.meshes[chunk.mesh].positions.data(),
+                                 chunk.vertices.data(),
+                                 chunk.vertices.size(),
+                                 geometry,
+                                 chunk.clip_x.data(),
+                                 chunk.clip_y.data(),
+                                 chunk.clip_w.data(),
+                                 chunk.screen_x.data(),
+                                 chunk.screen_y.data(),
+                                 chunk.screen_q.data(),
+                                 chunk.outcode.data()};
+    detail::transform_vertices(job);
   }
 
   // Whether setup_triangle draws an unclipped triangle with these corners: not degenerate,
@@ -535,9 +492,10 @@ struct Renderer::Impl {
     const std::int32_t material_index = material_slot(mesh.material);
     const bool double_sided = materials[static_cast<std::size_t>(material_index)].double_sided;
     transform_vertices(chunk);
-    const glm::vec3* cv = chunk.clip.data();
-    const ScreenVertex* snapped = chunk.screen.data();
     const std::uint16_t* outcodes = chunk.outcode.data();
+    const auto snapped = [&](std::uint32_t v) {
+      return ScreenVertex{chunk.screen_x[v], chunk.screen_y[v], chunk.screen_q[v]};
+    };
     static constexpr glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (std::uint32_t k = 0; k < chunk.triangle_count; ++k) {
       if (k % kTrianglesPerCluster == 0 &&
@@ -556,8 +514,8 @@ struct Renderer::Impl {
       if ((o0 & o1 & o2 & kOutAny) != 0) continue;
       const bool clip_needed = (any & kClipAny) != 0;
       if (!clip_needed) {
-        const ScreenVertex corners[3] = {snapped[corner[0]], snapped[corner[1]],
-                                         snapped[corner[2]]};
+        const ScreenVertex corners[3] = {snapped(corner[0]), snapped(corner[1]),
+                                         snapped(corner[2])};
         if (!drawn(corners, double_sided)) continue;
         // drawn() has made every decision of setup_triangle's: it fills the slot.
         SetupTriangle& slot = emplace_prefetched(chunk.triangles);
@@ -568,8 +526,9 @@ struct Renderer::Impl {
       SetupTriangle st;
       ClipVertex v[3];
       for (int i = 0; i < 3; ++i) {
-        const glm::vec3 c = cv[corner[i]];
-        v[i] = {c.x, c.y, c.z, glm::vec3(i == 0, i == 1, i == 2)};
+        const std::uint32_t c = corner[i];
+        v[i] = {chunk.clip_x[c], chunk.clip_y[c], chunk.clip_w[c],
+                glm::vec3(i == 0, i == 1, i == 2)};
       }
       const auto needs = [&](auto dist) {
         return dist(v[0]) < 0 || dist(v[1]) < 0 || dist(v[2]) < 0;
