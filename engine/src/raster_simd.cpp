@@ -217,8 +217,14 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
     const int x0 = std::max(t.x0, job.tile_x0), x1 = std::min(t.x1, tile_x1);
     const int y0 = std::max(t.y0, job.tile_y0), y1 = std::min(t.y1, tile_y1);
     if (x0 > x1 || y0 > y1) continue;
-    // Start each row on a lane-aligned column of the tile so vectors never cross a tile row.
-    const int xs = job.tile_x0 + ((x0 - job.tile_x0) & ~(lanes - 1));
+    // Each row from a lane-aligned column of the tile, or, where the triangle's columns fit
+    // in one vector, from its first column (or as far right as a vector stays inside the
+    // tile's row): one vector a row instead of two where a narrow triangle straddles an
+    // aligned column. Which pixels a vector holds changes no pixel's tests.
+    const int aligned = job.tile_x0 + ((x0 - job.tile_x0) & ~(lanes - 1));
+    const int xs = x1 - x0 < lanes && x1 >= aligned + lanes
+                       ? std::min(x0, job.tile_x0 + kTileSize - lanes)
+                       : aligned;
     const auto tri_id = hn::BitCast(df, hn::Set(du, job.ids[k]));
     const VI past_last_column = hn::Set(di, x1 - xs + 1);
 
@@ -258,7 +264,7 @@ void RasterTile(const RasterTileJob& job, TileBuffers& tile) {
         if (!hn::AllFalse(di, inside)) {
           const int local = x - job.tile_x0;
           const VF q = hn::MulAdd(qa, hn::Add(hn::Set(df, static_cast<float>(x)), iota_f), q_row);
-          const VF zbuf = hn::Load(df, depth_row + local);
+          const VF zbuf = hn::LoadU(df, depth_row + local);
           auto pass = hn::And(hn::RebindMask(df, inside), hn::Gt(q, zbuf));
           if (t.alpha_mask && !hn::AllFalse(df, pass) && alpha_texture != nullptr) {
             // The cut-out test on all lanes at once: uv and its derivatives from the planes.
