@@ -107,6 +107,60 @@ TEST(Raster, FillRuleCoversEveryPixelExactlyOnce) {
   }
 }
 
+// A rotated grid of triangles a third of a pixel across, most with no pixel centre in them:
+// the set-up's box and facing tests must keep every one that holds a centre, so the grid
+// leaves no hole; turned over, it is culled unless its material is double-sided.
+TEST(Raster, SubPixelTrianglesLeaveNoHole) {
+  constexpr int kSize = 48;
+  const float pixel = 2.0f / kSize;  // frame units on z = -1
+  const int n = 36;                  // 12 pixels across
+  const float spacing = pixel / 3.0f, angle = 0.3f;
+  const float c = std::cos(angle), s = std::sin(angle);
+  const auto point = [&](int i, int j) {
+    const float u = (static_cast<float>(i) - n / 2.0f) * spacing + 0.013f * pixel;
+    const float v = (static_cast<float>(j) - n / 2.0f) * spacing + 0.007f * pixel;
+    return glm::vec3(c * u - s * v, s * u + c * v, -1.0f);
+  };
+  for (const bool flipped : {false, true})
+    for (const bool double_sided : {false, true}) {
+      std::vector<glm::vec3> positions;
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const glm::vec3 a = point(i, j), b = point(i + 1, j), d = point(i + 1, j + 1),
+                          e = point(i, j + 1);
+          for (const glm::vec3& p : flipped ? std::vector<glm::vec3>{a, d, b, a, e, d}
+                                            : std::vector<glm::vec3>{a, b, d, a, d, e})
+            positions.push_back(p);
+        }
+      Scene scene;
+      scene.materials.push_back(engine::Material{});
+      scene.materials[0].double_sided = double_sided;
+      scene.meshes.push_back(triangle_mesh(positions, 0));
+      Renderer renderer(scene, 2);
+      Frame frame;
+      renderer.render(unit_camera(), settings(kSize, kSize), frame);
+      const bool drawn = !flipped || double_sided;
+      int inside = 0, missed = 0, stray = 0;
+      for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+          // The pixel centre in the grid's own (u, v), in pixels from its middle.
+          const float px = -1.0f + (static_cast<float>(x) + 0.5f) * pixel;
+          const float py = 1.0f - (static_cast<float>(y) + 0.5f) * pixel;
+          const float u = (c * px + s * py) / pixel, v = (-s * px + c * py) / pixel;
+          const float half = n * spacing / pixel / 2.0f;
+          if (std::abs(u) < half - 0.5f && std::abs(v) < half - 0.5f) {
+            ++inside;
+            missed += drawn != covered(frame, x, y);
+          } else if (std::abs(u) > half + 0.5f || std::abs(v) > half + 0.5f) {
+            stray += covered(frame, x, y);
+          }
+        }
+      EXPECT_GT(inside, 80);
+      EXPECT_EQ(missed, 0) << "flipped " << flipped << ", double-sided " << double_sided;
+      EXPECT_EQ(stray, 0) << "flipped " << flipped << ", double-sided " << double_sided;
+    }
+}
+
 // A vertex exactly on a pixel centre and edges through pixel centres: the top-left rule
 // decides, so two triangles sharing the edge still cover each centre once.
 TEST(Raster, FillRuleOnPixelCentres) {
