@@ -230,25 +230,25 @@ int clip_polygon(const ClipVertex* in, int n, ClipVertex* out, Dist dist) {
   return m;
 }
 
-// push_back that first asks for ownership of the lines a few triangles ahead, so the wait
-// for lines the other core read in the last frame's tile phase overlaps the set-up's work:
-// the atrium at 1280x720 on two threads, 6.2 ms without it (6.5 on one thread), 4.5 with it.
-void push_prefetched(TriangleList& triangles, const SetupTriangle& t) {
+// Asks for ownership of the lines a few triangles past the end, before each store, so the
+// wait for lines the other core read in the last frame's tile phase overlaps the set-up's
+// work: the atrium at 1280x720 on two threads, 6.2 ms without it (6.5 on one thread), 4.5
+// with it.
+void prefetch_ahead(const TriangleList& triangles) {
   constexpr std::size_t kAhead = 8;
   if (triangles.size() + kAhead < triangles.capacity()) {
     const char* ahead = reinterpret_cast<const char*>(triangles.data() + triangles.size() + kAhead);
     for (std::size_t b = 0; b < sizeof(SetupTriangle); b += 64) __builtin_prefetch(ahead + b, 1);
   }
+}
+void push_prefetched(TriangleList& triangles, const SetupTriangle& t) {
+  prefetch_ahead(triangles);
   triangles.push_back(t);
 }
 
 // The same for a triangle set up in place: the new last element, to be filled.
 SetupTriangle& emplace_prefetched(TriangleList& triangles) {
-  constexpr std::size_t kAhead = 8;
-  if (triangles.size() + kAhead < triangles.capacity()) {
-    const char* ahead = reinterpret_cast<const char*>(triangles.data() + triangles.size() + kAhead);
-    for (std::size_t b = 0; b < sizeof(SetupTriangle); b += 64) __builtin_prefetch(ahead + b, 1);
-  }
+  prefetch_ahead(triangles);
   return triangles.emplace_back();
 }
 
