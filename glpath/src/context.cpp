@@ -55,6 +55,14 @@ void keep_driver_mapped_for_leak_reports() {
 #endif
 }
 
+// eglTerminate for a display that gave no usable context: the libraries it loaded are kept
+// mapped first, as for a context made, or the driver's unfreed memory would be reported with
+// frames LeakSanitizer cannot name (the too-old-GL test's path).
+void terminate_unused(EGLDisplay display) {
+  keep_driver_mapped_for_leak_reports();
+  eglTerminate(display);
+}
+
 struct Candidate {
   EGLDisplay display;
   const char* name;
@@ -113,7 +121,7 @@ std::unique_ptr<Context> Context::headless() {
     const char* ext = eglQueryString(c.display, EGL_EXTENSIONS);
     if (!eglBindAPI(EGL_OPENGL_API)) {
       note("no desktop OpenGL API");
-      eglTerminate(c.display);
+      terminate_unused(c.display);
       continue;
     }
     // Without a surface the context needs no config where the driver allows it.
@@ -124,7 +132,7 @@ std::unique_ptr<Context> Context::headless() {
       EGLint n = 0;
       if (!eglChooseConfig(c.display, want, &config, 1, &n) || n < 1) {
         note("no OpenGL config");
-        eglTerminate(c.display);
+        terminate_unused(c.display);
         continue;
       }
     }
@@ -138,13 +146,13 @@ std::unique_ptr<Context> Context::headless() {
     EGLContext ctx = eglCreateContext(c.display, config, EGL_NO_CONTEXT, attribs);
     if (ctx == EGL_NO_CONTEXT) {
       note("GL 4.5 core refused; the driver offers " + offered_version(c.display, config));
-      eglTerminate(c.display);
+      terminate_unused(c.display);
       continue;
     }
     if (!eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
       note("cannot make a context current without a surface (" + hex(eglGetError()) + ")");
       eglDestroyContext(c.display, ctx);
-      eglTerminate(c.display);
+      terminate_unused(c.display);
       continue;
     }
     std::unique_ptr<Context> out(new Context);
@@ -155,6 +163,7 @@ std::unique_ptr<Context> Context::headless() {
       require_gl45();
     } catch (const GlUnavailable& e) {
       note(e.what());
+      keep_driver_mapped_for_leak_reports();
       continue;  // out's destructor releases the context
     }
     keep_driver_mapped_for_leak_reports();
