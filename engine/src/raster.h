@@ -59,8 +59,7 @@ constexpr std::uint16_t kClipAny =
 // position (sub-pixels from the viewport centre, y up) and q = 1 / W; elsewhere 0, 0, 0.
 // The same operations in the same order as the scalar snap of a clipped polygon's vertices.
 struct VertexTransformJob {
-  const glm::vec3* positions;     // the mesh's
-  const std::uint32_t* vertices;  // indices into positions
+  const glm::vec3* positions;  // count of them, in order
   std::size_t count;
   FrameGeometry geometry;
   float* clip_x;

@@ -167,10 +167,12 @@ struct alignas(64) Chunk {  // its own cache lines: two workers fill neighbourin
   std::vector<std::uint32_t> bin_start;
   std::vector<std::uint32_t> bin_items;
   std::vector<std::uint32_t> pair_tile, pair_triangle;  // what the sort reads
-  // The vertices its triangles use, transformed by the chunk itself (a vertex shared with a
-  // neighbouring chunk is transformed by both, to the same numbers).
-  std::vector<std::uint32_t> vertices;       // the mesh's vertex indices, in order of first use
-  std::vector<std::uint32_t> local_indices;  // per triangle corner: an index into vertices
+  // The positions of the vertices its triangles use, in order of first use, copied when the
+  // renderer is made (as the clusters' boxes are: a renderer draws the scene it was made
+  // for) so the transform reads them in order; transformed by the chunk itself (a vertex
+  // shared with a neighbouring chunk is transformed by both, to the same numbers).
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> local_indices;  // per triangle corner: an index into positions
   // Per frame, per vertex (transform_vertices): clip space (X, Y, W); snapped, where it is
   // finite and in front of the near plane (what an unclipped triangle's corner needs:
   // snapped once, not once per triangle using it); and its outcode (kOut*, kClip*), so that
@@ -317,20 +319,24 @@ struct Renderer::Impl {
           c.clusters.push_back(b);
         }
         c.local_indices.reserve(3 * static_cast<std::size_t>(c.triangle_count));
+        std::vector<std::uint32_t> used;  // the mesh's vertex indices, in order of first use
         for (std::uint32_t j = 3 * t; j < 3 * (t + c.triangle_count); ++j) {
           std::uint32_t& local = local_of[mesh.indices[j]];
           if (local == kNoVertex) {
-            local = static_cast<std::uint32_t>(c.vertices.size());
-            c.vertices.push_back(mesh.indices[j]);
+            local = static_cast<std::uint32_t>(used.size());
+            used.push_back(mesh.indices[j]);
           }
           c.local_indices.push_back(local);
         }
-        for (const std::uint32_t v : c.vertices) local_of[v] = kNoVertex;
-        for (auto* plane : {&c.clip_x, &c.clip_y, &c.clip_w}) plane->resize(c.vertices.size());
-        c.screen_x.resize(c.vertices.size());
-        c.screen_y.resize(c.vertices.size());
-        c.screen_q.resize(c.vertices.size());
-        c.outcode.resize(c.vertices.size());
+        for (const std::uint32_t v : used) {
+          local_of[v] = kNoVertex;
+          c.positions.push_back(mesh.positions[v]);
+        }
+        for (auto* plane : {&c.clip_x, &c.clip_y, &c.clip_w}) plane->resize(used.size());
+        c.screen_x.resize(used.size());
+        c.screen_y.resize(used.size());
+        c.screen_q.resize(used.size());
+        c.outcode.resize(used.size());
         chunks.push_back(std::move(c));
       }
     }
@@ -347,17 +353,11 @@ struct Renderer::Impl {
   }
 
   void transform_vertices(Chunk& chunk) const {
-    const VertexTransformJob job{scene.meshes[chunk.mesh].positions.data(),
-                                 chunk.vertices.data(),
-                                 chunk.vertices.size(),
-                                 geometry,
-                                 chunk.clip_x.data(),
-                                 chunk.clip_y.data(),
-                                 chunk.clip_w.data(),
-                                 chunk.screen_x.data(),
-                                 chunk.screen_y.data(),
-                                 chunk.screen_q.data(),
-                                 chunk.outcode.data()};
+    const VertexTransformJob job{
+        chunk.positions.data(), chunk.positions.size(), geometry,
+        chunk.clip_x.data(),    chunk.clip_y.data(),    chunk.clip_w.data(),
+        chunk.screen_x.data(),  chunk.screen_y.data(),  chunk.screen_q.data(),
+        chunk.outcode.data()};
     detail::transform_vertices(job);
   }
 

@@ -69,15 +69,16 @@ void TransformVertices(const VertexTransformJob& job) {
   constexpr float kLimit = kGuardBandPixels * kSubpixel;
   const VF limit = hn::Set(df, kLimit), neg_limit = hn::Set(df, -kLimit);
   const float* positions = reinterpret_cast<const float*>(job.positions);
-  alignas(64) std::int32_t index[hn::MaxLanes(di)];
+  alignas(64) float tail[3 * hn::MaxLanes(df)] = {};
   for (std::size_t v = 0; v < job.count; v += lanes) {
     const std::size_t n = std::min(lanes, job.count - v);
-    for (std::size_t l = 0; l < lanes; ++l)
-      index[l] = static_cast<std::int32_t>(3 * job.vertices[v + std::min(l, n - 1)]);
-    const VI at = hn::Load(di, index);
-    const VF px = hn::GatherIndex(df, positions, at);
-    const VF py = hn::GatherIndex(df, positions + 1, at);
-    const VF pz = hn::GatherIndex(df, positions + 2, at);
+    const float* xyz = positions + 3 * v;
+    if (n < lanes) {  // the last vertices, padded with zeros (their lanes are not stored)
+      std::copy(xyz, xyz + 3 * n, tail);
+      xyz = tail;
+    }
+    VF px, py, pz;
+    hn::LoadInterleaved3(df, xyz, px, py, pz);
     const VF x = Row(g.row_x, g.off_x, px, py, pz);
     const VF y = Row(g.row_y, g.off_y, px, py, pz);
     const VF w = Row(g.row_w, g.off_w, px, py, pz);
