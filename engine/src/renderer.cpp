@@ -361,38 +361,45 @@ struct Renderer::Impl {
     detail::transform_vertices(job);
   }
 
+  // Pixel centres in the snapped frame: p = 256 * (px, -row) + origin.
+  std::int64_t origin_x() const {
+    return kSubpixel / 2 - static_cast<std::int64_t>(geometry.width) * kSubpixel / 2;
+  }
+  std::int64_t origin_y() const {
+    return static_cast<std::int64_t>(geometry.height) * kSubpixel / 2 - kSubpixel / 2;
+  }
+
+  // The pixels whose centres lie in a snapped box, clamped to the frame (x0 > x1 or y0 > y1:
+  // none). A floor division by kSubpixel is an arithmetic shift, so there are no branches.
+  struct PixelBox {
+    std::int64_t x0, x1, y0, y1;
+  };
+  PixelBox pixel_box(std::int64_t min_x, std::int64_t max_x, std::int64_t min_y,
+                     std::int64_t max_y) const {
+    const std::int64_t ox = origin_x(), oy = origin_y();
+    return {std::max<std::int64_t>(-((ox - min_x) >> kSubpixelBits), 0),  // ceil
+            std::min<std::int64_t>((max_x - ox) >> kSubpixelBits, geometry.width - 1),
+            std::max<std::int64_t>(-((max_y - oy) >> kSubpixelBits), 0),
+            std::min<std::int64_t>((oy - min_y) >> kSubpixelBits, geometry.height - 1)};
+  }
+
   // Whether setup_triangle draws an unclipped triangle with these corners: not degenerate,
   // front-facing unless double-sided, a pixel centre inside its box on screen. The same
-  // decisions without branches (a floor division by kSubpixel is an arithmetic shift), so
-  // that the loop over a chunk's triangles mispredicts once for a triangle at most: four in
-  // ten of the atrium's face away, at random.
+  // decisions without branches, so that the loop over a chunk's triangles mispredicts once
+  // for a triangle at most: four in ten of the atrium's face away, at random.
   bool drawn(const ScreenVertex (&sv)[3], bool double_sided) const {
-    const FrameGeometry& g = geometry;
     const std::int64_t x0 = sv[0].x, x1 = sv[1].x, x2 = sv[2].x;
     const std::int64_t y0 = sv[0].y, y1 = sv[1].y, y2 = sv[2].y;
     const std::int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
-    const std::int64_t origin_x =
-        kSubpixel / 2 - static_cast<std::int64_t>(g.width) * kSubpixel / 2;
-    const std::int64_t origin_y =
-        static_cast<std::int64_t>(g.height) * kSubpixel / 2 - kSubpixel / 2;
-    const std::int64_t min_x = std::min(std::min(x0, x1), x2);
-    const std::int64_t max_x = std::max(std::max(x0, x1), x2);
-    const std::int64_t min_y = std::min(std::min(y0, y1), y2);
-    const std::int64_t max_y = std::max(std::max(y0, y1), y2);
-    const std::int64_t px0 = std::max<std::int64_t>(-((origin_x - min_x) >> kSubpixelBits), 0);
-    const std::int64_t px1 =
-        std::min<std::int64_t>((max_x - origin_x) >> kSubpixelBits, g.width - 1);
-    const std::int64_t row0 = std::max<std::int64_t>(-((max_y - origin_y) >> kSubpixelBits), 0);
-    const std::int64_t row1 =
-        std::min<std::int64_t>((origin_y - min_y) >> kSubpixelBits, g.height - 1);
-    return (area != 0) & ((area > 0) | double_sided) & (px0 <= px1) & (row0 <= row1);
+    const PixelBox box = pixel_box(std::min(std::min(x0, x1), x2), std::max(std::max(x0, x1), x2),
+                                   std::min(std::min(y0, y1), y2), std::max(std::max(y0, y1), y2));
+    return (area != 0) & ((area > 0) | double_sided) & (box.x0 <= box.x1) & (box.y0 <= box.y1);
   }
 
   // Culls and sets up one (possibly clipped) triangle from its snapped corners and where
   // they lie on the source triangle; false when nothing is drawn.
   bool setup_triangle(const ScreenVertex (&sv)[3], const glm::vec3 (&bary)[3], const Chunk& chunk,
                       std::uint32_t source, std::int32_t material_index, SetupTriangle& t) const {
-    const FrameGeometry& g = geometry;
     const MaterialData& mat = materials[static_cast<std::size_t>(material_index)];
     const std::int64_t xs[3] = {sv[0].x, sv[1].x, sv[2].x};
     const std::int64_t ys[3] = {sv[0].y, sv[1].y, sv[2].y};
@@ -411,11 +418,7 @@ struct Renderer::Impl {
       Y[i] = ys[order[i]];
       t_bary[i] = bary[order[i]];
     }
-    // Pixel centres in the same fixed-point frame: p = 256 * (px, -row) + origin.
-    const std::int64_t origin_x =
-        kSubpixel / 2 - static_cast<std::int64_t>(g.width) * kSubpixel / 2;
-    const std::int64_t origin_y =
-        static_cast<std::int64_t>(g.height) * kSubpixel / 2 - kSubpixel / 2;
+    const std::int64_t origin_x = this->origin_x(), origin_y = this->origin_y();
     for (int e = 0; e < 3; ++e) {
       const int a = e, b = (e + 1) % 3;
       const std::int64_t dx = X[b] - X[a], dy = Y[b] - Y[a];
@@ -429,14 +432,11 @@ struct Renderer::Impl {
     }
     const std::int64_t min_x = std::min({X[0], X[1], X[2]}), max_x = std::max({X[0], X[1], X[2]});
     const std::int64_t min_y = std::min({Y[0], Y[1], Y[2]}), max_y = std::max({Y[0], Y[1], Y[2]});
-    const std::int64_t px0 = -floor_div(-(min_x - origin_x), kSubpixel);  // ceil
-    const std::int64_t px1 = floor_div(max_x - origin_x, kSubpixel);
-    const std::int64_t row0 = -floor_div(-(origin_y - max_y), kSubpixel);
-    const std::int64_t row1 = floor_div(origin_y - min_y, kSubpixel);
-    t.x0 = static_cast<std::int32_t>(std::max<std::int64_t>(px0, 0));
-    t.x1 = static_cast<std::int32_t>(std::min<std::int64_t>(px1, g.width - 1));
-    t.y0 = static_cast<std::int32_t>(std::max<std::int64_t>(row0, 0));
-    t.y1 = static_cast<std::int32_t>(std::min<std::int64_t>(row1, g.height - 1));
+    const PixelBox box = pixel_box(min_x, max_x, min_y, max_y);
+    t.x0 = static_cast<std::int32_t>(box.x0);
+    t.x1 = static_cast<std::int32_t>(box.x1);
+    t.y0 = static_cast<std::int32_t>(box.y0);
+    t.y1 = static_cast<std::int32_t>(box.y1);
     if (t.x0 > t.x1 || t.y0 > t.y1) return false;
 
     // Attribute planes over (column, row) from the snapped positions: each vertex's value
