@@ -653,11 +653,21 @@ void SplatRows(const LayeredTables& t, const CocParams& lens, ConstImageView hal
   }
 }
 
+// Mirrors layered_highlights.glsl's layeredLuminance, Lanes(d) texels from (x, y) on.
+template <class D>
+HWY_INLINE hn::Vec<D> Luminance(D d, const ConstRgbView& half, int x, int y) {
+  return hn::Add(hn::Add(hn::Mul(hn::Set(d, 0.2126f), hn::LoadU(d, half.c[0].row(y) + x)),
+                         hn::Mul(hn::Set(d, 0.7152f), hn::LoadU(d, half.c[1].row(y) + x))),
+                 hn::Mul(hn::Set(d, 0.0722f), hn::LoadU(d, half.c[2].row(y) + x)));
+}
+
 // layered.cpp's highlight_rows with a vector test first: a texel can be a highlight only when
 // its CoC is the near layer's least or more and its luminance, a weighted mean of its channels
-// (so no more than the largest), above kLayeredHighlightMin. The test is looser than the
-// shader's by a margin, so rounding never drops a texel, and the lanes it passes go through
-// the reference's own function: the same highlights, to the bit.
+// (so no more than the largest), above kLayeredHighlightMin, and (where its ring lies on the
+// image) at least half its ring darker than a quarter of it, the shader's test before its
+// median. The tests are looser than the shader's by a margin, so rounding never drops a
+// texel, and the lanes they pass go through the reference's own function: the same
+// highlights, to the bit.
 void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgbView& full,
                    const ConstRgbView& half, ConstImageView half_coc, ConstImageView share,
                    LayeredHighlights& h, int y0, int y1) {
@@ -668,6 +678,9 @@ void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgb
   glsl::LayeredHighlightShader s = ref::layered_highlight_shader(t, lens, full, half, half_coc);
   const V min_coc = hn::Set(d, glsl::kLayeredNearMinCoc * (1.0f - 1e-4f));
   const V min_lum = hn::Set(d, s.kLayeredHighlightMin * (1.0f - 1e-4f));
+  const int height = half_coc.height, ring = s.kLayeredHighlightRing;
+  const V ratio = hn::Set(d, s.kLayeredHighlightRatio), slack = hn::Set(d, 1e-4f);
+  const V one = hn::Set(d, 1.0f), ring_size = hn::Set(d, static_cast<float>(8 * ring));
   for (int y = y0; y < y1; ++y) {
     std::vector<LayeredHighlight>& row = h.rows[static_cast<std::size_t>(y)];
     row.clear();
@@ -676,9 +689,25 @@ void HighlightRows(const LayeredTables& t, const CocParams& lens, const ConstRgb
       const V brightest =
           hn::Max(hn::Max(hn::LoadU(d, half.c[0].row(y) + x), hn::LoadU(d, half.c[1].row(y) + x)),
                   hn::LoadU(d, half.c[2].row(y) + x));
-      const auto maybe = hn::And(hn::Ge(hn::Abs(hn::LoadU(d, half_coc.row(y) + x)), min_coc),
-                                 hn::Gt(brightest, min_lum));
+      auto maybe = hn::And(hn::Ge(hn::Abs(hn::LoadU(d, half_coc.row(y) + x)), min_coc),
+                           hn::Gt(brightest, min_lum));
       if (hn::AllFalse(d, maybe)) continue;
+      if (x >= ring && x + n + ring <= w && y >= ring && y + ring < height) {
+        // The whole ring on the image: a lane is a highlight only if at least half its ring is
+        // darker than a quarter of its luminance. Counted against a level a little above the
+        // shader's, so the count is never short and no highlight is dropped.
+        const V quarter = hn::Div(Luminance(d, half, x, y), ratio);
+        const V level = hn::Add(quarter, hn::Mul(hn::Abs(quarter), slack));
+        V darker = hn::Zero(d);
+        for (int dy = -ring; dy <= ring; ++dy)
+          for (int dx = -ring; dx <= ring; ++dx) {
+            if (std::abs(dx) < ring && std::abs(dy) < ring) continue;
+            darker = hn::Add(
+                darker, hn::IfThenElseZero(hn::Lt(Luminance(d, half, x + dx, y + dy), level), one));
+          }
+        maybe = hn::And(maybe, hn::Ge(hn::Add(darker, darker), ring_size));
+        if (hn::AllFalse(d, maybe)) continue;
+      }
       HWY_ALIGN std::int32_t lanes[2 * kLayeredTileHalf * 4];
       hn::Store(hn::VecFromMask(hn::RebindToSigned<decltype(d)>(),
                                 hn::RebindMask(hn::RebindToSigned<decltype(d)>(), maybe)),
