@@ -289,10 +289,25 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       done = 1;
       const bool whole = x + n <= w;
       const hn::RebindToSigned<decltype(d)> di;
+      // Away from the row's ends a block's texels are the n from x / 2 - 1 on, each twice
+      // (lane j takes texel (j + 1) / 2 on the left, one more on the right): one load and two
+      // permutes instead of two gathers, which cost this much a lane on some CPUs.
+      const int first = x / 2 - 1;
+      const bool interior = whole && n >= 4 && first >= 0 && first + n <= hw;
+      const auto left =
+          hn::IndicesFromVec(d, hn::ShiftRight<1>(hn::Add(hn::Iota(di, 0), hn::Set(di, 1))));
+      const auto right =
+          hn::IndicesFromVec(d, hn::ShiftRight<1>(hn::Add(hn::Iota(di, 0), hn::Set(di, 3))));
       for (int k = 0; k < kSpreadPlanes; ++k) {
         const float* src = planes[static_cast<std::size_t>(k)].row(q);
         float* lo = r->values.data() + static_cast<std::ptrdiff_t>(2 * k) * w;
         float* hi = lo + w;
+        if (interior) {
+          const auto texels = hn::LoadU(d, src + first);
+          hn::StoreU(hn::TableLookupLanes(texels, left), d, lo + x);
+          hn::StoreU(hn::TableLookupLanes(texels, right), d, hi + x);
+          continue;
+        }
         if (whole) {  // a gather per plane and side instead of 2 n scalar copies
           hn::StoreU(hn::GatherIndex(d, src, hn::LoadU(di, spread_lo.data() + x)), d, lo + x);
           hn::StoreU(hn::GatherIndex(d, src, hn::LoadU(di, spread_hi.data() + x)), d, hi + x);
