@@ -286,7 +286,8 @@ std::string bench_name(std::string pass) {
   return pass;
 }
 
-// The passes every method runs, around the method's own.
+// The passes every method runs, around the method's own, by name: the byte and flop models
+// below take a method's own downsample or composite (layered's) for the shared one.
 bool shared_pass(const std::string& name) {
   return name == "coc" || name == "downsample" || name == "composite";
 }
@@ -812,10 +813,11 @@ void register_all() {
                                  "/threads:" + std::to_string(n);
         bool first = true;
         for (const MethodSpec& m : pass_methods) {
-          const std::vector<std::string> names =
-              DepthOfField(settings_for(m, Target::Scalar, 1)).pass_names();
+          const DepthOfField probe(settings_for(m, Target::Scalar, 1));
+          const std::vector<std::string>& names = probe.pass_names();
           for (std::size_t i = 0; i < names.size(); ++i) {
-            const bool any = shared_pass(names[i]);
+            // A method's own downsample or composite is its row, not the shared pass's.
+            const bool any = probe.pass_is_shared(i);
             if (any && !first) continue;  // method-independent: measured with the first method
             add("pass/" + bench_name(names[i]) + "/" + (any ? "any" : m.name) + tail,
                 [m, t, n, w = w, h = h, i](benchmark::State& st) {

@@ -388,4 +388,13 @@ TEST(Registry, DescribeAndPassNamesComeFromTheMethod) {
   ASSERT_EQ(t.passes.size(), layered.pass_names().size());
   for (std::size_t i = 0; i < t.passes.size(); ++i)
     EXPECT_EQ(t.passes[i].name, layered.pass_names()[i]);
+  // The shared passes: the Gaussian's CoC, downsample and composite; none of layered's, whose
+  // downsample and composite are its own under the same names, and whose CoC is full-res.
+  for (std::size_t i = 0; i < dof.pass_names().size(); ++i)
+    EXPECT_EQ(dof.pass_is_shared(i), dof.pass_names()[i] != "blur") << i;
+  ASSERT_EQ(layered.pass_names()[1], "downsample");
+  ASSERT_EQ(layered.pass_names().back(), "composite");
+  for (std::size_t i = 0; i < layered.pass_names().size(); ++i)
+    EXPECT_FALSE(layered.pass_is_shared(i)) << layered.pass_names()[i];
+  EXPECT_FALSE(layered.pass_is_shared(layered.pass_names().size()));
 }

@@ -248,6 +248,13 @@ DepthOfField::DepthOfField(const DofSettings& settings) : settings_(settings) {
 
 DepthOfField::~DepthOfField() = default;
 
+bool DepthOfField::pass_is_shared(std::size_t index) const {
+  if (index >= pass_names_.size()) return false;
+  if (index == 0) return !full_coc_;  // the quarter-res CoC straight from the depth
+  if (index == 1 && !downsamples_) return true;
+  return index + 1 == pass_names_.size() && !composites_;
+}
+
 void DepthOfField::prepare(int width, int height) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("image size must be positive");
   if (width == width_ && height == height_) return;

@@ -137,6 +137,10 @@ class BOKEH_API DepthOfField {
   };
   void prepare(int width, int height);
   const std::vector<std::string>& pass_names() const { return pass_names_; }
+  // Whether pass `index` is a shared pass doing what it does for every method that uses it:
+  // "coc", "downsample" and "composite", unless the method makes its own downsample or
+  // composite under those names (and then reads a full-res CoC, which its "coc" makes).
+  bool pass_is_shared(std::size_t index) const;
   void run_pass(std::size_t index, const FrameIo& io);
   // The shared passes by name, and the method's passes all together (pass_downsample and
   // pass_composite throw for a method that does that in its own passes: run_pass runs every
