@@ -291,7 +291,8 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       const hn::RebindToSigned<decltype(d)> di;
       // Away from the row's ends a block's texels are the n from x / 2 - 1 on, each twice
       // (lane j takes texel (j + 1) / 2 on the left, one more on the right): one load and two
-      // permutes instead of two gathers, which cost this much a lane on some CPUs.
+      // permutes instead of two gathers, which are slow on some CPUs (on Zen 5 a 16-lane
+      // gather takes 20-28 cycles; these gathers were half the composite's time).
       const int first = x / 2 - 1;
       const bool interior = whole && n >= 4 && first >= 0 && first + n <= hw;
       const auto left =
