@@ -295,15 +295,17 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       // gather takes 20-28 cycles; these gathers were half the composite's time).
       const int first = x / 2 - 1;
       const bool interior = whole && n >= 4 && first >= 0 && first + n <= hw;
-      const auto left =
-          hn::IndicesFromVec(d, hn::ShiftRight<1>(hn::Add(hn::Iota(di, 0), hn::Set(di, 1))));
-      const auto right =
-          hn::IndicesFromVec(d, hn::ShiftRight<1>(hn::Add(hn::Iota(di, 0), hn::Set(di, 3))));
       for (int k = 0; k < kSpreadPlanes; ++k) {
         const float* src = planes[static_cast<std::size_t>(k)].row(q);
         float* lo = r->values.data() + static_cast<std::ptrdiff_t>(2 * k) * w;
         float* hi = lo + w;
         if (interior) {
+          // Made here, not once above: with fewer than 4 lanes the right-hand indices would
+          // leave the vector, which Highway's debug builds reject even unused.
+          const auto left =
+              hn::IndicesFromVec(d, hn::ShiftRight<1>(hn::Add(hn::Iota(di, 0), hn::Set(di, 1))));
+          const auto right =
+              hn::IndicesFromVec(d, hn::ShiftRight<1>(hn::Add(hn::Iota(di, 0), hn::Set(di, 3))));
           const auto texels = hn::LoadU(d, src + first);
           hn::StoreU(hn::TableLookupLanes(texels, left), d, lo + x);
           hn::StoreU(hn::TableLookupLanes(texels, right), d, hi + x);
