@@ -324,6 +324,17 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
     }
     return r->values.data();
   };
+  // The slight gather's tap distances, computed as once per tap before, for |dx|, |dy| up to
+  // the largest dense reach.
+  const int slight_max = static_cast<int>(std::floor(glsl::kLayeredSlightMaxRadius + 0.5f));
+  std::vector<float> tap_dists(
+      static_cast<std::size_t>((2 * slight_max + 1) * (2 * slight_max + 1)));
+  for (int dy = -slight_max; dy <= slight_max; ++dy)
+    for (int dx = -slight_max; dx <= slight_max; ++dx)
+      tap_dists[static_cast<std::size_t>((dy + slight_max) * (2 * slight_max + 1) + dx +
+                                         slight_max)] =
+          std::sqrt(static_cast<float>(dx * dx + dy * dy));
+  const auto all_lanes = hn::FirstN(d, static_cast<std::size_t>(n));
   for (int y = y0; y < y1; ++y) {
     // layeredTaps along y: the row's quarter-res rows and fraction, as sampling.glsl's
     // bilinearTaps gives them.
@@ -362,28 +373,53 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
             hn::Lt(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightTo)),
             hn::Mul(hn::Max(hn::Abs(c), hn::Set(d, glsl::kLayeredNearMinCoc)), hn::Set(d, 0.5f)));
         const float tap_limit = hn::GetLane(hn::MaxOfLanes(d, slight_radius)) + 0.5f + 0.01f;
-        for (int dy = -dense; dy <= dense; ++dy)
-          for (int dx = -dense; dx <= dense; ++dx) {
-            const float tap_dist = std::sqrt(static_cast<float>(dx * dx + dy * dy));
-            const int qx = x + dx, qy = y + dy;
-            // Taps off the image are skipped, as the reference skips them: a row wholly, lanes
-            // of a tap that straddles the left or right edge by loading 0 with weight 0 (a CoC
-            // of 0 at a pixel's distance would weigh 0 too; the mask does not rely on it).
-            if (tap_dist >= tap_limit || qy < 0 || qy >= h) continue;
-            const bool straddles = qx < 0 || qx + n > w;
-            auto load = [&](ConstImageView plane) { return LoadClipped(d, plane, qx, qy); };
-            const V qc = load(coc);
-            const V dist = hn::Set(d, tap_dist);
-            V wt = hn::IfThenZeroElse(
-                hn::Le(qc, near_min),
-                SampleWeight(d, qc, c, c_radius, 0.5f, dist, 1.0f, hn::Set(d, 1.0f), 3.14159265f));
-            if (straddles) wt = hn::IfThenElseZero(LanesOnImage(d, qx, w), wt);
-            sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, load(color.c[0]))));
-            sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, load(color.c[1]))));
-            sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, load(color.c[2]))));
-            sw = hn::Add(sw, wt);
-            if (dx != 0 || dy != 0) others = hn::Add(others, wt);
+        // One tap's weight and sums; `clip`: only the lanes of `on_image` count.
+        const auto add_tap = [&](V qc, float tap_dist, V r, V g, V b, bool centre, bool clip,
+                                 hn::Mask<decltype(d)> on_image) {
+          V wt = hn::IfThenZeroElse(hn::Le(qc, near_min),
+                                    SampleWeight(d, qc, c, c_radius, 0.5f, hn::Set(d, tap_dist),
+                                                 1.0f, hn::Set(d, 1.0f), 3.14159265f));
+          if (clip) wt = hn::IfThenElseZero(on_image, wt);
+          sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, r)));
+          sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, g)));
+          sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, b)));
+          sw = hn::Add(sw, wt);
+          if (!centre) others = hn::Add(others, wt);
+        };
+        // Where every tap of a row lies on the image for every lane (all but the frame's left
+        // and right edges), its taps are plain loads along four row pointers.
+        const bool columns_inside = x - dense >= 0 && x + n + dense <= w;
+        for (int dy = -dense; dy <= dense; ++dy) {
+          const int qy = y + dy;
+          // A row off the image is off it for every lane: skipped, as the reference skips it.
+          if (qy < 0 || qy >= h) continue;
+          const float* dist_row = tap_dists.data() + (dy + slight_max) * (2 * slight_max + 1);
+          if (columns_inside) {
+            const float* qc_at = coc.row(qy) + x;
+            const float* r_at = color.c[0].row(qy) + x;
+            const float* g_at = color.c[1].row(qy) + x;
+            const float* b_at = color.c[2].row(qy) + x;
+            for (int dx = -dense; dx <= dense; ++dx) {
+              const float tap_dist = dist_row[dx + slight_max];
+              if (tap_dist >= tap_limit) continue;
+              add_tap(hn::LoadU(d, qc_at + dx), tap_dist, hn::LoadU(d, r_at + dx),
+                      hn::LoadU(d, g_at + dx), hn::LoadU(d, b_at + dx), dx == 0 && dy == 0, false,
+                      all_lanes);
+            }
+            continue;
           }
+          for (int dx = -dense; dx <= dense; ++dx) {
+            const float tap_dist = dist_row[dx + slight_max];
+            if (tap_dist >= tap_limit) continue;
+            // Lanes of a tap that straddles the left or right edge load 0 and weigh 0, as the
+            // reference skips them (a CoC of 0 at a pixel's distance would weigh 0 too; the mask
+            // does not rely on it).
+            const int qx = x + dx;
+            auto load = [&](ConstImageView plane) { return LoadClipped(d, plane, qx, qy); };
+            add_tap(load(coc), tap_dist, load(color.c[0]), load(color.c[1]), load(color.c[2]),
+                    dx == 0 && dy == 0, true, LanesOnImage(d, qx, w));
+          }
+        }
         // Nothing else reaches a lane's pixel: itself, exactly, as the reference.
         const auto has = hn::Gt(others, hn::Zero(d));
         const V* sums[3] = {&sr, &sg, &sb};
