@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "methods/layered/layered.h"
@@ -335,7 +336,29 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
                                          slight_max)] =
           std::sqrt(static_cast<float>(dx * dx + dy * dy));
   const auto all_lanes = hn::FirstN(d, static_cast<std::size_t>(n));
+  // Whether a colour row needs no sanitising (every value finite and within kMaxColor, where
+  // SanitizeColor returns it unchanged), found when a tap first reads it; -1: not yet known.
+  std::vector<signed char> row_clean(static_cast<std::size_t>(h), -1);
+  const V max_color = hn::Set(d, glsl::kMaxColor);
+  auto clean = [&](int qy) {
+    signed char& known = row_clean[static_cast<std::size_t>(qy)];
+    if (known < 0) {
+      bool ok = true;
+      for (int ch = 0; ch < 3 && ok; ++ch) {
+        const float* row = color.c[ch].row(qy);
+        int i = 0;
+        for (; i + n <= w && ok; i += n)  // Le is false for NaN
+          ok = hn::AllTrue(d, hn::Le(hn::Abs(hn::LoadU(d, row + i)), max_color));
+        for (; i < w && ok; ++i) ok = std::abs(row[i]) <= glsl::kMaxColor;
+      }
+      known = ok ? 1 : 0;
+    }
+    return known == 1;
+  };
   for (int y = y0; y < y1; ++y) {
+    // Whether every row the slight gather's taps can read from here is clean (their colours
+    // then skip SanitizeColor, which would return them unchanged), found when first needed.
+    int taps_clean = -1;
     // layeredTaps along y: the row's quarter-res rows and fraction, as sampling.glsl's
     // bilinearTaps gives them.
     const int iy = y / 2 + ((y & 1) != 0 ? 0 : -1);
@@ -374,15 +397,21 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
             hn::Mul(hn::Max(hn::Abs(c), hn::Set(d, glsl::kLayeredNearMinCoc)), hn::Set(d, 0.5f)));
         const float tap_limit = hn::GetLane(hn::MaxOfLanes(d, slight_radius)) + 0.5f + 0.01f;
         // One tap's weight and sums; `clip`: only the lanes of `on_image` count.
-        const auto add_tap = [&](V qc, float tap_dist, V r, V g, V b, bool centre, bool clip,
-                                 hn::Mask<decltype(d)> on_image) {
+        // `sanitize`: std::true_type, or std::false_type for colours known clean.
+        const auto add_tap = [&](auto sanitize, V qc, float tap_dist, V r, V g, V b, bool centre,
+                                 bool clip, hn::Mask<decltype(d)> on_image) {
+          if constexpr (decltype(sanitize)::value) {
+            r = SanitizeColor(d, r);
+            g = SanitizeColor(d, g);
+            b = SanitizeColor(d, b);
+          }
           V wt = hn::IfThenZeroElse(hn::Le(qc, near_min),
                                     SampleWeight(d, qc, c, c_radius, 0.5f, hn::Set(d, tap_dist),
                                                  1.0f, hn::Set(d, 1.0f), 3.14159265f));
           if (clip) wt = hn::IfThenElseZero(on_image, wt);
-          sr = hn::Add(sr, hn::Mul(wt, SanitizeColor(d, r)));
-          sg = hn::Add(sg, hn::Mul(wt, SanitizeColor(d, g)));
-          sb = hn::Add(sb, hn::Mul(wt, SanitizeColor(d, b)));
+          sr = hn::Add(sr, hn::Mul(wt, r));
+          sg = hn::Add(sg, hn::Mul(wt, g));
+          sb = hn::Add(sb, hn::Mul(wt, b));
           sw = hn::Add(sw, wt);
           if (!centre) others = hn::Add(others, wt);
         };
@@ -399,13 +428,25 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
             const float* r_at = color.c[0].row(qy) + x;
             const float* g_at = color.c[1].row(qy) + x;
             const float* b_at = color.c[2].row(qy) + x;
-            for (int dx = -dense; dx <= dense; ++dx) {
-              const float tap_dist = dist_row[dx + slight_max];
-              if (tap_dist >= tap_limit) continue;
-              add_tap(hn::LoadU(d, qc_at + dx), tap_dist, hn::LoadU(d, r_at + dx),
-                      hn::LoadU(d, g_at + dx), hn::LoadU(d, b_at + dx), dx == 0 && dy == 0, false,
-                      all_lanes);
+            auto taps = [&](auto sanitize) {
+              for (int dx = -dense; dx <= dense; ++dx) {
+                const float tap_dist = dist_row[dx + slight_max];
+                if (tap_dist >= tap_limit) continue;
+                add_tap(sanitize, hn::LoadU(d, qc_at + dx), tap_dist, hn::LoadU(d, r_at + dx),
+                        hn::LoadU(d, g_at + dx), hn::LoadU(d, b_at + dx), dx == 0 && dy == 0, false,
+                        all_lanes);
+              }
+            };
+            if (taps_clean < 0) {
+              taps_clean = 1;
+              for (int ry = std::max(y - slight_max, 0); ry <= std::min(y + slight_max, h - 1);
+                   ++ry)
+                if (!clean(ry)) taps_clean = 0;
             }
+            if (taps_clean == 1)
+              taps(std::false_type{});
+            else
+              taps(std::true_type{});
             continue;
           }
           for (int dx = -dense; dx <= dense; ++dx) {
@@ -416,8 +457,8 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
             // does not rely on it).
             const int qx = x + dx;
             auto load = [&](ConstImageView plane) { return LoadClipped(d, plane, qx, qy); };
-            add_tap(load(coc), tap_dist, load(color.c[0]), load(color.c[1]), load(color.c[2]),
-                    dx == 0 && dy == 0, true, LanesOnImage(d, qx, w));
+            add_tap(std::true_type{}, load(coc), tap_dist, load(color.c[0]), load(color.c[1]),
+                    load(color.c[2]), dx == 0 && dy == 0, true, LanesOnImage(d, qx, w));
           }
         }
         // Nothing else reaches a lane's pixel: itself, exactly, as the reference.
