@@ -325,8 +325,8 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
     }
     return r->values.data();
   };
-  // The slight gather's tap distances, computed as once per tap before, for |dx|, |dy| up to
-  // the largest dense reach.
+  // The slight gather's tap distances (the float square root the reference takes per tap),
+  // for |dx| and |dy| up to the largest dense reach.
   const int slight_max = static_cast<int>(std::floor(glsl::kLayeredSlightMaxRadius + 0.5f));
   std::vector<float> tap_dists(
       static_cast<std::size_t>((2 * slight_max + 1) * (2 * slight_max + 1)));
