@@ -84,23 +84,32 @@ double edge_fraction(double t, double r) {
   return segment / (3.14159265358979 * r * r);
 }
 
+// An in-focus wall at 5 m, its colour from wall(x, y, rgb), behind a red bar at a CoC of
+// bar_coc px (negative: near) down the frame's middle, within half_width px of its centre line.
+template <class Wall>
+Scene red_bar_before_wall(const ThinLens& lens, float half_width, float bar_coc, Wall wall) {
+  const float bar_depth = depth_for_coc(lens, bar_coc);
+  return make_scene([&](int x, int y, float rgb[3], float& d) {
+    d = 5.0f;
+    wall(x, y, rgb);
+    if (std::abs(x + 0.5f - kW / 2.0f) < half_width) {
+      d = bar_depth;
+      rgb[0] = 1.0f;
+      rgb[1] = 0.0f;
+      rgb[2] = 0.0f;
+    }
+  });
+}
+
 }  // namespace
 
 // A red bar 6 px wide at a CoC of 24 px before an in-focus wall: the wall shows through with
 // the opacity of the disc's area the bar covers (31.5 % at its centre line).
 TEST(Layered, ThinNearBarHasTheThinLensOpacity) {
   const ThinLens lens = lens_for(16.0f, 5.0f);
-  const float bar_depth = depth_for_coc(lens, -24.0f);
-  const Scene s = make_scene([&](int x, int y, float rgb[3], float& d) {
-    d = 5.0f;
+  const Scene s = red_bar_before_wall(lens, 3.0f, -24.0f, [](int x, int y, float rgb[3]) {
     rgb[2] = 1.0f;
     rgb[1] = ((x / 2 + y / 2) & 1) ? 0.5f : 0.0f;  // the wall's fine texture
-    if (std::abs(x + 0.5f - kW / 2.0f) < 3.0f) {
-      d = bar_depth;
-      rgb[0] = 1.0f;
-      rgb[1] = 0.0f;
-      rgb[2] = 0.0f;
-    }
   });
   for (Target t : available_targets()) {
     const RgbImage out = apply(s, lens, t);
@@ -117,6 +126,35 @@ TEST(Layered, ThinNearBarHasTheThinLensOpacity) {
     // And far from the bar it is the wall, sharp: its texture unchanged.
     for (int x = 20; x < 40; ++x)
       EXPECT_EQ(out.c[1].at(x, 64), s.color.c[1].at(x, 64)) << to_string(t) << " x " << x;
+  }
+}
+
+// A red wire 4 px wide at a CoC of 24 px before an in-focus wall of one-pixel stripes: through
+// the wire the wall shows its stripes, taken from the wall beside the wire, as the lens sees
+// it past the wire. A fill from the quarter-res far layer averages the stripes away.
+TEST(Layered, ThinNearWireShowsTheWallBehindItSharp) {
+  const ThinLens lens = lens_for(16.0f, 5.0f);
+  auto stripe = [](int y) { return (y & 1) ? 0.5f : 0.0f; };
+  const Scene s = red_bar_before_wall(lens, 2.0f, -24.0f, [&](int, int y, float rgb[3]) {
+    rgb[1] = stripe(y);
+    rgb[2] = 0.25f;
+  });
+  for (Target t : available_targets()) {
+    const RgbImage out = apply(s, lens, t);
+    for (int x : {kW / 2 - 1, kW / 2}) {
+      // The wire's opacity there is its red (the wall has none); the wall's share is the rest.
+      double opacity = 0, lit = 0, dark = 0;
+      for (int y = 32; y < 96; ++y) {
+        opacity += out.c[0].at(x, y) / 64.0;
+        (stripe(y) > 0 ? lit : dark) += out.c[1].at(x, y) / 32.0;
+      }
+      const double seen = (1.0 - opacity) * 0.5;  // the stripes' contrast behind a perfect fill
+      std::printf("%s x %d: wire opacity %.3f, stripes' contrast %.3f of %.3f\n", to_string(t), x,
+                  opacity, lit - dark, seen);
+      EXPECT_GT(opacity, 0.1) << to_string(t);
+      EXPECT_GT(lit - dark, 0.75 * seen) << to_string(t) << " x " << x;
+      EXPECT_LT(lit - dark, 1.01 * seen) << to_string(t) << " x " << x;
+    }
   }
 }
 

@@ -24,6 +24,15 @@ const float kLayeredSlightFrom = 4.0f;
 const float kLayeredSlightTo = 6.0f;
 // The full-res gather's largest radius (full-res px).
 const float kLayeredSlightMaxRadius = 3.0f;
+// Under a pixel of the near layer, how far (full-res px) the composite looks along each axis
+// for a pixel that is not near, and the far layer's own weight there (layeredBehindNearPixel).
+const int kLayeredFillReach = 4;
+const float kLayeredFillFarWeight = 0.05f;
+
+// The composite's four axes, left, right, up, down.
+ivec2 layeredFillStep(int axis) {
+  return axis == 0 ? ivec2(-1, 0) : axis == 1 ? ivec2(1, 0) : axis == 2 ? ivec2(0, -1) : ivec2(0, 1);
+}
 
 // A sample's radius as seen from a pixel with CoC centreCoc: its own, but no larger than the
 // pixel's when the sample lies behind it (a larger signed CoC is farther).

@@ -1,5 +1,6 @@
 // ---- composite, one full-res pixel: the near layer over the background, which is the sharp
-// pixel, the full-res gather where the blur is slight, or the far layer.
+// pixel, the full-res gather where the blur is slight, the far layer, or under a pixel of the
+// near layer itself what it hides (layeredBehindNearPixel).
 // Expects fullSize(), fullCoc(ivec2), sharpColor(ivec2), pixelReach(ivec2) (by full-res
 // pixel), halfSize(), nearTexel(ivec2) (rgba), farTexel(ivec2) (rgb), halfCoc(ivec2)
 // (quarter-res).
@@ -61,6 +62,35 @@ vec3 layeredSlightPixel(ivec2 p, float centreCoc, float reach) {
   return others > 0.0f ? vec3(sum) / sum.w : sanitizeColor3(sharpColor(p));
 }
 
+// What lies behind a pixel of the near layer, which hides it in the sharp frame: on each of the
+// four axes, the first pixel within kLayeredFillReach that is not near itself, weighing 1 / k^2
+// at k pixels; its sharp colour as far as it is in focus (the slight-blur range) and the far
+// layer as far as it is blurred. The far layer, with a small weight of its own, fills in where
+// no such pixel is close. A thin near wire then shows the wall behind it as the wall beside it
+// (the lens sees around the wire), not the quarter-res hole fill, which smeared the wall along
+// the wire.
+vec3 layeredBehindNearPixel(ivec2 p, vec3 far) {
+  ivec2 size = fullSize();
+  vec3 sharpSum = vec3(0.0f);
+  float farWeight = kLayeredFillFarWeight;
+  float sum = kLayeredFillFarWeight;
+  for (int axis = 0; axis < 4; ++axis)
+    for (int k = 1; k <= kLayeredFillReach; ++k) {
+      ivec2 q = p + k * layeredFillStep(axis);
+      if (q.x < 0 || q.y < 0 || q.x >= size.x || q.y >= size.y) break;
+      float c = fullCoc(q);
+      if (c <= -kLayeredNearMinCoc) continue;
+      float w = 1.0f / float(k * k);
+      float t = clamp((abs(c) - kLayeredSlightFrom) / (kLayeredSlightTo - kLayeredSlightFrom),
+                      0.0f, 1.0f);
+      sharpSum += (w * (1.0f - t)) * sanitizeColor3(sharpColor(q));
+      farWeight += w * t;
+      sum += w;
+      break;
+    }
+  return (sharpSum + farWeight * far) / sum;
+}
+
 vec3 layeredCompositePixel(ivec2 p) {
   // Sanitised as the shared composite does: a bad pixel must not stay NaN in a copied tile.
   vec3 sharp = sanitizeColor3(sharpColor(p));
@@ -69,8 +99,13 @@ vec3 layeredCompositePixel(ivec2 p) {
   float c = fullCoc(p);
   float t = clamp((abs(c) - kLayeredSlightFrom) / (kLayeredSlightTo - kLayeredSlightFrom), 0.0f,
                   1.0f);
-  vec3 base = t < 1.0f ? layeredSlightPixel(p, c, reach) : vec3(0.0f);
-  if (t > 0.0f) base = mix(base, layeredUpsampleFar(p, c), t);
+  vec3 base;
+  if (c <= -kLayeredNearMinCoc) {  // the near layer's own pixel: what it hides
+    base = layeredBehindNearPixel(p, layeredUpsampleFar(p, c));
+  } else {
+    base = t < 1.0f ? layeredSlightPixel(p, c, reach) : vec3(0.0f);
+    if (t > 0.0f) base = mix(base, layeredUpsampleFar(p, c), t);
+  }
   vec4 nearLayer = layeredUpsampleNear(p);
   return vec3(nearLayer) + (1.0f - nearLayer.w) * base;
 }

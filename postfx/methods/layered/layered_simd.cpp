@@ -10,6 +10,7 @@
 #define HWY_TARGET_INCLUDE "methods/layered/layered_simd.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <hwy/cache_control.h>
 #include <hwy/highway.h>
 
 #include <algorithm>
@@ -243,6 +244,75 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
   }
 }
 
+// layeredBehindNearPixel's sums for one vector of pixels: the colour sums, the far layer's
+// weight and the total weight, Lanes(d) values each in sums[0] to sums[4]. Its own function so a
+// profile shows its cost apart from the composite's (fence f/8 at 1920x1080: a tenth of the
+// chain's samples).
+template <class D>
+HWY_NOINLINE void FillBehindNear(D d, const ConstRgbView& color, ConstImageView coc, int x, int y,
+                                 hn::Mask<D> near_pixel, hn::Mask<D> all_lanes,
+                                 float (*sums)[2 * kLayeredTileHalf]) {
+  using V = hn::Vec<D>;
+  const int n = static_cast<int>(hn::Lanes(d));
+  const int w = coc.width, h = coc.height;
+  const V one = hn::Set(d, 1.0f);
+  V fill_sum[3], fill_far = hn::Set(d, glsl::kLayeredFillFarWeight), fill_w = fill_far;
+  // Each lane keeps the first pixel found on an axis (its CoC, colour and weight) under masks;
+  // the loop leaves an axis only when every lane is done, and skips a step's colour loads when
+  // no lane takes it. A search that stopped for each lane on its own waited on each load in
+  // turn (measured three times slower). Each axis then adds what it found as the reference does.
+  for (V& v : fill_sum) v = hn::Zero(d);
+  const bool columns_inside =
+      x - glsl::kLayeredFillReach >= 0 && x + n + glsl::kLayeredFillReach <= w;
+  const V near_limit = hn::Set(d, -glsl::kLayeredNearMinCoc);
+  for (int axis = 0; axis < 4; ++axis) {
+    const glm::ivec2 step = glsl::layeredFillStep(axis);
+    // Lanes done on this axis: found, off the image, or not near pixels at all.
+    auto done = hn::Not(near_pixel);
+    auto found = hn::FirstN(d, 0);  // no lane (this Highway has no MaskFalse)
+    // The colour as three variables, not an array: an array indexed in a loop stayed on the
+    // stack, and its masked stores stalled the loads that read it back (measured in perf).
+    V found_coc = hn::Zero(d), found_w = found_coc, found_r = found_coc, found_g = found_coc,
+      found_b = found_coc;
+    for (int k = 1; k <= glsl::kLayeredFillReach; ++k) {
+      const int qx = x + k * step.x, qy = y + k * step.y;
+      if (qy < 0 || qy >= h) break;  // off the image for every lane
+      const bool inside = step.x == 0 || columns_inside;
+      auto load = [&](ConstImageView plane) {
+        return inside ? hn::LoadU(d, plane.row(qy) + qx) : LoadClipped(d, plane, qx, qy);
+      };
+      const auto on_image = inside ? all_lanes : LanesOnImage(d, qx, w);
+      const V qc = load(coc);
+      const auto take = hn::AndNot(done, hn::And(on_image, hn::Gt(qc, near_limit)));
+      done = hn::Or(done, hn::Or(take, hn::Not(on_image)));
+      found = hn::Or(found, take);
+      found_coc = hn::IfThenElse(take, qc, found_coc);
+      found_w = hn::IfThenElse(take, hn::Set(d, 1.0f / static_cast<float>(k * k)), found_w);
+      if (hn::AllFalse(d, take)) continue;
+      found_r = hn::IfThenElse(take, load(color.c[0]), found_r);
+      found_g = hn::IfThenElse(take, load(color.c[1]), found_g);
+      found_b = hn::IfThenElse(take, load(color.c[2]), found_b);
+      if (hn::AllTrue(d, done)) break;
+    }
+    const V qt =
+        hn::Min(hn::Max(hn::Div(hn::Sub(hn::Abs(found_coc), hn::Set(d, glsl::kLayeredSlightFrom)),
+                                hn::Set(d, glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom)),
+                        hn::Zero(d)),
+                one);
+    const V sharp_w = hn::Mul(found_w, hn::Sub(one, qt));
+    const V found_rgb[3] = {found_r, found_g, found_b};
+    for (int ch = 0; ch < 3; ++ch)
+      fill_sum[ch] =
+          hn::Add(fill_sum[ch],
+                  hn::IfThenElseZero(found, hn::Mul(sharp_w, SanitizeColor(d, found_rgb[ch]))));
+    fill_far = hn::Add(fill_far, hn::IfThenElseZero(found, hn::Mul(found_w, qt)));
+    fill_w = hn::Add(fill_w, hn::IfThenElseZero(found, found_w));
+  }
+  for (int ch = 0; ch < 3; ++ch) hn::Store(fill_sum[ch], d, sums[ch]);
+  hn::Store(fill_far, d, sums[3]);
+  hn::Store(fill_w, d, sums[4]);
+}
+
 void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImageView coc,
                    ConstImageView reach, const ConstLayeredHalf& layers, const RgbView& out, int y0,
                    int y1) {
@@ -379,12 +449,22 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
                      out.c[ch].row(y) + x);
         continue;
       }
+      // The row the slight gather and the fill will first read a few rows on: its lines are
+      // fetched now, where the hardware, which sees only this pixel's scattered taps, would
+      // wait for each (measured: the vertical fill cost twice the horizontal without it).
+      if (const int ahead = y + std::max(glsl::kLayeredFillReach, slight_max) + 1; ahead < h) {
+        hwy::Prefetch(coc.row(ahead) + x);
+        for (int ch = 0; ch < 3; ++ch) hwy::Prefetch(color.c[ch].row(ahead) + x);
+      }
       const V c = hn::LoadU(d, coc.row(y) + x);
       const V c_radius = hn::Mul(hn::Abs(c), hn::Set(d, 0.5f));
+      // The near layer's own pixels take what it hides (FillBehindNear), never the slight blur.
+      const auto near_pixel = hn::Le(c, hn::Set(d, -glsl::kLayeredNearMinCoc));
       // The full-res gather of slight blur, for every lane (the lanes that need none ignore it),
       // unless no lane needs it: blurred past kLayeredSlightTo, a pixel takes the far layer alone.
-      const bool slight_needed =
-          !hn::AllTrue(d, hn::Le(hn::Set(d, glsl::kLayeredSlightTo), hn::Abs(c)));
+      const auto slight_lane =
+          hn::AndNot(near_pixel, hn::Lt(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightTo)));
+      const bool slight_needed = !hn::AllFalse(d, slight_lane);
       if (slight_needed) {
         V sr = hn::Zero(d), sg = sr, sb = sr, sw = sr, others = sr;
         const V near_min = hn::Set(d, -glsl::kLayeredNearMinCoc);
@@ -393,7 +473,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
         // one before it and not near is no blurrier than kLayeredNearMinCoc or the pixel. Taps
         // beyond every lane's bound weigh exactly 0, so leaving them out changes no sum.
         const V slight_radius = hn::IfThenElseZero(
-            hn::Lt(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightTo)),
+            slight_lane,
             hn::Mul(hn::Max(hn::Abs(c), hn::Set(d, glsl::kLayeredNearMinCoc)), hn::Set(d, 0.5f)));
         const float tap_limit = hn::GetLane(hn::MaxOfLanes(d, slight_radius)) + 0.5f + 0.01f;
         // One tap's weight and sums; `clip`: only the lanes of `on_image` count.
@@ -505,8 +585,16 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
                                   hn::Set(d, glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom)),
                           hn::Zero(d)),
                   one);
-      const auto some_slight = hn::Lt(tt, one), some_far = hn::Gt(tt, hn::Zero(d));
+      // (The near layer's own pixels have no slight blur of their own: their lanes of `slight`
+      // are left from earlier vectors, so they are left out here.)
+      const auto some_slight = hn::AndNot(near_pixel, hn::Lt(tt, one));
+      const auto some_far = hn::Gt(tt, hn::Zero(d));
       const V keep = hn::Sub(one, near_a);
+      // layeredBehindNearPixel for the near layer's own pixels, unless the near layer hides all
+      // of them (keep 0: the base is multiplied by 0, so leaving it out changes nothing).
+      const bool fill_needed = !hn::AllFalse(d, hn::And(near_pixel, hn::Gt(keep, hn::Zero(d))));
+      HWY_ALIGN float fill[5][2 * kLayeredTileHalf];
+      if (fill_needed) FillBehindNear(d, color, coc, x, y, near_pixel, all_lanes, fill);
       for (int ch = 0; ch < 3; ++ch) {
         const int f = kFarRgb + ch;
         const V far_sum = hn::Add(
@@ -517,6 +605,12 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
         V base = hn::IfThenElseZero(some_slight, hn::Load(d, slight[ch]));
         base = hn::IfThenElse(some_far, hn::Add(hn::Mul(base, hn::Sub(one, tt)), hn::Mul(far, tt)),
                               base);
+        if (fill_needed)
+          base = hn::IfThenElse(
+              near_pixel,
+              hn::Div(hn::Add(hn::Load(d, fill[ch]), hn::Mul(hn::Load(d, fill[3]), far)),
+                      hn::Load(d, fill[4])),
+              base);
         const V near = bilinear(kNearRgb + ch);
         hn::StoreU(hn::Add(near, hn::Mul(keep, base)), d, out.c[ch].row(y) + x);
       }
