@@ -29,6 +29,12 @@ const float kLayeredSlightMaxRadius = 3.0f;
 const int kLayeredFillReach = 4;
 const float kLayeredFillFarWeight = 0.05f;
 
+// How much a full-res pixel of CoC c takes the far layer rather than the full-res gather of
+// slight blur: 0 up to kLayeredSlightFrom, 1 from kLayeredSlightTo, linear between.
+float layeredFarShare(float c) {
+  return clamp((abs(c) - kLayeredSlightFrom) / (kLayeredSlightTo - kLayeredSlightFrom), 0.0f, 1.0f);
+}
+
 // The composite's four axes, left, right, up, down.
 ivec2 layeredFillStep(int axis) {
   return axis == 0 ? ivec2(-1, 0) : axis == 1 ? ivec2(1, 0) : axis == 2 ? ivec2(0, -1) : ivec2(0, 1);

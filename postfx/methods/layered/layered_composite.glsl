@@ -81,8 +81,7 @@ vec3 layeredBehindNearPixel(ivec2 p, vec3 far) {
       float c = fullCoc(q);
       if (c <= -kLayeredNearMinCoc) continue;
       float w = 1.0f / float(k * k);
-      float t = clamp((abs(c) - kLayeredSlightFrom) / (kLayeredSlightTo - kLayeredSlightFrom),
-                      0.0f, 1.0f);
+      float t = layeredFarShare(c);
       sharpSum += (w * (1.0f - t)) * sanitizeColor3(sharpColor(q));
       farWeight += w * t;
       sum += w;
@@ -97,8 +96,7 @@ vec3 layeredCompositePixel(ivec2 p) {
   float reach = pixelReach(p);
   if (reach < 0.5f) return sharp;  // an in-focus tile: a copy
   float c = fullCoc(p);
-  float t = clamp((abs(c) - kLayeredSlightFrom) / (kLayeredSlightTo - kLayeredSlightFrom), 0.0f,
-                  1.0f);
+  float t = layeredFarShare(c);
   vec3 base;
   if (c <= -kLayeredNearMinCoc) {  // the near layer's own pixel: what it hides
     base = layeredBehindNearPixel(p, layeredUpsampleFar(p, c));

@@ -244,6 +244,15 @@ void GatherRows(const LayeredTables& t, const CocParams& lens, const ConstRgbVie
   }
 }
 
+// layeredFarShare, op for op.
+template <class D>
+HWY_INLINE hn::Vec<D> FarShare(D d, hn::Vec<D> c) {
+  return hn::Min(hn::Max(hn::Div(hn::Sub(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightFrom)),
+                                 hn::Set(d, glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom)),
+                         hn::Zero(d)),
+                 hn::Set(d, 1.0f));
+}
+
 // layeredBehindNearPixel's sums for one vector of pixels: the colour sums, the far layer's
 // weight and the total weight, Lanes(d) values each in sums[0] to sums[4]. Its own function so a
 // profile shows its cost apart from the composite's (fence f/8 at 1920x1080: a tenth of the
@@ -294,11 +303,7 @@ HWY_NOINLINE void FillBehindNear(D d, const ConstRgbView& color, ConstImageView 
       found_b = hn::IfThenElse(take, load(color.c[2]), found_b);
       if (hn::AllTrue(d, done)) break;
     }
-    const V qt =
-        hn::Min(hn::Max(hn::Div(hn::Sub(hn::Abs(found_coc), hn::Set(d, glsl::kLayeredSlightFrom)),
-                                hn::Set(d, glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom)),
-                        hn::Zero(d)),
-                one);
+    const V qt = FarShare(d, found_coc);
     const V sharp_w = hn::Mul(found_w, hn::Sub(one, qt));
     const V found_rgb[3] = {found_r, found_g, found_b};
     for (int ch = 0; ch < 3; ++ch)
@@ -580,11 +585,7 @@ void CompositeRows(const LayeredTables& t, const ConstRgbView& color, ConstImage
       const V w01 = far_weight(true, false, hn::Mul(gx, fy));
       const V w11 = far_weight(true, true, hn::Mul(fx, fy));
       const V far_w = hn::Add(hn::Add(hn::Add(w00, w10), w01), w11);
-      const V tt =
-          hn::Min(hn::Max(hn::Div(hn::Sub(hn::Abs(c), hn::Set(d, glsl::kLayeredSlightFrom)),
-                                  hn::Set(d, glsl::kLayeredSlightTo - glsl::kLayeredSlightFrom)),
-                          hn::Zero(d)),
-                  one);
+      const V tt = FarShare(d, c);
       // (The near layer's own pixels have no slight blur of their own: their lanes of `slight`
       // are left from earlier vectors, so they are left out here.)
       const auto some_slight = hn::AndNot(near_pixel, hn::Lt(tt, one));
