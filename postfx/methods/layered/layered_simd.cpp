@@ -265,12 +265,13 @@ HWY_NOINLINE void FillBehindNear(D d, const ConstRgbView& color, ConstImageView 
   const int n = static_cast<int>(hn::Lanes(d));
   const int w = coc.width, h = coc.height;
   const V one = hn::Set(d, 1.0f);
-  V fill_sum[3], fill_far = hn::Set(d, glsl::kLayeredFillFarWeight), fill_w = fill_far;
+  // Named vectors, not arrays: SVE's vectors cannot be array elements.
+  V fill_r = hn::Zero(d), fill_g = fill_r, fill_b = fill_r;
+  V fill_far = hn::Set(d, glsl::kLayeredFillFarWeight), fill_w = fill_far;
   // Each lane keeps the first pixel found on an axis (its CoC, colour and weight) under masks;
   // the loop leaves an axis only when every lane is done, and skips a step's colour loads when
   // no lane takes it. A search that stopped for each lane on its own waited on each load in
   // turn (measured three times slower). Each axis then adds what it found as the reference does.
-  for (V& v : fill_sum) v = hn::Zero(d);
   const bool columns_inside =
       x - glsl::kLayeredFillReach >= 0 && x + n + glsl::kLayeredFillReach <= w;
   const V near_limit = hn::Set(d, -glsl::kLayeredNearMinCoc);
@@ -279,8 +280,8 @@ HWY_NOINLINE void FillBehindNear(D d, const ConstRgbView& color, ConstImageView 
     // Lanes done on this axis: found, off the image, or not near pixels at all.
     auto done = hn::Not(near_pixel);
     auto found = hn::FirstN(d, 0);  // no lane (this Highway has no MaskFalse)
-    // The colour as three variables, not an array: an array indexed in a loop stayed on the
-    // stack, and its masked stores stalled the loads that read it back (measured in perf).
+    // (On x86 an array here, indexed in a loop, had stayed on the stack, its masked stores the
+    // function's hottest instruction in perf.)
     V found_coc = hn::Zero(d), found_w = found_coc, found_r = found_coc, found_g = found_coc,
       found_b = found_coc;
     for (int k = 1; k <= glsl::kLayeredFillReach; ++k) {
@@ -305,15 +306,19 @@ HWY_NOINLINE void FillBehindNear(D d, const ConstRgbView& color, ConstImageView 
     }
     const V qt = FarShare(d, found_coc);
     const V sharp_w = hn::Mul(found_w, hn::Sub(one, qt));
-    const V found_rgb[3] = {found_r, found_g, found_b};
-    for (int ch = 0; ch < 3; ++ch)
-      fill_sum[ch] =
-          hn::Add(fill_sum[ch],
-                  hn::IfThenElseZero(found, hn::Mul(sharp_w, SanitizeColor(d, found_rgb[ch]))));
+    auto add = [&](V& sum, V found_color) {
+      sum =
+          hn::Add(sum, hn::IfThenElseZero(found, hn::Mul(sharp_w, SanitizeColor(d, found_color))));
+    };
+    add(fill_r, found_r);
+    add(fill_g, found_g);
+    add(fill_b, found_b);
     fill_far = hn::Add(fill_far, hn::IfThenElseZero(found, hn::Mul(found_w, qt)));
     fill_w = hn::Add(fill_w, hn::IfThenElseZero(found, found_w));
   }
-  for (int ch = 0; ch < 3; ++ch) hn::Store(fill_sum[ch], d, sums[ch]);
+  hn::Store(fill_r, d, sums[0]);
+  hn::Store(fill_g, d, sums[1]);
+  hn::Store(fill_b, d, sums[2]);
   hn::Store(fill_far, d, sums[3]);
   hn::Store(fill_w, d, sums[4]);
 }
